@@ -1,0 +1,39 @@
+# fspk — `make run` flies the default scenario, `make test` runs the test suite.
+# Both set up what is missing first (venv, ROS 2 Jazzy wheels, fspk_msgs, fspk), idempotently.
+
+VENV    ?= .venv
+PY      := $(VENV)/bin/python
+STAMPS  := $(VENV)/.fspk
+SCENARIO ?= config/scenarios/approach_engine_failure.yaml
+MSG_SRC := fspk_msgs/CMakeLists.txt fspk_msgs/package.xml $(wildcard fspk_msgs/msg/*.msg fspk_msgs/srv/*.srv)
+
+.PHONY: setup run test bench clean-venv
+setup: $(STAMPS)/project
+
+$(PY):
+	tools/make_venv.sh $(VENV)
+
+$(STAMPS)/deps: tools/requirements.txt tools/requirements-ros.txt tools/fix_ros_cmake.py | $(PY)
+	$(PY) -m pip install -q -r tools/requirements.txt -r tools/requirements-ros.txt
+	$(PY) tools/fix_ros_cmake.py
+	@mkdir -p $(STAMPS) && touch $@
+
+$(STAMPS)/msgs: $(STAMPS)/deps $(MSG_SRC) tools/build_msgs.sh
+	tools/build_msgs.sh $(VENV)
+	@touch $@
+
+$(STAMPS)/project: $(STAMPS)/msgs pyproject.toml
+	$(PY) -m pip install -q --no-deps --no-build-isolation -e .
+	@touch $@
+
+run: setup
+	$(VENV)/bin/fspk run $(SCENARIO)
+
+test: setup
+	$(PY) -m pytest -q tests
+
+bench: setup
+	$(VENV)/bin/fspk bench
+
+clean-venv:
+	rm -rf $(VENV)

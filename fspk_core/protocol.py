@@ -1,0 +1,162 @@
+"""The lockstep frame protocol (DESIGN §2) as plain logic, without ROS.
+
+A participant declares each input with a lag: 0 (needs the value stamped k) or 1 (needs the
+value stamped k-1). `InputGate` buffers what arrives by stamp and says when frame k may be
+computed; `check_acyclic` rejects a graph whose lag-0 edges have a cycle. The ROS layer
+(`fspk_core.section`, `fspk_core.clock`) only moves messages in and out of these.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+MODE_INIT, MODE_RUN, MODE_HOLD = 0, 1, 2
+MODE_NAMES = {MODE_INIT: "INIT", MODE_RUN: "RUN", MODE_HOLD: "HOLD"}
+
+# Largest pipelining depth: the clock may publish frame k once every participant is done
+# with k - window. Mode decisions that read stamped data (trim convergence) look back
+# MODE_LOOKBACK frames, which must be >= window, so that the result does not depend on it.
+MAX_WINDOW = 2
+MODE_LOOKBACK = 2
+READY = 2**64 - 1  # Done.frame value that announces "all my inputs are matched"
+
+
+class ProtocolError(ValueError):
+    """A participant graph or a message that breaks the frame protocol."""
+
+
+@dataclass(frozen=True)
+class InputSpec:
+    """One input of a participant: a topic (relative to the aircraft namespace) and its lag."""
+    name: str          # key under which the model sees it
+    topic: str         # e.g. "airframe/state"
+    lag: int           # 0 or 1
+    optional: bool = False   # not waited for unless a publisher is on the roster
+
+    def __post_init__(self):
+        if self.lag not in (0, 1):
+            raise ProtocolError(f"input {self.name!r} on {self.topic!r}: lag must be 0 or 1, "
+                                f"got {self.lag!r}")
+
+
+@dataclass(frozen=True)
+class ParticipantSpec:
+    """What the protocol needs to know of a participant: its inputs and output topics."""
+    name: str
+    inputs: tuple[InputSpec, ...]
+    outputs: tuple[str, ...]
+    # Topics whose stamp lags the frame: published during frame k stamped k - 1.
+    lagged_outputs: tuple[str, ...] = ()
+
+
+def check_acyclic(participants: list[ParticipantSpec]) -> list[str]:
+    """Return the participants in an order that respects every lag-0 edge.
+
+    Raises ProtocolError naming the cycle if the lag-0 edges are not a DAG, or a topic
+    published by two participants. An input whose topic no participant publishes is an
+    external input (pilot, user node) and adds no edge.
+    """
+    producer: dict[str, str] = {}
+    for p in participants:
+        for topic in (*p.outputs, *p.lagged_outputs):
+            if topic in producer:
+                raise ProtocolError(f"topic {topic!r} is published by both "
+                                    f"{producer[topic]!r} and {p.name!r}")
+            producer[topic] = p.name
+    lagged = {t for p in participants for t in p.lagged_outputs}
+    edges: dict[str, list[str]] = {p.name: [] for p in participants}
+    for p in participants:
+        for inp in p.inputs:
+            src = producer.get(inp.topic)
+            if src is None:
+                continue
+            # An output stamped k-1 read with lag 1 is the value computed in this frame by
+            # its producer: a lag-0 edge in the order of work.
+            same_frame = inp.lag == 0 or inp.topic in lagged
+            if inp.lag == 0 and inp.topic in lagged:
+                raise ProtocolError(f"{p.name!r} reads {inp.topic!r} with lag 0, but that "
+                                    f"topic is stamped k-1 by {src!r}: use lag 1")
+            if same_frame and src != p.name:
+                edges[src].append(p.name)
+    order: list[str] = []
+    state: dict[str, int] = {}  # 1 = on the stack, 2 = done
+    stack: list[str] = []
+
+    def visit(n: str):
+        state[n] = 1
+        stack.append(n)
+        for m in edges[n]:
+            if state.get(m) == 1:
+                cycle = stack[stack.index(m):] + [m]
+                raise ProtocolError("lag-0 cycle: " + " -> ".join(cycle)
+                                    + " (make one of these inputs lag 1)")
+            if m not in state:
+                visit(m)
+        stack.pop()
+        state[n] = 2
+        order.append(n)
+
+    for p in participants:
+        if p.name not in state:
+            visit(p.name)
+    return order[::-1]
+
+
+@dataclass
+class InputGate:
+    """Buffers inputs by stamp; `ready(k)` tells whether frame k has all it needs.
+
+    `first_frame` is the first frame this participant computes: a lag-1 input is not
+    required for it (there is no frame before), so the model then sees None.
+    """
+    inputs: tuple[InputSpec, ...]
+    first_frame: int = 0
+    _buffers: dict[str, dict[int, object]] = field(default_factory=dict)
+    _topic_inputs: dict[str, list[InputSpec]] = field(default_factory=dict)
+    waived: set[str] = field(default_factory=set)   # optional inputs with no publisher
+
+    def __post_init__(self):
+        for inp in self.inputs:
+            self._buffers.setdefault(inp.topic, {})
+            self._topic_inputs.setdefault(inp.topic, []).append(inp)
+
+    def put(self, topic: str, stamp: int, msg: object) -> None:
+        buf = self._buffers[topic]
+        if stamp in buf:
+            raise ProtocolError(f"{topic}: a second message stamped {stamp}")
+        buf[stamp] = msg
+
+    def needed_stamp(self, inp: InputSpec, k: int) -> int | None:
+        stamp = k - inp.lag
+        if stamp < self.first_frame or inp.topic in self.waived:
+            return None
+        return stamp
+
+    def ready(self, k: int) -> bool:
+        for inp in self.inputs:
+            stamp = self.needed_stamp(inp, k)
+            if stamp is not None and stamp not in self._buffers[inp.topic]:
+                return False
+        return True
+
+    def missing(self, k: int) -> list[str]:
+        out = []
+        for inp in self.inputs:
+            stamp = self.needed_stamp(inp, k)
+            if stamp is not None and stamp not in self._buffers[inp.topic]:
+                out.append(f"{inp.topic}@{stamp}")
+        return out
+
+    def take(self, k: int) -> dict[str, object]:
+        """The inputs of frame k by name; drops what no later frame needs."""
+        got = {}
+        for inp in self.inputs:
+            stamp = self.needed_stamp(inp, k)
+            got[inp.name] = None if stamp is None else self._buffers[inp.topic][stamp]
+        # Frame k+1 needs stamps >= k (lag 1) and k+1 (lag 0): everything older can go.
+        for buf in self._buffers.values():
+            for s in [s for s in buf if s < k]:
+                del buf[s]
+        return got
+
+    def buffered(self) -> int:
+        return sum(len(b) for b in self._buffers.values())
