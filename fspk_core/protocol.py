@@ -30,7 +30,8 @@ class InputSpec:
     name: str          # key under which the model sees it
     topic: str         # e.g. "airframe/state"
     lag: int           # 0 or 1
-    optional: bool = False   # not waited for unless a publisher is on the roster
+    optional: bool = False   # waited for only once a roster participant provides it
+    untrusted: bool = False  # from a user's node: non-finite values are rejected
 
     def __post_init__(self):
         if self.lag not in (0, 1):
@@ -106,29 +107,37 @@ class InputGate:
     """Buffers inputs by stamp; `ready(k)` tells whether frame k has all it needs.
 
     `first_frame` is the first frame this participant computes: a lag-1 input is not
-    required for it (there is no frame before), so the model then sees None.
+    required for it (there is no frame before), so the model then sees None. An optional
+    input is required only from the frame its producer joined the roster (`live_from`).
     """
     inputs: tuple[InputSpec, ...]
     first_frame: int = 0
+    live_from: dict[str, int] = field(default_factory=dict)   # optional topic -> frame
     _buffers: dict[str, dict[int, object]] = field(default_factory=dict)
-    _topic_inputs: dict[str, list[InputSpec]] = field(default_factory=dict)
-    waived: set[str] = field(default_factory=set)   # optional inputs with no publisher
+    _oldest: int = 0
 
     def __post_init__(self):
         for inp in self.inputs:
             self._buffers.setdefault(inp.topic, {})
-            self._topic_inputs.setdefault(inp.topic, []).append(inp)
 
-    def put(self, topic: str, stamp: int, msg: object) -> None:
+    def put(self, topic: str, stamp: int, msg: object) -> str | None:
+        """Buffer a message; returns why it was refused, or None."""
         buf = self._buffers[topic]
+        if stamp < self._oldest:
+            return f"stamped {stamp}, older than the oldest frame still needed ({self._oldest})"
         if stamp in buf:
-            raise ProtocolError(f"{topic}: a second message stamped {stamp}")
+            return f"a second message stamped {stamp}"
         buf[stamp] = msg
+        return None
 
     def needed_stamp(self, inp: InputSpec, k: int) -> int | None:
         stamp = k - inp.lag
-        if stamp < self.first_frame or inp.topic in self.waived:
+        if stamp < self.first_frame:
             return None
+        if inp.optional:
+            start = self.live_from.get(inp.topic)
+            if start is None or stamp < start:
+                return None
         return stamp
 
     def ready(self, k: int) -> bool:
@@ -153,6 +162,7 @@ class InputGate:
             stamp = self.needed_stamp(inp, k)
             got[inp.name] = None if stamp is None else self._buffers[inp.topic][stamp]
         # Frame k+1 needs stamps >= k (lag 1) and k+1 (lag 0): everything older can go.
+        self._oldest = k
         for buf in self._buffers.values():
             for s in [s for s in buf if s < k]:
                 del buf[s]

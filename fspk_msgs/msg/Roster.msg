@@ -1,4 +1,7 @@
 # The clock's roster: participants whose Done the clock waits for (latched, transient local).
+# provides[i] lists, comma-separated, the topics participants[i] publishes, so that a section
+# knows from which frame an optional input (autopilot, user aero terms) is live.
 std_msgs/Header header
 uint64 frame              # first frame this roster applies to
 string[] participants
+string[] provides

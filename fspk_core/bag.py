@@ -1,0 +1,91 @@
+"""rosbag2 (MCAP) files with `rosbags`: the type store, writing, reading back, recovery.
+
+Verified facts behind this module: ../shared/notes/rosbags.md (version 9, MCAP, embedded
+message definitions, raw CDR bytes pass through unchanged, SIGKILL loses the open chunk).
+"""
+from __future__ import annotations
+
+import struct
+from functools import lru_cache
+from pathlib import Path
+
+from .msgdefs import all_msg_names, msg_text
+from .topics import GLOBAL_TOPICS, TOPICS, full
+
+BAG_VERSION = 9
+
+
+@lru_cache(maxsize=1)
+def typestore():
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+    ts = get_typestore(Stores.ROS2_JAZZY)
+    types = {}
+    for name in all_msg_names():
+        types.update(get_types_from_msg(msg_text(name), f"fspk_msgs/msg/{name}"))
+    ts.register(types)
+    return ts
+
+
+def topic_types(namespace: str) -> dict[str, str]:
+    """Every recordable topic (absolute name) -> message type."""
+    out = {full(namespace, t): typ for t, typ in TOPICS.items()}
+    out.update(GLOBAL_TOPICS)
+    return out
+
+
+def cdr_frame(raw: bytes) -> int:
+    """The `frame` field of a serialized fspk message (header, then uint64 frame), read
+    without deserializing: CDR little-endian, fields aligned to their size from byte 4."""
+    if raw[1] != 1:
+        raise ValueError("not little-endian CDR")
+    (length,) = struct.unpack_from("<I", raw, 4 + 8)
+    pos = (8 + 4 + length + 7) & ~7
+    (frame,) = struct.unpack_from("<Q", raw, 4 + pos)
+    return frame
+
+
+class BagWriter:
+    """A rosbag2 MCAP writer that flushes a complete chunk on request (bounding what a
+    SIGKILL can lose to the messages since the last flush)."""
+
+    def __init__(self, path: Path, namespace: str):
+        from rosbags.rosbag2 import StoragePlugin, Writer
+        self.path = Path(path)
+        self.writer = Writer(self.path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
+        self.writer.open()
+        self.types = topic_types(namespace)
+        self.connections = {}
+        self.count = 0
+
+    def connection(self, topic: str):
+        conn = self.connections.get(topic)
+        if conn is None:
+            conn = self.writer.add_connection(topic, self.types[topic], typestore=typestore())
+            self.connections[topic] = conn
+        return conn
+
+    def write(self, topic: str, t_ns: int, raw: bytes):
+        self.writer.write(self.connection(topic), int(t_ns), bytes(raw))
+        self.count += 1
+
+    def flush(self):
+        storage = self.writer.storage
+        if storage is not None and storage.chunk.bio.tell():
+            storage.close_chunk()
+            storage.bio.flush()
+
+    def close(self):
+        self.writer.close()
+
+
+def read_messages(bag_dir: Path, topics: list[str] | None = None):
+    """Yield (topic, timestamp_ns, raw bytes) from a bag directory, in file order."""
+    from rosbags.rosbag2 import Reader
+    with Reader(Path(bag_dir)) as reader:
+        conns = [c for c in reader.connections if topics is None or c.topic in topics]
+        for conn, t_ns, raw in reader.messages(connections=conns):
+            yield conn.topic, t_ns, raw
+
+
+def deserialize(raw: bytes, msgtype: str):
+    return typestore().deserialize_cdr(raw, msgtype)

@@ -1,0 +1,148 @@
+"""Start the clock and a set of nodes, as separate processes (default) or all in one
+process (composed), fly until the clock finishes, and shut everything down with no orphan.
+"""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+
+from . import ros
+from .clock import ClockConfig, ClockNode, RunResult
+from .protocol import ParticipantSpec, check_acyclic
+from .registry import factory, participant_spec
+
+
+@dataclass
+class NodeSpec:
+    kind: str
+    participant: str
+    options: dict = field(default_factory=dict)
+    on_roster: bool = True     # the constants node publishes once and is not a participant
+
+    def spec(self) -> ParticipantSpec:
+        return participant_spec(self.kind, self.participant, self.options)
+
+
+@dataclass
+class InProcess:
+    """A participant that lives in the launcher's own process (the recorder)."""
+    participant: str
+    spec: ParticipantSpec
+    make: object               # make(namespace, context) -> Node
+
+
+class Launcher:
+    def __init__(self, nodes: list[NodeSpec], clock: ClockConfig, *, namespace: str = "/fspk",
+                 composed: bool = False, in_process: list[InProcess] = (),
+                 log_dir: str | None = None, on_start=None):
+        self.nodes = list(nodes)
+        self.clock_cfg = clock
+        self.ns = namespace
+        self.composed = composed
+        self.in_process = list(in_process)
+        self.log_dir = log_dir
+        self.on_start = on_start       # called with the launcher once the clock exists
+        self.procs: dict[str, subprocess.Popen] = {}
+        self._stop = False
+        self.clock: ClockNode | None = None
+        self.context = None
+        self.executor = None
+        self._local_nodes = []
+
+    def participant_specs(self) -> list[ParticipantSpec]:
+        return [n.spec() for n in self.nodes if n.on_roster] + [p.spec for p in self.in_process]
+
+    def check(self) -> list[str]:
+        """The order of work in a frame; raises ProtocolError on a lag-0 cycle."""
+        return check_acyclic(self.participant_specs())
+
+    def run(self) -> RunResult:
+        self.check()
+        specs = self.participant_specs()
+        self.clock_cfg.roster = {s.name: list(s.outputs) + list(s.lagged_outputs) for s in specs}
+        ros.isolate_environment()
+        import rclpy
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context,
+                   signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+        try:
+            self.executor = ros.make_executor(self.context)
+            if self.composed:
+                for n in self.nodes:
+                    self._add(factory(n.kind)(self.ns, n.participant, n.options, self.context))
+            else:
+                for n in self.nodes:
+                    self._spawn(n)
+            for p in self.in_process:
+                self._add(p.make(self.ns, self.context))
+            self.clock = ClockNode(self.clock_cfg, namespace=self.ns, context=self.context)
+            self._add(self.clock)
+            if self.on_start:
+                self.on_start(self)
+            return self._loop()
+        finally:
+            self._teardown()
+            for s, h in old.items():
+                signal.signal(s, h)
+
+    def _add(self, node):
+        self._local_nodes.append(node)
+        self.executor.add_node(node)
+
+    def _spawn(self, n: NodeSpec):
+        cmd = [sys.executable, "-m", "fspk_core.node_main", n.kind, n.participant, self.ns,
+               json.dumps(n.options)]
+        out = None
+        if self.log_dir:
+            os.makedirs(self.log_dir, exist_ok=True)
+            out = open(os.path.join(self.log_dir, f"{n.participant}.log"), "w")
+        self.procs[n.participant] = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT
+                                                     if out else None, env=os.environ.copy())
+
+    def _on_signal(self, signum, _frame):
+        self._stop = True
+
+    def _loop(self) -> RunResult:
+        clock = self.clock
+        clock.poll()
+        while not clock.finished:
+            if self._stop:
+                clock._finish(False, "interrupted (signal)", "")
+                break
+            self.executor.spin_until_future_complete(clock.finished_future, timeout_sec=0.2)
+            self._check_children()
+        return clock.result
+
+    def _check_children(self):
+        for name, proc in self.procs.items():
+            code = proc.poll()
+            if code is not None and not self.clock.finished:
+                self.clock._diagnose(2, f"{name}: process exited with status {code}", [name])
+                if self.clock_cfg.policy == "abort" or name not in self.clock.roster:
+                    self.clock._finish(False, f"{name}: process exited with status {code}",
+                                       name)
+
+    def _teardown(self):
+        for proc in self.procs.values():
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGTERM)
+        deadline = time.monotonic() + 5.0
+        for proc in self.procs.values():
+            try:
+                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        if self.executor is not None:
+            for node in self._local_nodes:
+                self.executor.remove_node(node)
+                node.destroy_node()
+        if self.context is not None:
+            import rclpy
+            rclpy.try_shutdown(context=self.context)

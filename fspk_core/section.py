@@ -1,0 +1,254 @@
+"""The section runtime: a thin rclpy node around a SectionModel (DESIGN §1, §2).
+
+It subscribes to the frame tick and the model's inputs, fires for frame k only when it holds
+every input at its required stamp (`InputGate`), publishes the outputs stamped k (quantized
+when the frame asks for fixed point), then reports Done k. Services turn requests into
+commands scheduled for a frame; an applied command is published on `events` so that a run
+can be replayed. No physics here.
+"""
+from __future__ import annotations
+
+import json
+import time
+import traceback
+from dataclasses import dataclass
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.node import Node
+
+from . import ros
+from .convert import Converter
+from .fixed_point import FieldQuantizer
+from .model import CommandError, FrameInfo, SectionModel
+from .protocol import READY, InputGate, InputSpec
+from .topics import TOPICS, full
+
+FRAME_INPUT = InputSpec("frame", "frame", 0)
+
+
+@dataclass(frozen=True)
+class ServiceSpec:
+    """A service of a section: its name (relative to the namespace), type and command kind."""
+    name: str
+    srv_type: str
+    kind: str
+
+
+class SectionNode(Node):
+    """Runs `model` in the lockstep frame. `build(constants)` makes the model once the
+    aircraft constants have arrived (None: `model` is given and needs no constants)."""
+
+    def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
+                 build=None, model: SectionModel | None = None, participant: str | None = None,
+                 context=None):
+        self.participant = participant or model_cls.name
+        super().__init__(self.participant.replace("/", "_"), context=context)
+        self.ns = namespace
+        self.model_cls = model_cls
+        self.model = model
+        self._build = build
+        self.inputs = (FRAME_INPUT,) + tuple(model_cls.inputs)
+        self.gate = InputGate(self.inputs)
+        self.lagged = set(model_cls.lagged_outputs)
+        self.next_k = 0
+        self.ready_sent = False
+        self.roster_seen = not any(i.optional for i in self.inputs)
+        self.rejected = 0
+        self.error: str | None = None
+        self._scheduled: dict[int, list[tuple[str, dict]]] = {}
+        self._last_outputs: dict | None = None
+        self._last_valid: dict[str, dict] = {}
+        self._frame_dt_ns = 0
+        self._conv_in = {}
+        for inp in self.inputs:
+            cls = ros.msg_class(TOPICS[inp.topic])
+            self._conv_in.setdefault(inp.topic, Converter(cls))
+            self.create_subscription(cls, full(namespace, inp.topic),
+                                     lambda m, t=inp.topic: self._on_input(t, m), ros.DATA_QOS
+                                     if inp.topic != "frame" else ros.PROTOCOL_QOS)
+        self._pub, self._conv_out, self._quant = {}, {}, {}
+        for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
+            cls = ros.msg_class(TOPICS[topic])
+            self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
+            self._conv_out[topic] = Converter(cls)
+            self._quant[topic] = FieldQuantizer(topic)
+        from fspk_msgs.msg import AircraftConstants, Done, Event, Roster
+        self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
+        self._event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
+        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
+        self._done_cls, self._event_cls = Done, Event
+        if not self.roster_seen:
+            self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
+                                     ros.LATCHED_QOS)
+        if self.model is None:
+            self.create_subscription(AircraftConstants, full(namespace, "constants"),
+                                     self._on_constants, ros.LATCHED_QOS)
+        for svc in getattr(model_cls, "services", ()):
+            self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
+                                lambda req, resp, s=svc: self._on_service(s, req, resp))
+        self._ready_timer = self.create_timer(0.02, self._announce)
+
+    # ---- start-up -------------------------------------------------------------------
+    def _on_constants(self, msg):
+        if self.model is not None:
+            return
+        try:
+            self.model = self._build(msg)
+        except Exception as e:  # a bad data set: say so on Done, the clock ends the run
+            self.error = f"{self.participant}: cannot build the model: {e}"
+            self.get_logger().error(self.error)
+            self._send_done(READY)
+
+    def _on_roster(self, msg):
+        self.roster_seen = True
+        live = {}
+        for provides in msg.provides:
+            for topic in filter(None, provides.split(",")):
+                live[topic] = int(msg.frame)
+        for inp in self.inputs:
+            if inp.optional:
+                if inp.topic in live:
+                    self.gate.live_from.setdefault(inp.topic, live[inp.topic])
+                else:
+                    self.gate.live_from.pop(inp.topic, None)
+        self._pump()
+
+    def _announce(self):
+        if self.ready_sent or self.model is None or not self.roster_seen:
+            return
+        self.ready_sent = True
+        self._ready_timer.cancel()
+        self._send_done(READY)
+        self._pump()
+
+    # ---- frames ---------------------------------------------------------------------
+    def _on_input(self, topic: str, msg):
+        reason = self.gate.put(topic, int(msg.frame), msg)
+        if reason:
+            self._reject(topic, "frame", reason)
+        self._pump()
+
+    def _pump(self):
+        while (self.ready_sent and self.error is None and self.model is not None
+               and self.gate.ready(self.next_k)):
+            self._compute(self.next_k)
+            self.next_k += 1
+
+    def _compute(self, k: int):
+        start = time.perf_counter()
+        got = self.gate.take(k)
+        fmsg = got.pop("frame")
+        self._frame_dt_ns = int(round(fmsg.dt * 1e9))
+        frame = FrameInfo(k=k, t=fmsg.t, dt=fmsg.dt, mode=fmsg.mode,
+                          fixed_point=fmsg.fixed_point, run_frame=fmsg.run_frame)
+        t_ns = fmsg.header.stamp.sec * 1_000_000_000 + fmsg.header.stamp.nanosec
+        try:
+            for kind, args in self._scheduled.pop(k, ()):
+                self.model.apply_command(kind, args)
+                self._event(k, kind, args)
+            if frame.hold and self._last_outputs is not None:
+                outputs = self._last_outputs
+            else:
+                inputs = {inp.name: self._input_values(inp, got[inp.name], k)
+                          for inp in self.model_cls.inputs}
+                outputs = self.model.step(frame, inputs)
+                self._last_outputs = outputs
+        except Exception as e:
+            self.error = f"{self.participant} at frame {k}: {type(e).__name__}: {e}"
+            self.get_logger().error(self.error + "\n" + traceback.format_exc())
+            self._send_done(k)
+            return
+        overflows = 0
+        for topic, values in outputs.items():
+            stamp = k - 1 if topic in self.lagged else k
+            msg = self._conv_out[topic].to_msg(stamp, t_ns - (k - stamp) * self._frame_dt_ns,
+                                               values)
+            if frame.fixed_point:
+                overflows += self._quant[topic].apply(msg)
+            self._pub[topic].publish(msg)
+        self._send_done(k, time.perf_counter() - start, overflows)
+
+    def _input_values(self, inp: InputSpec, msg, k: int):
+        if msg is None:
+            return None
+        values = self._conv_in[inp.topic].from_msg(msg)
+        if inp.untrusted:
+            bad = _non_finite(values)
+            if bad:
+                field, value = bad
+                self._reject(inp.topic, field, f"non-finite value {value}", k)
+                values = self._last_valid.get(inp.topic)
+            else:
+                self._last_valid[inp.topic] = values
+        return values
+
+    def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0):
+        done = self._done_cls()
+        done.frame = k
+        done.participant = self.participant
+        done.compute_s = compute_s
+        done.overflows = overflows
+        done.error = self.error or ""
+        self._done_pub.publish(done)
+
+    # ---- commands -------------------------------------------------------------------
+    def _on_service(self, svc: ServiceSpec, req, resp):
+        args = {name: _plain(getattr(req, name))
+                for name in req.get_fields_and_field_types() if name != "frame"}
+        frame = int(getattr(req, "frame", 0)) or self.next_k
+        resp.frame = frame
+        try:
+            if self.model is None:
+                raise CommandError(f"{self.participant} is not ready (no aircraft constants)")
+            if frame < self.next_k:
+                raise CommandError(f"frame {frame} is already computed (next: {self.next_k})")
+            self.model.check_command(svc.kind, args)
+        except CommandError as e:
+            resp.ok, resp.message = False, str(e)
+            for key, value in getattr(e, "fields", {}).items():
+                setattr(resp, key, value)
+            return resp
+        self.schedule(frame, svc.kind, args)
+        resp.ok, resp.message = True, f"{svc.kind} at frame {frame}"
+        return resp
+
+    def schedule(self, frame: int, kind: str, args: dict):
+        self._scheduled.setdefault(frame, []).append((kind, args))
+
+    def _event(self, k: int, kind: str, args: dict):
+        ev = self._event_cls()
+        ev.frame, ev.source, ev.kind = k, self.participant, kind
+        ev.detail = json.dumps(args, sort_keys=True)
+        self._event_pub.publish(ev)
+
+    def _reject(self, topic: str, field: str, reason: str, k: int | None = None):
+        self.rejected += 1
+        text = f"{full(self.ns, topic)}: field {field}: {reason}; rejected"
+        if k is not None:
+            self._event(k, "reject", {"topic": topic, "field": field, "reason": reason})
+        arr = DiagnosticArray()
+        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name=f"fspk/{self.participant}",
+                              message=text, hardware_id="fspk")
+        st.values = [KeyValue(key="topic", value=topic), KeyValue(key="field", value=field),
+                     KeyValue(key="rejected_total", value=str(self.rejected))]
+        arr.status = [st]
+        self._diag_pub.publish(arr)
+        self.get_logger().warning(text)
+
+
+def _non_finite(values: dict):
+    for field, v in values.items():
+        if isinstance(v, np.ndarray) and v.dtype.kind == "f":
+            bad = ~np.isfinite(v)
+            if bad.any():
+                return field, float(v[bad][0])
+    return None
+
+
+def _plain(v):
+    if hasattr(v, "tolist"):
+        return v.tolist()
+    if isinstance(v, (list, tuple)):
+        return list(v)
+    return v
