@@ -89,3 +89,11 @@ def read_messages(bag_dir: Path, topics: list[str] | None = None):
 
 def deserialize(raw: bytes, msgtype: str):
     return typestore().deserialize_cdr(raw, msgtype)
+
+
+def canonical(raw: bytes, msgtype: str) -> bytes:
+    """The message re-serialized by rosbags: the same bytes for the same content, whatever
+    trailing alignment padding the DDS layer that produced `raw` added (intra- and
+    inter-process serializers differ there)."""
+    ts = typestore()
+    return bytes(ts.serialize_cdr(ts.deserialize_cdr(raw, msgtype), msgtype))

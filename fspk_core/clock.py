@@ -27,6 +27,7 @@ from .topics import full
 class ClockConfig:
     dt: float = 0.02
     roster: dict[str, list[str]] = field(default_factory=dict)  # participant -> provides
+    depends: dict[str, set[str]] = field(default_factory=dict)  # same-frame producers
     init_frames: int = 1          # INIT frames at least
     trim_gate: bool = False       # stay in INIT until the airframe's trim has converged
     max_init_frames: int = 3000   # with trim_gate: give up (the run fails) after these
@@ -331,8 +332,13 @@ class ClockNode(Node):
         if now - sent <= self.cfg.deadline_s:
             return
         late = sorted(n for n, d in self.done_upto.items() if d < oldest)
-        text = (f"frame {oldest}: no Done from {', '.join(late)} within "
-                f"{self.cfg.deadline_s:g} s")
+        # The culprits are the late ones not themselves waiting for a late producer.
+        culprits = [n for n in late if not (self.cfg.depends.get(n, set()) & set(late))]
+        waiting = [n for n in late if n not in culprits]
+        text = (f"frame {oldest}: no Done from {', '.join(culprits or late)} within "
+                f"{self.cfg.deadline_s:g} s"
+                + (f" (waiting on it: {', '.join(waiting)})" if waiting else ""))
+        late = culprits or late
         if now - self._last_late_report >= min(1.0, self.cfg.deadline_s):
             self._last_late_report = now
             self._diagnose(DiagnosticStatus.ERROR, text, late)

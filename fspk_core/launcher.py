@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from . import ros
 from .clock import ClockConfig, ClockNode, RunResult
-from .protocol import ParticipantSpec, check_acyclic
+from .protocol import ParticipantSpec, check_acyclic, same_frame_producers
 from .registry import factory, participant_spec
 
 
@@ -39,12 +39,13 @@ class InProcess:
 class Launcher:
     def __init__(self, nodes: list[NodeSpec], clock: ClockConfig, *, namespace: str = "/fspk",
                  composed: bool = False, in_process: list[InProcess] = (),
-                 log_dir: str | None = None, on_start=None):
+                 watchers=(), log_dir: str | None = None, on_start=None):
         self.nodes = list(nodes)
         self.clock_cfg = clock
         self.ns = namespace
         self.composed = composed
         self.in_process = list(in_process)
+        self.watchers = list(watchers)   # make(namespace, context) -> Node, not on the roster
         self.log_dir = log_dir
         self.on_start = on_start       # called with the launcher once the clock exists
         self.procs: dict[str, subprocess.Popen] = {}
@@ -65,6 +66,7 @@ class Launcher:
         self.check()
         specs = self.participant_specs()
         self.clock_cfg.roster = {s.name: list(s.outputs) + list(s.lagged_outputs) for s in specs}
+        self.clock_cfg.depends = same_frame_producers(specs)
         ros.isolate_environment()
         import rclpy
         self.context = rclpy.Context()
@@ -81,6 +83,8 @@ class Launcher:
                     self._spawn(n)
             for p in self.in_process:
                 self._add(p.make(self.ns, self.context))
+            for make in self.watchers:
+                self._add(make(self.ns, self.context))
             self.clock = ClockNode(self.clock_cfg, namespace=self.ns, context=self.context)
             self._add(self.clock)
             if self.on_start:
@@ -117,6 +121,9 @@ class Launcher:
                 break
             self.executor.spin_until_future_complete(clock.finished_future, timeout_sec=0.2)
             self._check_children()
+        # Let what is already on its way (last diagnostics, events) reach local nodes.
+        from rclpy.task import Future
+        self.executor.spin_until_future_complete(Future(), timeout_sec=0.3)
         return clock.result
 
     def _check_children(self):

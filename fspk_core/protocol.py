@@ -49,6 +49,17 @@ class ParticipantSpec:
     lagged_outputs: tuple[str, ...] = ()
 
 
+def same_frame_producers(participants: list[ParticipantSpec]) -> dict[str, set[str]]:
+    """For each participant, the participants whose frame-k output it waits for in frame k
+    (lag-0 inputs, and lag-1 reads of outputs stamped k-1)."""
+    producer = {t: p.name for p in participants for t in (*p.outputs, *p.lagged_outputs)}
+    lagged = {t for p in participants for t in p.lagged_outputs}
+    return {p.name: {producer[i.topic] for i in p.inputs
+                     if i.topic in producer and (i.lag == 0 or i.topic in lagged)
+                     and producer[i.topic] != p.name}
+            for p in participants}
+
+
 def check_acyclic(participants: list[ParticipantSpec]) -> list[str]:
     """Return the participants in an order that respects every lag-0 edge.
 

@@ -4,7 +4,8 @@ It reads its inputs with the lags it is given and publishes, on each output topi
 message type that topic carries with its first float field set to a deterministic function
 of the inputs' first float fields — so a wrong stamp anywhere shows in every later value.
 Options: inputs [[topic, lag], ...], outputs [topic, ...], lagged_outputs [...],
-delay_s (random compute delay up to this), stall_at (frame at which it stops answering).
+delay_s (random compute delay up to this), stall_at (frame at which it stops answering)
+for stall_s seconds (default: for good).
 """
 from __future__ import annotations
 
@@ -40,17 +41,19 @@ def relay_class(participant: str, options: dict) -> type[SectionModel]:
 
 
 class RelayModel(SectionModel):
-    def __init__(self, delay_s: float = 0.0, stall_at: int | None = None, salt: float = 1.0):
+    def __init__(self, delay_s: float = 0.0, stall_at: int | None = None,
+                 stall_s: float = 3600.0, salt: float = 1.0):
         self.delay_s = delay_s
         self.stall_at = stall_at
+        self.stall_s = stall_s
         self.salt = salt
         self._rng = random.Random()   # wall-clock seeded on purpose: delays must not matter
         self._out_fields = {t: _first_float(t) for t in (*self.outputs, *self.lagged_outputs)}
         self._in_fields = {i.name: _first_float(i.topic) for i in self.inputs}
 
     def step(self, frame, inputs):
-        if self.stall_at is not None and frame.k >= self.stall_at:
-            time.sleep(3600.0)
+        if self.stall_at is not None and frame.k == self.stall_at:
+            time.sleep(self.stall_s)
         if self.delay_s:
             time.sleep(self._rng.uniform(0.0, self.delay_s))
         acc = self.salt + 1e-3 * frame.k + frame.mode
@@ -68,6 +71,7 @@ def make_node(namespace, participant, options, context):
     from .section import SectionNode
     cls = relay_class(participant, options)
     model = cls(delay_s=float(options.get("delay_s", 0.0)), stall_at=options.get("stall_at"),
+                stall_s=float(options.get("stall_s", 3600.0)),
                 salt=float(options.get("salt", 1.0)))
     return SectionNode(cls, namespace=namespace, model=model, participant=participant,
                        context=context)
