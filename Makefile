@@ -22,7 +22,7 @@ $(STAMPS)/msgs: $(STAMPS)/deps $(MSG_SRC) tools/build_msgs.sh
 	tools/build_msgs.sh $(VENV)
 	@touch $@
 
-$(STAMPS)/project: $(STAMPS)/msgs pyproject.toml
+$(STAMPS)/project: $(STAMPS)/msgs pyproject.toml $(wildcard fspk_*/__init__.py)
 	$(PY) -m pip install -q --no-deps --no-build-isolation -e .
 	@touch $@
 

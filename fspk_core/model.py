@@ -10,6 +10,15 @@ from .protocol import MODE_HOLD, MODE_INIT, MODE_RUN, InputSpec, ParticipantSpec
 
 
 @dataclass(frozen=True)
+class ServiceSpec:
+    """A service of a section: its name (relative to the namespace), type and command kind;
+    the request's fields (but `frame`) become the command's arguments."""
+    name: str
+    srv_type: str
+    kind: str
+
+
+@dataclass(frozen=True)
 class FrameInfo:
     k: int
     t: float
@@ -53,6 +62,7 @@ class SectionModel(abc.ABC):
     outputs: tuple[str, ...] = ()
     lagged_outputs: tuple[str, ...] = ()
     commands: tuple[str, ...] = ()
+    services: tuple[ServiceSpec, ...] = ()
 
     def spec(self) -> ParticipantSpec:
         return ParticipantSpec(self.name, tuple(self.inputs), tuple(self.outputs),
@@ -71,5 +81,5 @@ class SectionModel(abc.ABC):
         raise CommandError(f"{self.name}: unknown command {kind!r}")
 
 
-__all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec",
+__all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpec",
            "MODE_INIT", "MODE_RUN", "MODE_HOLD"]

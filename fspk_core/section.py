@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 import time
 import traceback
-from dataclasses import dataclass
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
@@ -20,19 +19,11 @@ from rclpy.node import Node
 from . import ros
 from .convert import Converter
 from .fixed_point import FieldQuantizer
-from .model import CommandError, FrameInfo, SectionModel
+from .model import CommandError, FrameInfo, SectionModel, ServiceSpec
 from .protocol import READY, InputGate, InputSpec
 from .topics import TOPICS, full
 
 FRAME_INPUT = InputSpec("frame", "frame", 0)
-
-
-@dataclass(frozen=True)
-class ServiceSpec:
-    """A service of a section: its name (relative to the namespace), type and command kind."""
-    name: str
-    srv_type: str
-    kind: str
 
 
 class SectionNode(Node):

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from bisect import bisect_right
+
 import numpy as np
 
 
@@ -52,44 +54,88 @@ class Table:
 
 
 class _Grid:
-    """Multilinear interpolation over a regular-by-axis grid, with what each lookup needs
-    worked out once: corner bit patterns, flat-index strides and offsets."""
+    """Multilinear interpolation, worked out once per table: strides and the flat offsets
+    of a cell's 2^n corners (corner c has bit d set for the upper neighbour on axis d).
+
+    The corner values are collapsed one axis at a time, v0 (1 - t) + v1 t, in the same
+    order for one point (plain floats: the graph's nodes look up one aircraft at a time)
+    and for a batch (arrays), so both give the same bits for the same point.
+    """
 
     def __init__(self, axes, values):
         self.axes = axes
         self.flat = values.ravel()
+        self.flat_list = self.flat.tolist()
         shape = values.shape
         n = len(shape)
+        self.n = n
         self.strides = [int(np.prod(shape[d + 1:])) for d in range(n)]
-        bits = (np.arange(1 << n)[:, None] >> np.arange(n)[None, :]) & 1
-        # A single-breakpoint axis has no upper neighbour: its weight is 0, its offset 0.
-        step = np.array([s if len(a) > 1 else 0 for s, a in zip(self.strides, axes)],
-                        dtype=np.intp)
-        self.bits = bits.astype(bool)
-        self.offsets = bits @ step
-        self.lo = [a[0] for a in axes]
-        self.hi = [a[-1] for a in axes]
-        self.inner = [a[1:-1] for a in axes]   # searchsorted on these gives the cell
+        self.single = [len(a) == 1 for a in axes]
+        step = [0 if one else st for one, st in zip(self.single, self.strides)]
+        self.offsets = [sum(step[d] for d in range(n) if (c >> d) & 1) for c in range(1 << n)]
+        self.offsets_arr = np.array(self.offsets, dtype=np.intp)
+        self.bp = [a.tolist() for a in axes]
+        self.inner = [a[1:-1] for a in axes]
+        self.inner_list = [b[1:-1] for b in self.bp]
 
     def __call__(self, x):
+        """One point (scalars or arrays of one element: the result has the largest of their
+        shapes) or a batch."""
+        xs = []
+        shape = ()
+        for v in x:
+            if v.__class__ is np.ndarray:
+                if v.size != 1:
+                    return self.batch(x)
+                if v.ndim > len(shape):
+                    shape = v.shape
+                xs.append(float(v.reshape(-1)[0]))
+            else:
+                xs.append(float(v))
+        out = self.point(xs)
+        if shape == (1,):
+            return np.array([out])
+        return np.full(shape, out) if shape else np.float64(out)
+
+    def point(self, xs):
+        base = 0
+        ts = []
+        for d in range(self.n):
+            if self.single[d]:
+                ts.append(0.0)
+                continue
+            bp = self.bp[d]
+            xc = min(max(xs[d], bp[0]), bp[-1])
+            i = bisect_right(self.inner_list[d], xc)
+            lo = bp[i]
+            ts.append((xc - lo) / (bp[i + 1] - lo))
+            base += i * self.strides[d]
+        flat = self.flat_list
+        vals = [flat[base + o] for o in self.offsets]
+        for t in ts:
+            u = 1.0 - t
+            vals = [vals[j] * u + vals[j + 1] * t for j in range(0, len(vals), 2)]
+        return vals[0]
+
+    def batch(self, x):
         xs = [np.asarray(v, dtype=float) for v in x]
         shape = xs[0].shape
         if any(v.shape != shape for v in xs):
             xs = np.broadcast_arrays(*xs)
             shape = xs[0].shape
-        base = 0
-        w = np.empty((len(self.axes),) + shape)
+        base = np.zeros(shape, dtype=np.intp)
+        ts = []
         for d, axis in enumerate(self.axes):
-            if len(axis) == 1:
-                w[d] = 0.0
+            if self.single[d]:
+                ts.append(np.zeros(shape))
                 continue
-            xc = np.minimum(np.maximum(xs[d], self.lo[d]), self.hi[d])
+            xc = np.minimum(np.maximum(xs[d], axis[0]), axis[-1])
             i = np.searchsorted(self.inner[d], xc, side="right")
             lo = axis[i]
-            w[d] = (xc - lo) / (axis[i + 1] - lo)
+            ts.append((xc - lo) / (axis[i + 1] - lo))
             base = base + i * self.strides[d]
-        tail = (1,) * len(shape)
-        bits = self.bits.reshape(self.bits.shape + tail)
-        weight = np.where(bits, w[None], 1.0 - w[None]).prod(axis=1)
-        corner = self.flat[base + self.offsets.reshape((-1,) + tail)]
-        return (weight * corner).sum(axis=0)
+        vals = self.flat[base[None] + self.offsets_arr.reshape((-1,) + (1,) * len(shape))]
+        for t in ts:
+            pairs = vals.reshape((-1, 2) + shape)
+            vals = pairs[:, 0] * (1.0 - t) + pairs[:, 1] * t
+        return vals[0]

@@ -27,6 +27,7 @@ _SI = {
     "kgf": KGF, "kgf*m": KGF, "kgf/m^2": KGF,
     "kgf*s^2/m^4": KGF,      # density: 1 kgf s^2/m^4 = 9.80665 kg/m^3
     "kgf*s^2/m": KGF,        # mass: 1 kgf s^2/m = 9.80665 kg
+    "kgf*s^2/m^2": KGF,      # oleo damping: 1 kgf s^2/m^2 = 9.80665 N s^2/m^2
     "kgf*m*s^2": KGF,        # inertia: 1 kgf m s^2 = 9.80665 kg m^2
     "deg": DEG, "deg/s": DEG, "deg/cm": DEG,
     "kt": KT, "ft": FT, "ft/min": FT / 60.0, "nm": NM, "%": 1.0, "cm": 1.0,

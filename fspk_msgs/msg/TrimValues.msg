@@ -2,6 +2,7 @@
 std_msgs/Header header
 uint64 frame
 bool converged            # trim residuals below tolerance (always true for a ground start)
+string status             # "converged", "trimming", or why the trim cannot converge
 bool on_ground            # ground start (TAS < 30 kt)
 float64 u0                # UO [m/s]
 float64 w0                # WO [m/s]

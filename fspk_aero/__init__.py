@@ -1,0 +1,1 @@
+"""空力モデル部 (aerodynamic model, report §6)."""

@@ -1,0 +1,157 @@
+"""機体運動計算部 as a SectionModel: the tasks of tasks.py and wind.py in the frame schedule.
+
+Frame k (DESIGN §2): the aero coefficients, gear loads and engine X_T, Z_T of frame k-1 give
+the forces at state k-1 (AIRFORCE, FORCE) and its derivatives (MOTION, EULER, EARTH);
+Adams-Bashforth 2 advances to state k; DCOSINE, WIND, AIRFLOW and FLOWANGL then describe
+frame k. The forces of k-1 are published stamped k-1. INIT frames (DRIVE = 0) hold the
+aircraft at its trim point while TRIM:SET adjusts it (trim.py); HOLD is handled by the node.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from fspk_core.aircraft import Constants
+from fspk_core.integrators import AB2
+from fspk_core.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.protocol import InputSpec
+from fspk_core.units import KT
+
+from . import tasks
+from .trim import InitialValues, TrimSet, load_trim_gains
+from .wind import SEEDS, Wind, WindSettings
+
+STATE_KEYS = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_e", "y_e", "z_e")
+
+
+class AirframeModel(SectionModel):
+    name = "airframe"
+    inputs = (InputSpec("aero", "aero/coefficients", 1),
+              InputSpec("gear", "gear/loads", 1),
+              InputSpec("engine", "engine/outputs", 1))
+    outputs = ("airframe/state", "airframe/air", "airframe/trim")
+    lagged_outputs = ("airframe/forces",)
+    commands = ("wind", "trim")
+    services = (ServiceSpec("airframe/wind", "fspk_msgs/srv/Wind", "wind"),
+                ServiceSpec("airframe/trim", "fspk_msgs/srv/Trim", "trim"))
+
+    def __init__(self, constants: Constants, initial: InitialValues, n: int = 1,
+                 seeds=SEEDS, wind: WindSettings | None = None, gains: dict | None = None):
+        self.c = constants
+        self.n = n
+        self.trim = TrimSet(constants, initial, n, gains or load_trim_gains())
+        self.wind = Wind(n, seeds)
+        if wind is not None:
+            self.wind.settings = wind
+        self.ab_motion, self.ab_euler, self.ab_earth = AB2(), AB2(), AB2()
+        self.state = self.trim.state()
+        self.prev_air = None
+        self.prev_alpha = self.prev_beta = None
+        self.was_run = False
+
+    # ---- commands -------------------------------------------------------------------
+    def check_command(self, kind, args):
+        super().check_command(kind, args)
+        if kind == "wind":
+            for key in ("north_kt", "west_kt", "down_kt", "gust_kt", "sigma_u"):
+                if not np.isfinite(args.get(key, 0.0)):
+                    raise CommandError(f"wind: {key} must be finite, got {args[key]}")
+            if args.get("sigma_u", 0.0) < 0 or args.get("sigma_u", 0.0) > 20:
+                raise CommandError(f"wind: sigma_u must be in [0, 20] m/s, got {args['sigma_u']}")
+        elif kind == "trim":
+            InitialValues.from_request(args)       # raises CommandError naming the field
+
+    def apply_command(self, kind, args):
+        if kind == "wind":
+            self.wind.settings = WindSettings(
+                north=args.get("north_kt", 0.0) * KT, west=args.get("west_kt", 0.0) * KT,
+                down=args.get("down_kt", 0.0) * KT, gust=args.get("gust_kt", 0.0) * KT,
+                sigma_u=args.get("sigma_u", 0.0), gust_x=bool(args.get("gust_x")),
+                gust_y=bool(args.get("gust_y")), gust_z=bool(args.get("gust_z")))
+        elif kind == "trim":
+            self.trim.restart(InitialValues.from_request(args))
+        else:
+            super().apply_command(kind, args)
+
+    # ---- the frame ------------------------------------------------------------------
+    def step(self, frame: FrameInfo, inputs: dict) -> dict:
+        aero, gear, engine = inputs["aero"], inputs["gear"], inputs["engine"]
+        have_prev = aero is not None and self.prev_air is not None
+        out = {}
+        if have_prev:
+            forces, deriv = self._derivatives(aero, gear, engine)
+            out["airframe/forces"] = {**forces, **deriv}
+        if frame.init:
+            if self.was_run:
+                self.trim.restart(self.trim.initial)
+            if have_prev:
+                self.trim.update(deriv, self.prev_air, aero)
+            self.state = self.trim.state()
+            self._reset_integrators()
+            self.was_run = False
+        elif have_prev:
+            if not self.was_run:
+                self._reset_integrators()
+            self._integrate(deriv, frame.dt)
+            self.was_run = True
+        dcm = tasks.direction_cosines(self.state["phi"], self.state["theta"], self.state["psi"])
+        s = {**self.state, **dcm}
+        h = -s["z_e"]
+        wind = self.wind.step(frame.dt, self._tas_guess(), h, self.c["SPAN"],
+                              [dcm[k] for k in ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2",
+                                                "n3")], advance=frame.drive == 1)
+        air = tasks.airflow(s, wind, self.c)
+        first = frame.init or self.prev_alpha is None
+        angles, alpha, beta = tasks.flow_angles(air, self.c, self.prev_alpha, self.prev_beta,
+                                                frame.dt, first)
+        self.prev_alpha, self.prev_beta = alpha, beta
+        air.update(angles)
+        air.update(wind)
+        self.prev_air = air
+        phid, thed, psid = tasks.euler_rates(s)
+        xed, yed, zed = tasks.earth_rates(s)
+        out["airframe/state"] = {
+            **{k: s[k] for k in STATE_KEYS}, **{k: dcm[k] for k in
+                                              ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2",
+                                               "n3")},
+            "phi_dot": phid, "theta_dot": thed, "psi_dot": psid,
+            "x_e_dot": xed, "y_e_dot": yed, "z_e_dot": zed,
+            "h": h, "hg": np.minimum(h, 30.0)}
+        out["airframe/air"] = air
+        out["airframe/trim"] = self.trim.values()
+        return out
+
+    def _tas_guess(self):
+        return np.sqrt(self.state["u"] ** 2 + self.state["v"] ** 2 + self.state["w"] ** 2)
+
+    def _derivatives(self, aero, gear, engine):
+        """Forces and derivatives at state k-1 from the inputs of frame k-1."""
+        air = self.prev_air
+        coef = (aero["c_l"], aero["c_d"], aero["c_m"], aero["c_y"], aero["c_roll"],
+                aero["c_n"])
+        fa = tasks.air_forces(coef, air["qbar_s"], air["cos_alpha"], air["sin_alpha"], self.c)
+        ft = tasks.total_forces(fa, gear, engine)
+        s = {**self.state, **tasks.direction_cosines(self.state["phi"], self.state["theta"],
+                                                     self.state["psi"])}
+        deriv = tasks.motion_derivatives(s, ft, self.c)
+        self._rates = (s, deriv)
+        return {**fa, **ft}, deriv
+
+    def _integrate(self, deriv, dt):
+        s, _ = self._rates
+        st = self.state
+        x = np.stack([st[k] for k in ("u", "v", "w", "p", "q", "r")])
+        f = np.stack([deriv[k] for k in ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")])
+        e = np.stack([st[k] for k in ("phi", "theta", "psi")])
+        fe = np.stack(tasks.euler_rates(s))
+        p = np.stack([st[k] for k in ("x_e", "y_e", "z_e")])
+        fp = np.stack(tasks.earth_rates(s))
+        x = self.ab_motion.step(x, f, dt)                 # MOTION, AB2J
+        e = self.ab_euler.step(e, fe, dt)                 # EULER, AB2J
+        p = self.ab_earth.step(p, fp, dt)                 # EARTH, AB2K
+        self.state = {**dict(zip(("u", "v", "w", "p", "q", "r"), x)),
+                      **dict(zip(("phi", "theta", "psi"), e)),
+                      **dict(zip(("x_e", "y_e", "z_e"), p))}
+
+    def _reset_integrators(self):
+        for ab in (self.ab_motion, self.ab_euler, self.ab_earth):
+            ab.reset()

@@ -1,0 +1,164 @@
+"""TASK TRIM:SET (report §4.9): initial values and the trim through INIT frames.
+
+The seven initial values (TAS, flight-path angle, x0, y0, h0, flap, spoiler) set the flight
+condition. Below 30 kt the aircraft starts on the ground: U0 = TAS, everything else zero, the
+CG at H:MIN. Otherwise each INIT frame moves U0, W0 (hence alpha and theta0 = gamma + alpha),
+delta_th0 and delta_e0 (or delta_H0, T:MODE = 1) against the residual accelerations of the
+frame before, with the gains of config/trim.yaml (Fig. 4.7 is not in the text; the law is in
+docs/report-gaps.md). A trim that cannot converge says why in `status`.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import yaml
+
+from fspk_core.aircraft import Constants
+from fspk_core.model import CommandError
+from fspk_core.paths import CONFIG
+from fspk_core.units import DEG, FT, G0, KT, NM
+
+GROUND_START_KT = 30.0
+
+
+def load_trim_gains(path=CONFIG / "trim.yaml") -> dict:
+    doc = yaml.safe_load(open(path))
+    for key in ("K_wO", "K_dT", "K_cm", "tol_acc", "tol_qdot", "settle_frames"):
+        if not isinstance(doc.get(key), (int, float)) or doc[key] <= 0:
+            raise ValueError(f"{path}: {key}: must be a positive number")
+    return doc
+
+
+@dataclass(frozen=True)
+class InitialValues:
+    """The card inputs U:BR, P:BR, X:BR, Y:BR, H:BR, DF:BR, DS:BR (report units)."""
+    tas_kt: float
+    gamma_deg: float = 0.0
+    x0_nm: float = 0.0
+    y0_m: float = 0.0
+    h0_ft: float = 0.0
+    flap_deg: float = 0.0
+    spoiler_deg: float = 0.0
+
+    RANGES = {"tas_kt": (0.0, 400.0), "gamma_deg": (-15.0, 15.0), "x0_nm": (-50.0, 50.0),
+              "y0_m": (-5000.0, 5000.0), "h0_ft": (0.0, 40000.0), "flap_deg": (0.0, 80.0),
+              "spoiler_deg": (0.0, 60.0)}
+
+    @classmethod
+    def from_request(cls, args: dict, where: str = "trim") -> "InitialValues":
+        values = {}
+        for key, (lo, hi) in cls.RANGES.items():
+            v = args.get(key, 0.0 if key != "tas_kt" else None)
+            if v is None:
+                raise CommandError(f"{where}: tas_kt is required")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise CommandError(f"{where}: {key} must be a finite number, got {v!r}")
+            if not lo <= v <= hi:
+                raise CommandError(f"{where}: {key} = {v:g} outside [{lo:g}, {hi:g}]")
+            values[key] = float(v)
+        unknown = set(args) - set(cls.RANGES)
+        if unknown:
+            raise CommandError(f"{where}: unknown key(s) {', '.join(sorted(unknown))}")
+        return cls(**values)
+
+    @property
+    def on_ground(self) -> bool:
+        return self.tas_kt < GROUND_START_KT
+
+
+class TrimSet:
+    """Trim variables of a batch of aircraft and their INIT-frame update."""
+
+    def __init__(self, c: Constants, initial: InitialValues, n: int, gains: dict):
+        self.c, self.n, self.g = c, n, gains
+        self.restart(initial)
+
+    def restart(self, initial: InitialValues):
+        self.initial = iv = initial
+        n = self.n
+        self.v = np.full(n, iv.tas_kt * KT)
+        self.gamma = np.full(n, 0.0 if iv.on_ground else iv.gamma_deg * DEG)
+        self.alpha = np.zeros(n) if iv.on_ground else np.full(n, 4.0 * DEG)
+        self.throttle = np.zeros(n) if iv.on_ground else np.full(n, 50.0)
+        self.elevator = np.zeros(n)
+        self.stabilizer = np.zeros(n)
+        self.x0 = np.full(n, iv.x0_nm * NM)
+        self.y0 = np.full(n, iv.y0_m)
+        self.z0 = np.full(n, -self.c["H:MIN"] if iv.on_ground else -iv.h0_ft * FT)
+        self.flap = np.full(n, iv.flap_deg * DEG)
+        self.spoiler = np.full(n, iv.spoiler_deg * DEG)
+        self.settled = np.zeros(n, dtype=int)
+        self.residual = np.zeros((4, n))
+        self.status = ["converged" if iv.on_ground else "trimming"] * n
+
+    @property
+    def converged(self) -> np.ndarray:
+        if self.initial.on_ground:
+            return np.ones(self.n, dtype=bool)
+        return self.settled >= self.g["settle_frames"]
+
+    def state(self) -> dict:
+        """The aircraft at the current trim point (wings level, heading along the runway)."""
+        z = np.zeros(self.n)
+        if self.initial.on_ground:
+            u, w, theta = self.v.copy(), z.copy(), z.copy()
+        else:
+            u, w = self.v * np.cos(self.alpha), self.v * np.sin(self.alpha)
+            theta = self.gamma + self.alpha
+        return dict(u=u, v=z.copy(), w=w, p=z.copy(), q=z.copy(), r=z.copy(), phi=z.copy(),
+                    theta=theta, psi=z.copy(), x_e=self.x0.copy(), y_e=self.y0.copy(),
+                    z_e=self.z0.copy())
+
+    def update(self, deriv: dict, air: dict, aero: dict):
+        """One feedback step from the derivatives the trim point gave in the frame before."""
+        if self.initial.on_ground:
+            return
+        g, c = self.g, self.c
+        ca, sa = np.cos(self.alpha), np.sin(self.alpha)
+        a_xw = deriv["u_dot"] * ca + deriv["w_dot"] * sa
+        a_zw = -deriv["u_dot"] * sa + deriv["w_dot"] * ca
+        qd = deriv["q_dot"]
+        cm_res = qd * c["IY"] / np.maximum(air["qbar_s"] * c["MAC"], 1.0)
+        self.residual = np.stack([deriv["u_dot"], deriv["w_dot"], qd, a_xw / G0])
+        lo, hi = (x * DEG for x in g.get("alpha_limits_deg", (-10.0, 30.0)))
+        self.alpha = np.clip(self.alpha + g["K_wO"] * (a_zw / G0) / np.maximum(self.v, 1.0),
+                             lo, hi)
+        self.throttle = np.clip(self.throttle - g["K_dT"] * a_xw / G0, c["DT:MIN"], c["DT:MAX"])
+        step = g["K_cm"] * cm_res * DEG
+        if c["T:MODE"] == 1.0:
+            self.stabilizer = np.clip(self.stabilizer + step, c["DH:MIN"], c["DH:MAX"])
+        else:
+            self.elevator = np.clip(self.elevator + step, c["DE:MIN"], c["DE:MAX"])
+        ok = (np.abs(a_xw) < g["tol_acc"]) & (np.abs(a_zw) < g["tol_acc"]) & \
+            (np.abs(qd) < g["tol_qdot"])
+        self.settled = np.where(ok, self.settled + 1, 0)
+        alpha_max = aero["alpha_max_deg"] * DEG
+        for i in range(self.n):
+            if ok[i]:
+                self.status[i] = "converged" if self.converged[i] else "trimming"
+            elif self.throttle[i] >= c["DT:MAX"] and a_xw[i] < 0:
+                self.status[i] = (f"beyond available thrust: {c['DT:MAX']:.0f} % throttle "
+                                  f"leaves {a_xw[i] / G0:+.4f} g along the path")
+            elif self.throttle[i] <= c["DT:MIN"] and a_xw[i] > 0:
+                self.status[i] = (f"too little drag: idle thrust still accelerates "
+                                  f"{a_xw[i] / G0:+.4f} g along the path")
+            elif self.alpha[i] >= np.ravel(alpha_max)[min(i, np.size(alpha_max) - 1)]:
+                self.status[i] = (f"below stall: alpha {self.alpha[i] / DEG:.1f} deg reaches "
+                                  f"alpha_max {float(np.ravel(alpha_max)[0]) / DEG:.1f} deg")
+            elif self.alpha[i] >= hi:
+                self.status[i] = "below stall: alpha at its upper limit"
+            else:
+                self.status[i] = "trimming"
+
+    def values(self) -> dict:
+        conv = self.converged
+        return dict(converged=conv, on_ground=np.full(self.n, self.initial.on_ground),
+                    status=self.status[0],
+                    u0=self.state()["u"], w0=self.state()["w"],
+                    theta0=self.state()["theta"], x0=self.x0, y0=self.y0, z0=self.z0,
+                    throttle_pct=self.throttle, elevator=self.elevator,
+                    stabilizer=self.stabilizer, flap=self.flap, spoiler=self.spoiler,
+                    residual_u_dot=self.residual[0], residual_w_dot=self.residual[1],
+                    residual_q_dot=self.residual[2], residual_gamma=self.residual[3])

@@ -1,0 +1,1 @@
+"""コクピット信号処理部 (cockpit signal processing, report §8)."""

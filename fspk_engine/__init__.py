@@ -1,0 +1,1 @@
+"""エンジン・モデル部 (engine model, report §7)."""

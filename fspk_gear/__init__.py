@@ -1,0 +1,1 @@
+"""脚運動計算部 (landing gear, report §5)."""
