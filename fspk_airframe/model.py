@@ -27,7 +27,8 @@ class AirframeModel(SectionModel):
     name = "airframe"
     inputs = (InputSpec("aero", "aero/coefficients", 1),
               InputSpec("gear", "gear/loads", 1),
-              InputSpec("engine", "engine/outputs", 1))
+              InputSpec("engine", "engine/outputs", 1),
+              InputSpec("flags", "cockpit/flags", 1))
     outputs = ("airframe/state", "airframe/air", "airframe/trim")
     lagged_outputs = ("airframe/forces",)
     commands = ("wind", "trim")
@@ -75,6 +76,11 @@ class AirframeModel(SectionModel):
     # ---- the frame ------------------------------------------------------------------
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         aero, gear, engine = inputs["aero"], inputs["gear"], inputs["engine"]
+        if inputs["flags"] is not None:      # TASK WIND's switches (Table 3.4)
+            flags = dict(zip(inputs["flags"]["names"], np.ravel(inputs["flags"]["values"])))
+            ws = self.wind.settings
+            ws.gust_x, ws.gust_y, ws.gust_z = (flags.get(k, 0) == 1
+                                               for k in ("GUST:X", "GUST:Y", "GUST:Z"))
         have_prev = aero is not None and self.prev_air is not None
         out = {}
         if have_prev:

@@ -41,12 +41,14 @@ class Converter:
                 continue
             self.fields.append((name,) + _kind(rostype))
         self.names = [f[0] for f in self.fields]
+        self.has_frame = "frame" in msg_cls.get_fields_and_field_types()
 
     def to_msg(self, frame: int, stamp_ns: int, values: dict, frame_id: str = ""):
         msg = self.cls()
         msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(int(stamp_ns), 1_000_000_000)
         msg.header.frame_id = frame_id
-        msg.frame = int(frame)
+        if self.has_frame:
+            msg.frame = int(frame)
         self.fill(msg, values)
         return msg
 
@@ -55,6 +57,12 @@ class Converter:
             if name not in values:
                 continue
             v = values[name]
+            if kind == "other":                 # a nested message from an array
+                sub = getattr(msg, name)
+                vals = np.ravel(np.asarray(v, dtype=float)[0] if np.ndim(v) == 2 else v)
+                for fname, x in zip(sub.get_fields_and_field_types(), vals):
+                    setattr(sub, fname, float(x))
+                continue
             if shape == "scalar":
                 v = v[0] if isinstance(v, np.ndarray) and v.ndim else v
                 if kind == "float":

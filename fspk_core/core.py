@@ -15,6 +15,8 @@ from .topics import TOPICS
 def normalize(topic: str, values: dict, n: int) -> dict:
     """A model's output as its message would carry it: every field present, numeric
     fields as float64 / bool / int arrays with the batch axis first."""
+    if not TOPICS[topic].startswith("fspk_msgs/"):
+        return values
     name = TOPICS[topic].split("/")[-1]
     out = {}
     for field, typ, length in fields(name):
@@ -45,18 +47,23 @@ class CoreLoop:
         self.k = 0
         self.run_frame = 0
         self.scheduled: dict[int, list[tuple[str, str, dict]]] = {}
+        self.run_scheduled: dict[int, list[tuple[str, str, dict]]] = {}
 
-    def schedule(self, frame: int, section: str, kind: str, args: dict):
-        model = self.by_name[section]
-        model.check_command(kind, args)
-        self.scheduled.setdefault(frame, []).append((section, kind, args))
+    def schedule(self, frame: int, section: str, kind: str, args: dict, run: bool = False):
+        """A command for `section` at frame `frame` (run=True: at that RUN frame)."""
+        self.by_name[section].check_command(kind, args)
+        table = self.run_scheduled if run else self.scheduled
+        table.setdefault(frame, []).append((section, kind, args))
 
     def frame(self, mode: int = MODE_RUN) -> int:
         """Compute frame k for every model; returns k."""
         k = self.k
         info = FrameInfo(k=k, t=k * self.dt, dt=self.dt, mode=mode,
                          run_frame=self.run_frame if mode == MODE_RUN else 0)
-        for section, kind, args in self.scheduled.pop(k, ()):
+        due = list(self.scheduled.pop(k, ()))
+        if mode == MODE_RUN:
+            due += self.run_scheduled.pop(self.run_frame, [])
+        for section, kind, args in due:
             self.by_name[section].apply_command(kind, args)
         for m in self.models:
             if mode == MODE_HOLD and m.name in self.last:

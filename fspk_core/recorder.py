@@ -50,7 +50,8 @@ class RecorderNode(Node):
         for topic in (*UNGATED, *extra):
             name = full(namespace, topic)
             qos = {"events": ros.EVENT_QOS, "done": ros.PROTOCOL_QOS, "roster": ros.LATCHED_QOS,
-                   "constants": ros.LATCHED_QOS}.get(topic, ros.VOLATILE_QOS)
+                   "constants": ros.LATCHED_QOS}.get(topic, ros.VOLATILE_QOS
+                                                     if topic.startswith("/") else ros.DATA_QOS)
             self.create_subscription(ros.msg_class(types[name]), name,
                                      lambda raw, n=name: self._on_ungated(n, raw), qos, raw=True)
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)

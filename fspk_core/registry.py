@@ -17,7 +17,9 @@ KINDS = {
     "cockpit": "fspk_cockpit.node",
     "instruments": "fspk_instruments.node",
     "visual": "fspk_visual.node",
-    "autopilot": "fspk_autopilot.node",
+    "scas": "fspk_autopilot.scas_node",
+    "dcs": "fspk_autopilot.dcs_node",
+    "pilot": "fspk_autopilot.pilot_node",
     "relay": "fspk_core.relay",
 }
 

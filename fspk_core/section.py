@@ -20,7 +20,7 @@ from . import ros
 from .convert import Converter
 from .fixed_point import FieldQuantizer
 from .model import CommandError, FrameInfo, SectionModel, ServiceSpec
-from .protocol import READY, InputGate, InputSpec
+from .protocol import MODE_RUN, READY, InputGate, InputSpec
 from .topics import TOPICS, full
 
 FRAME_INPUT = InputSpec("frame", "frame", 0)
@@ -32,7 +32,7 @@ class SectionNode(Node):
 
     def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
                  build=None, model: SectionModel | None = None, participant: str | None = None,
-                 context=None):
+                 context=None, run_events=()):
         self.participant = participant or model_cls.name
         super().__init__(self.participant.replace("/", "_"), context=context)
         self.ns = namespace
@@ -48,6 +48,9 @@ class SectionNode(Node):
         self.rejected = 0
         self.error: str | None = None
         self._scheduled: dict[int, list[tuple[str, dict]]] = {}
+        self._run_scheduled: dict[int, list[tuple[str, dict]]] = {}
+        for run_frame, kind, args in run_events:      # scenario events, by RUN frame
+            self._run_scheduled.setdefault(int(run_frame), []).append((kind, args))
         self._last_outputs: dict | None = None
         self._last_valid: dict[str, dict] = {}
         self._frame_dt_ns = 0
@@ -135,7 +138,10 @@ class SectionNode(Node):
                           fixed_point=fmsg.fixed_point, run_frame=fmsg.run_frame)
         t_ns = fmsg.header.stamp.sec * 1_000_000_000 + fmsg.header.stamp.nanosec
         try:
-            for kind, args in self._scheduled.pop(k, ()):
+            due = list(self._scheduled.pop(k, ()))
+            if frame.mode == MODE_RUN:
+                due += self._run_scheduled.pop(frame.run_frame, [])
+            for kind, args in due:
                 self.model.apply_command(kind, args)
                 self._event(k, kind, args)
             if frame.hold and self._last_outputs is not None:
@@ -243,3 +249,23 @@ def _plain(v):
     if isinstance(v, (list, tuple)):
         return list(v)
     return v
+
+
+def section_kind(model_cls: type[SectionModel], builder):
+    """(make_node, participant_spec) of a section whose model is built from the aircraft
+    constants: builder(constants, options) -> model."""
+    from .aircraft import Constants
+    from .protocol import ParticipantSpec
+
+    def make_node(namespace, participant, options, context):
+        def build(msg):
+            c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
+            return builder(c, options)
+        return SectionNode(model_cls, namespace=namespace, build=build,
+                           participant=participant, context=context,
+                           run_events=options.get("events", ()))
+
+    def participant_spec(participant, options):
+        return ParticipantSpec(participant, tuple(model_cls.inputs), tuple(model_cls.outputs),
+                               tuple(model_cls.lagged_outputs))
+    return make_node, participant_spec

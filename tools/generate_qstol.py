@@ -22,7 +22,7 @@ SOURCE = "tools/generate_qstol.py (representative data; docs/aircraft-qstol.md)"
 # Geometry (constants.yaml)
 S, B, CBAR = 120.5, 30.6, 4.1
 AR = B * B / S                         # 7.77
-Y_ENG_OUT = 0.45 * B / 2               # outboard engine spanwise station [m]
+Y_ENG_OUT = 0.25 * B / 2               # outboard engine spanwise station [m] (USB: near the root)
 Y_SPOILER = 0.35 * B / 2               # spoiler centre of pressure [m]
 
 FLAP = [0.0, 20.0, 40.0, 60.0, 80.0]
@@ -82,10 +82,12 @@ def wing_body_lateral(flap, cj, alpha, beta):
 
 
 def oei_increments(flap, cj_aeo, alpha):
-    """Right engine out: one quarter of the powered lift lost at the outboard station."""
+    """Right engine out: 15 % of the powered lift lost at the outboard engine's station
+    (its jet blows a quarter of the flap span; the wing's circulation spreads part of the
+    loss over the whole span)."""
     cl_on = wing_body(flap, cj_aeo, alpha)[0]
     cl_off = wing_body(flap, 0.0, alpha)[0]
-    lost = 0.25 * (cl_on - cl_off)
+    lost = 0.15 * (cl_on - cl_off)
     dj = 3.0 + 0.775 * flap
     eta = 0.9 - 0.15 * flap / 80.0
     thrust_x = cj_aeo * eta * math.cos(math.radians(dj + alpha)) + 0.05 * cj_aeo
@@ -166,11 +168,15 @@ def aero_tables():
 
     def cl_tot(f, c, a):
         return wing_body(f, c, a)[0]
+
+    def cl_circ(f, c, a):       # the wing's circulation lift, without the jet's reaction
+        return wing_body(f, c, a)[0] - c * (0.9 - 0.15 * f / 80.0) * math.sin(
+            math.radians(3.0 + 0.775 * f + a))
     dyn = {"CYP": lambda f, c, a: -0.05,
            "CRP": lambda f, c, a: -0.45 - 0.1 * f / 80.0 - 0.05 * min(c, 2.0),
            "CNP": lambda f, c, a: -0.1 * cl_tot(f, c, a) / 1.0 * 0.1 - 0.02,
            "CYR": lambda f, c, a: 0.05,
-           "CRR": lambda f, c, a: 0.25 * max(cl_tot(f, c, a), 0.0) + 0.05,
+           "CRR": lambda f, c, a: 0.2 * max(cl_circ(f, c, a), 0.0) + 0.05,
            "CNR": lambda f, c, a: -0.03 - 0.02 * min(c, 2.0)}
     for name, fn in dyn.items():
         t[name] = table(fca, "-", grid(fn, FLAP, CJ, ALPHA), "(6.4.5-6.4.10)")
@@ -316,8 +322,8 @@ def cockpit_tables():
                             [0.0, 20.0, 40.0, 60.0, 80.0],
                             "F:USBCP flap lever (normalised) -> flap angle (Fig. 8.2 not in "
                             "the text: five detents at the data's flap settings)"),
-        "SPOILER_MIX": table([("wheel", "deg", [0.0, 10.0, 45.0, 90.0])], "deg",
-                             [0.0, 0.0, 20.0, 45.0],
+        "SPOILER_MIX": table([("wheel", "deg", [0.0, 30.0, 60.0, 90.0])], "deg",
+                             [0.0, 0.0, 15.0, 40.0],
                              "F:SPMITX roll spoiler on the down-going wing vs wheel"),
     }
 

@@ -7,7 +7,7 @@ aircraft: qstol
 units: report          # kgf, kgf m s^2, m, m^2, deg, %, cm, s, ft as in Table A-1
 constants:
   # mass and inertia (MOTION)
-  WEIT: 38000.0        # kgf, landing weight class of the C-1-based QSTOL
+  WEIT: 35000.0        # kgf: landing weight (the class is about 38 t at take-off)
   IX: 56800.0          # kgf m s^2 (5.57e5 kg m^2; radius of gyration 0.25 b/2)
   IY: 117300.0         # kgf m s^2 (1.15e6 kg m^2; 0.38 L/2)
   IZ: 174400.0         # kgf m s^2 (1.71e6 kg m^2; 0.45 (b+L)/4)

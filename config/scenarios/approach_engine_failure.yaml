@@ -1,0 +1,41 @@
+# The `make run` default: qstol trimmed on a 6 deg glide slope at a powered-lift approach
+# speed, flaps 80, SCAS and DCS engaged, moderate turbulence; the right outboard engine fails;
+# the autopilot holds the approach, flares and lands; the pilot brakes to a stop.
+name: approach_engine_failure
+description: Steep STOL approach, engine 4 failure, autopilot-coupled landing and rollout
+aircraft: qstol
+dt: 0.02
+duration_s: 55.0
+seed: 0                        # turbulence from the report's starting values 7, 5, 3, 1
+initial:                       # TRIM:SET (§4.9): on the beam, 500 ft, 78 kt
+  tas_kt: 78.0
+  gamma_deg: -6.0
+  x0_nm: -0.702                # glide-slope origin 150 m past the threshold (instruments)
+  y0_m: 0.0
+  h0_ft: 500.0
+  flap_deg: 80.0
+  spoiler_deg: 0.0
+flags:
+  MASTER: 1                    # cockpit connected: the scripted pilot holds the levers
+  GUST:Z: 1                    # turbulence on
+  SCAS: 1
+  DCS: 1
+wind:
+  sigma_u: 1.2                 # m/s: moderate turbulence at low altitude (MIL-F-8785C)
+instruments:
+  glide_slope_x_m: 150.0
+pilot:
+  hold_trim: true
+  brakes_after_touchdown_s: 1.5
+plugins:
+  - {kind: scas}
+  - {kind: dcs, options: {glide_slope_deg: 6.0}}
+events:
+  - {t: 12.0, engine_failure: {engine: 4, fail: true}}
+runway: {length_m: 1500.0, half_width_m: 22.5}
+checks:
+  - {name: touchdown sink rate below 3 m/s, metric: touchdown_sink_m_s, max: 3.0}
+  - {name: stops on the runway, metric: stopped_on_runway, equals: true}
+  - {name: max bank below 30 deg, metric: max_abs_bank_deg, max: 30.0}
+  - {name: glide slope held within 2 dots, metric: max_gs_dots, max: 2.0}
+  - {name: localizer held within 2 dots, metric: max_loc_dots, max: 2.0}

@@ -1,0 +1,31 @@
+"""TASK AIRPLANE (§11) as a node: loads the aircraft's constants once and publishes them,
+latched, for every section (options: aircraft)."""
+from __future__ import annotations
+
+from rclpy.node import Node
+
+from fspk_core import ros
+from fspk_core.aircraft import load_constants
+from fspk_core.protocol import ParticipantSpec
+from fspk_core.topics import full
+
+
+class ConstantsNode(Node):
+    def __init__(self, aircraft: str, namespace: str = "/fspk", context=None):
+        super().__init__("constants", context=context)
+        from fspk_msgs.msg import AircraftConstants
+        c = load_constants(aircraft)
+        msg = AircraftConstants()
+        msg.aircraft, msg.source = c.aircraft, c.source
+        msg.names, msg.values = c.to_lists()
+        self.pub = self.create_publisher(AircraftConstants, full(namespace, "constants"),
+                                         ros.LATCHED_QOS)
+        self.pub.publish(msg)
+
+
+def make_node(namespace, participant, options, context):
+    return ConstantsNode(options["aircraft"], namespace, context)
+
+
+def participant_spec(participant, options):
+    return ParticipantSpec(participant, (), ())

@@ -1,0 +1,70 @@
+"""A scripted pilot (cockpit/pilot): levers held at the trim positions, time histories of
+any of the 12 signals of Table 8.1, rotation at V_R, brakes after touchdown.
+
+Signals are the normalised analog inputs of PilotInputs (-1..1, 0..1). Time is measured
+from the first RUN frame. The pilot reads the gear with lag 1 (what it felt last frame).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from fspk_core.aircraft import Constants
+from fspk_core.model import FrameInfo, SectionModel
+from fspk_core.protocol import InputSpec
+from fspk_core.units import KT
+
+SIGNALS = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
+           "aileron_trim", "rudder_trim", "steering")
+
+
+class PilotModel(SectionModel):
+    name = "pilot"
+    inputs = (InputSpec("trim", "airframe/trim", 0),
+              InputSpec("air", "airframe/air", 0),
+              InputSpec("gear", "gear/loads", 1))
+    outputs = ("cockpit/pilot",)
+
+    def __init__(self, constants: Constants, n: int = 1, hold_trim: bool = True,
+                 inputs: dict | None = None, brakes_after_touchdown_s: float | None = None,
+                 rotate: dict | None = None):
+        self.c, self.n = constants, n
+        self.hold_trim = hold_trim
+        self.history = {}
+        for name, points in (inputs or {}).items():
+            if name not in SIGNALS + ("brakes",):
+                raise ValueError(f"pilot input {name!r}: known are {', '.join(SIGNALS)}, brakes")
+            pts = np.asarray(points, dtype=float)
+            if pts.ndim != 2 or pts.shape[1] != 2 or np.any(np.diff(pts[:, 0]) < 0):
+                raise ValueError(f"pilot input {name!r}: needs [[t, value], ...] in time order")
+            self.history[name] = pts
+        self.brake_delay = brakes_after_touchdown_s
+        self.rotate = rotate
+        self.ground_time = np.zeros(n)
+
+    def step(self, frame: FrameInfo, inputs):
+        c, trim = self.c, inputs["trim"]
+        t = frame.run_frame * frame.dt
+        out = {k: np.zeros(self.n) for k in SIGNALS}
+        if self.hold_trim:
+            out["throttle"] = (trim["throttle_pct"] - c["DT:MIN"]) / (c["DT:MAX"] - c["DT:MIN"])
+            out["flap_lever"] = trim["flap"] / c["USB80"]
+            out["speedbrake"] = trim["spoiler"] / c["DS:MAX"]
+        brakes = np.zeros(self.n, dtype=bool)
+        for name, pts in self.history.items():
+            v = np.interp(t, pts[:, 0], pts[:, 1]) + np.zeros(self.n)
+            if name == "brakes":
+                brakes = v > 0.5
+            else:
+                out[name] = v
+        if self.rotate and frame.drive:
+            vr = self.rotate["vr_kt"] * KT
+            out["column"] = np.where(inputs["air"]["eas"] >= vr, self.rotate["column"],
+                                     out["column"])
+        gear = inputs["gear"]
+        if self.brake_delay is not None and gear is not None:
+            mains = np.asarray(gear["on_ground"])[:, 1:].all(axis=1)
+            self.ground_time = np.where(mains, self.ground_time + frame.dt, 0.0)
+            brakes = brakes | (self.ground_time > self.brake_delay)
+        out["brake_left"] = brakes
+        out["brake_right"] = brakes
+        return {"cockpit/pilot": out}

@@ -1,0 +1,203 @@
+"""`fspk run`: a scenario through the whole graph, recorded, summarised and plotted."""
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from .aircraft import DataError, load_constants
+from .analysis import load_series, metrics
+from .clock import ClockConfig
+from .launcher import InProcess, Launcher, NodeSpec
+from .model import CommandError
+from .recorder import RecorderNode, recorder_spec
+from .registry import SECTIONS, available
+from .scenario import Scenario, ScenarioError
+
+BAG_NAME = "run"
+
+
+def validate(scn: Scenario):
+    """Everything a run needs, checked before any node starts (DataError, ScenarioError)."""
+    from fspk_airframe.trim import InitialValues
+
+    from .assembly import section_models
+    c = load_constants(scn.aircraft)
+    models = {m.name: m for m in section_models(c, InitialValues(**scn.initial),
+                                                flags=scn.flags)}
+    for ev in scn.events:
+        try:
+            models[ev.section].check_command(ev.kind, ev.args)
+        except CommandError as e:
+            raise ScenarioError(f"{scn.path}: event at t={ev.t:g} s: {e}") from None
+    if scn.wind:
+        try:
+            models["airframe"].check_command("wind", scn.wind)
+        except CommandError as e:
+            raise ScenarioError(f"{scn.path}: wind: {e}") from None
+    if scn.pilot is not None:
+        from fspk_autopilot.pilot import PilotModel
+        try:
+            PilotModel(c, **scn.pilot)
+        except (TypeError, ValueError) as e:
+            raise ScenarioError(f"{scn.path}: pilot: {e}") from None
+    for p in scn.plugins:
+        if p["kind"] in ("scas", "dcs"):
+            from fspk_autopilot.laws import DcsModel, ScasModel
+            try:
+                (ScasModel if p["kind"] == "scas" else DcsModel)(**p["options"])
+            except TypeError as e:
+                raise ScenarioError(f"{scn.path}: plugins {p['name']}: {e}") from None
+    return c
+
+
+def plan(scn: Scenario) -> list[NodeSpec]:
+    """The nodes of the run: constants, the built sections, the scenario's plug-ins."""
+    events: dict[str, list] = {}
+    for ev in scn.events:
+        events.setdefault(ev.section, []).append([ev.run_frame(scn.dt), ev.kind, ev.args])
+    options = {
+        "airframe": {"initial": scn.initial, "seeds": list(scn.seeds), "wind": scn.wind},
+        "cockpit": {"flags": scn.flags},
+        "instruments": dict(scn.instruments),
+    }
+    nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft}, on_roster=False)]
+    for s in SECTIONS:
+        if available(s):
+            opts = dict(options.get(s, {}))
+            if s in events:
+                opts["events"] = events[s]
+            nodes.append(NodeSpec(s, s, opts))
+    if scn.pilot is not None:
+        nodes.append(NodeSpec("pilot", "pilot", dict(scn.pilot)))
+    for p in scn.plugins:
+        if p["kind"] != "pilot":
+            nodes.append(NodeSpec(p["kind"], p["name"], dict(p["options"])))
+        else:
+            nodes.append(NodeSpec("pilot", p["name"], dict(p["options"])))
+    return nodes
+
+
+def recorded_topics(specs):
+    """(per-frame fspk topics with their lag, other topics) the participants publish: the
+    recorder waits for the first kind every frame; the second (sensor_msgs) carry no frame
+    index and are recorded as they come."""
+    from .topics import TOPICS
+    gated, foreign = [], []
+    for sp in specs:
+        for topic, lag in [(t, 0) for t in sp.outputs] + [(t, 1) for t in sp.lagged_outputs]:
+            (gated if TOPICS[topic].startswith("fspk_msgs/") else foreign).append(
+                (topic, lag) if TOPICS[topic].startswith("fspk_msgs/") else topic)
+    return gated, foreign
+
+
+def missing_sections() -> list[str]:
+    return [s for s in SECTIONS if not available(s)]
+
+
+def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
+            policy="abort", deadline_s=1.0, log=print) -> tuple[int, dict]:
+    """Fly the scenario; returns (exit status, summary)."""
+    validate(scn)
+    nodes = plan(scn)
+    out.mkdir(parents=True, exist_ok=True)
+    bag_dir = out / BAG_NAME
+    if bag_dir.exists():
+        shutil.rmtree(bag_dir)
+    launcher = Launcher(nodes, ClockConfig(), composed=composed, log_dir=str(out / "logs"))
+    specs = launcher.participant_specs()
+    gated, foreign = recorded_topics(specs)
+    box = {}
+
+    def make_recorder(ns, ctx):
+        box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
+                                  flush_every=max(1, int(round(1.0 / scn.dt))),
+                                  extra=tuple(foreign))
+        return box["rec"]
+    launcher.in_process = [InProcess("recorder", recorder_spec(gated), make_recorder)]
+    launcher.clock_cfg = ClockConfig(dt=scn.dt, trim_gate=True, init_frames=2,
+                                     max_init_frames=scn.max_trim_frames,
+                                     run_frames=scn.run_frames, rate=rate,
+                                     fixed_point=fixed_point, policy=policy,
+                                     deadline_s=deadline_s)
+    missing = missing_sections()
+    if missing:
+        log(f"fspk: sections not built yet, flying without them: {', '.join(missing)}")
+    t0 = time.monotonic()
+    try:
+        result = launcher.run()
+    finally:
+        if "rec" in box:
+            box["rec"].close()
+    wall = time.monotonic() - t0
+    _flatten_bag(bag_dir, out)
+    series, events = load_series(out)
+    summary = summarize(scn, result, series, events, wall, fixed_point, composed)
+    if result.first_run_frame is not None and "frame" in series:
+        from .plots import write_plots
+        paths = write_plots(series, events, out / "plots", scn.name, scn.dt,
+                            result.first_run_frame)
+        summary["plots"] = [str(p) for p in paths]
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
+    status = 0 if summary["ok"] else 1
+    return status, summary
+
+
+def _flatten_bag(bag_dir: Path, out: Path):
+    """DIR/run/{run.mcap, metadata.yaml} -> DIR/run.mcap, DIR/metadata.yaml: DIR is then
+    the rosbag2 bag (summary and plots beside it are ignored by bag readers)."""
+    for name in (f"{BAG_NAME}.mcap", "metadata.yaml"):
+        src = bag_dir / name
+        if src.exists():
+            shutil.move(str(src), str(out / name))
+    if bag_dir.exists() and not any(bag_dir.iterdir()):
+        bag_dir.rmdir()
+
+
+def _json(v):
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    return str(v)
+
+
+def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
+    m = metrics(series, scn.runway) if result.first_run_frame is not None else {}
+    checks = []
+    for ch in scn.checks:
+        value = m.get(ch.metric)
+        checks.append({"name": ch.name, "metric": ch.metric, "value": value,
+                       "min": ch.min, "max": ch.max, "equals": ch.equals,
+                       "passed": ch.judge(value)})
+    trim = {}
+    if "airframe/trim" in series and result.first_run_frame is not None:
+        tr = series["airframe/trim"]
+        j = int(np.searchsorted(tr["frame"], result.first_run_frame - 1))
+        j = min(j, len(tr["frame"]) - 1)
+        trim = {k: float(np.asarray(tr[k][j])) for k in (
+            "u0", "w0", "theta0", "throttle_pct", "elevator", "stabilizer", "flap", "spoiler",
+            "residual_u_dot", "residual_w_dot", "residual_q_dot")}
+        trim["converged"] = bool(tr["converged"][j])
+        trim["init_frames"] = int(result.first_run_frame)
+    final = {}
+    if "airframe/state" in series:
+        st = series["airframe/state"]
+        final = {k: float(st[k][-1]) for k in ("x_e", "y_e", "z_e", "u", "v", "w", "phi",
+                                               "theta", "psi", "p", "q", "r")}
+    sim_s = result.run_frames * scn.dt
+    ok = result.ok and all(c["passed"] for c in checks)
+    reason = result.reason if not result.ok else (
+        "" if ok else "failed checks: " + ", ".join(c["name"] for c in checks if not c["passed"]))
+    return {"ok": ok, "reason": reason, "scenario": scn.name, "scenario_file": scn.path,
+            "aircraft": scn.aircraft, "seed": scn.seed, "seeds": list(scn.seeds), "dt": scn.dt,
+            "layout": "composed" if composed else "processes", "fixed_point": fixed_point,
+            "trim": trim, "frames": result.frames, "run_frames": result.run_frames,
+            "simulated_s": sim_s, "wall_s": wall, "graph_wall_s": result.wall_s,
+            "real_time_factor": sim_s / result.wall_s if result.wall_s > 0 else None,
+            "overruns": result.overruns, "fixed_point_overflows": result.overflows,
+            "events": events, "metrics": m, "checks": checks, "final_state": final,
+            "culprit": result.culprit}

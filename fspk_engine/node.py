@@ -1,0 +1,6 @@
+"""The engine node."""
+from fspk_core.section import section_kind
+
+from .model import EngineModel
+
+make_node, participant_spec = section_kind(EngineModel, lambda c, options: EngineModel(c))

@@ -1,0 +1,6 @@
+"""The landing-gear node."""
+from fspk_core.section import section_kind
+
+from .model import GearModel
+
+make_node, participant_spec = section_kind(GearModel, lambda c, options: GearModel(c))

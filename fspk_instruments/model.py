@@ -1,0 +1,172 @@
+"""計器信号発生部 (report §9): UNIT:CNV, ADI:HSI, FLOW:IND, TRIM:IND, switched by INSTSW.
+
+Accelerations (a_y, a_z, Q-dot, R-dot) are those MOTION evaluated at state k-1, published
+in frame k (airframe/forces stamped k-1): the latest the report's program would hold too.
+"""
+from __future__ import annotations
+
+import numpy as np
+import yaml
+
+from fspk_core.aircraft import Constants
+from fspk_core.model import FrameInfo, SectionModel
+from fspk_core.paths import CONFIG
+from fspk_core.protocol import InputSpec
+from fspk_core.units import FT, G0, KT, NM, RAD2DEG
+
+from .gyro_horizon import GyroHorizon
+
+P0, A0 = 101325.0, 340.294     # sea-level pressure [Pa], speed of sound [m/s]
+
+
+def load_settings(path=CONFIG / "instruments.yaml") -> dict:
+    doc = yaml.safe_load(open(path))
+    if doc.get("glide_slope_deg") not in (2.5, 6.0, 10.0):
+        raise ValueError(f"{path}: glide_slope_deg must be 2.5, 6.0 or 10.0 (9.2.3)")
+    return doc
+
+
+def calibrated_airspeed(p, mach):
+    """F:VIAS: the airspeed a pitot-static indicator shows (subsonic, from impact pressure)."""
+    qc = p * ((1.0 + 0.2 * mach * mach) ** 3.5 - 1.0)
+    return A0 * np.sqrt(5.0 * ((qc / P0 + 1.0) ** (2.0 / 7.0) - 1.0))
+
+
+class Lag:
+    """First-order filters (LAG:1) over named signals, exact for the frame."""
+
+    def __init__(self, taus: dict):
+        self.taus = taus
+        self.y = {}
+
+    def __call__(self, name, x, dt, reset):
+        if reset or name not in self.y:
+            self.y[name] = np.array(x, dtype=float)
+        else:
+            a = 1.0 - np.exp(-dt / self.taus[name])
+            self.y[name] = self.y[name] + a * (x - self.y[name])
+        return self.y[name]
+
+
+class InstrumentsModel(SectionModel):
+    name = "instruments"
+    inputs = (InputSpec("state", "airframe/state", 0),
+              InputSpec("air", "airframe/air", 0),
+              InputSpec("gear", "gear/loads", 0),
+              InputSpec("aero", "aero/coefficients", 0),
+              InputSpec("engine", "engine/outputs", 0),
+              InputSpec("cockpit", "cockpit/controls", 0),
+              InputSpec("flags", "cockpit/flags", 0),
+              InputSpec("forces", "airframe/forces", 1))
+    outputs = ("instruments/signals", "instruments/imu")
+
+    def __init__(self, constants: Constants, n: int = 1, settings: dict | None = None):
+        self.c = constants
+        self.n = n
+        self.s = settings or load_settings()
+        self.lag = Lag(self.s["tau"])
+        self.gyro = GyroHorizon(n) if self.s.get("gyro_horizon") else None
+        self.scale = self.s["full_scale"]
+
+    def step(self, frame: FrameInfo, inputs: dict) -> dict:
+        st, air, gear, aero = inputs["state"], inputs["air"], inputs["gear"], inputs["aero"]
+        eng, ck, forces = inputs["engine"], inputs["cockpit"], inputs["forces"]
+        flags = dict(zip(inputs["flags"]["names"], np.ravel(inputs["flags"]["values"])))
+        dt, reset = frame.dt, frame.init
+        z = np.zeros(self.n)
+        # UNIT:CNV (§9.1)
+        xed, yed, zed = st["x_e_dot"], st["y_e_dot"], st["z_e_dot"]
+        gamma = np.arctan2(-zed, np.sqrt(xed * xed + yed * yed))           # (9.2.1)
+        out = dict(tas_kt=air["tas"] / KT, eas_kt=air["eas"] / KT, alt_ft=-st["z_e"] / FT,
+                   gamma_deg=gamma * RAD2DEG, alpha_deg=air["alpha_body"] * RAD2DEG,
+                   beta_deg=air["beta_body"] * RAD2DEG, p_deg_s=st["p"] * RAD2DEG,
+                   q_deg_s=st["q"] * RAD2DEG, r_deg_s=st["r"] * RAD2DEG,
+                   phi_deg=st["phi"] * RAD2DEG, theta_deg=st["theta"] * RAD2DEG,
+                   psi_deg=st["psi"] * RAD2DEG)
+        # ADI:HSI (9.2.1)-(9.2.9)
+        x, y, ze = st["x_e"], st["y_e"], st["z_e"]
+        gs_x, loc_x, gs = self.s["glide_slope_x_m"], self.s["localizer_x_m"], \
+            self.s["glide_slope_deg"]
+        dist = np.sqrt((x - gs_x) ** 2 + y * y + ze * ze) / NM              # (9.2.2)
+        dx_gs = np.where(np.abs(x - gs_x) < 1.0, -1.0, x - gs_x)
+        d_gs = RAD2DEG * (ze / dx_gs) - gs                                  # (9.2.4)
+        d_loc = RAD2DEG * (y / np.maximum(loc_x - x, 1.0))                  # (9.2.5)
+        dots_gs = self.lag("beam", d_gs / 0.5, dt, reset)                   # (9.2.6)
+        dots_loc = d_loc / 1.0                                              # (9.2.7)
+        xcp = self.c["X:CP"]
+        if forces is not None:
+            ay, az = forces["a_y"], forces["a_z"]
+            qd, rd = forces["q_dot"], forces["r_dot"]
+        else:
+            ay, az, qd, rd = z, -G0 * st["n3"], z, z
+        p, q, r = st["p"], st["q"], st["r"]
+        ball = np.arctan((ay + (rd + p * q) * xcp)
+                         / np.maximum(np.abs(az - (qd - r * q) * xcp), 1e-6))   # (9.2.8)
+        # (9.2.9), sign turned so that level flight reads +1 g (the report's z is down)
+        nz = -(az - (qd - r * q) * xcp) / G0
+        ball_f = self.lag("ball", ball, dt, reset)
+        nz_f = self.lag("n_z", nz, dt, reset)
+        needle = self.lag("turn_needle", st["psi_dot"], dt, reset)
+        pitch, bank = st["theta"], st["phi"]
+        if self.gyro is not None:
+            # the spin axis erects toward the apparent vertical: its lateral tilt from the
+            # specific force in the turning horizontal frame, the turn rate couples x and y
+            app_lat = bank + np.arctan2(ay, np.maximum(-az, 1e-6))
+            app_lon = np.arctan2(forces["a_x"], np.maximum(-az, 1e-6)) if forces is not None \
+                else z
+            if reset:
+                self.gyro.x, self.gyro.y = app_lat - bank, z + app_lon
+            gx, gy = self.gyro.step(dt, app_lat, app_lon, st["psi_dot"])
+            bank, pitch = bank - gx, pitch - gy
+        out.update(gamma=gamma, distance_nm=dist, glide_slope_deg=z + gs, gs_error_deg=d_gs,
+                   loc_error_deg=d_loc, gs_dots=dots_gs, loc_dots=dots_loc, ball_angle=ball_f,
+                   n_z=nz_f, turn_needle=needle, sin_psi=np.sin(st["psi"]),
+                   cos_psi=np.cos(st["psi"]),
+                   adi_pitch_deg=self.lag("adi", pitch, dt, reset) * RAD2DEG,
+                   adi_bank_deg=bank * RAD2DEG)
+        # FLOW:IND (§9.3)
+        ias = calibrated_airspeed(air["pressure"], air["mach"]) / KT
+        ias_f = self.lag("ias", ias, dt, reset)
+        roc = self.lag("roc", -zed / FT * 60.0, dt, reset)
+        alpha_ind = self.lag("alpha", air["alpha_ref_deg"], dt, reset)
+        amax = aero["alpha_max_deg"]
+        stall = (flags.get("STALL", 1) == 1) & (alpha_ind >= amax - self.s["stall_margin_deg"])
+        out.update(ias_kt=ias_f, ias_digital_kt=np.rint(ias_f).astype(int), roc_ft_min=roc,
+                   alt_ind_ft=self.lag("alt", -ze / FT, dt, reset), alpha_ind_deg=alpha_ind,
+                   alpha_max_ind_deg=amax, stall_warning=stall,
+                   beta_ind_deg=self.lag("beta", air["beta_ref_deg"], dt, reset),
+                   gamma_ind_deg=self.lag("gamma", gamma * RAD2DEG, dt, reset))
+        # TRIM:IND (§9.4)
+        level = np.asarray(eng["thrust_level"]).reshape(self.n, -1)
+        n_e = int(np.ravel(eng["n_engines"])[0])
+        half = max(n_e // 2, 1)
+        out.update(power_left=level[:, :half].mean(axis=1),
+                   power_right=level[:, n_e - half:n_e].mean(axis=1),
+                   elevator_deg=ck["elevator"] * RAD2DEG,
+                   stabilizer_deg=ck["stabilizer"] * RAD2DEG, flap_deg=ck["flap"] * RAD2DEG,
+                   spoiler_deg=ck["speedbrake_deg"],
+                   gear_lamp=np.asarray(gear["tire_force"]) > 0.0)
+        # normalised analog signals; INSTSW = 0 cuts them off (§9)
+        on = flags.get("INSTSW", 1) == 1
+        raw = {"THEADI": out["adi_pitch_deg"], "PHIADI": out["adi_bank_deg"],
+               "DEV:GS": dots_gs, "DEV:LC": dots_loc, "DME:AO": dist, "BALLIN": ball_f,
+               "NEEDLE": needle, "NZ:AO": nz_f, "IAS:IN": ias_f, "ROC:IN": roc,
+               "ALT:IN": out["alt_ind_ft"], "ALP:IN": alpha_ind, "AMX:IN": amax,
+               "BET:IN": out["beta_ind_deg"], "GAM:IN": out["gamma_ind_deg"],
+               "PWR:LH": out["power_left"], "PWR:RH": out["power_right"],
+               "ELV:AO": out["elevator_deg"], "STB:AO": out["stabilizer_deg"],
+               "USB:AO": out["flap_deg"], "SPB:AO": out["spoiler_deg"]}
+        names = list(raw)
+        analog = np.stack([np.clip(np.ravel(raw[k])[:self.n] / self.scale[k], -1, 1)
+                           * (1.0 if on else 0.0) for k in names], axis=1)
+        out.update(analog_names=names, analog=analog)
+        # sensor_msgs/Imu for ecosystem tools: body rates and specific force at the CG
+        fx = forces["a_x"] if forces is not None else z
+        cr, sr = np.cos(st["phi"] / 2), np.sin(st["phi"] / 2)
+        cp, sp = np.cos(st["theta"] / 2), np.sin(st["theta"] / 2)
+        cy, sy = np.cos(st["psi"] / 2), np.sin(st["psi"] / 2)
+        quat = np.stack([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+                         cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy], 1)
+        imu = {"orientation": quat, "angular_velocity": np.stack([p, q, r], 1),
+               "linear_acceleration": np.stack([fx, ay, az], 1)}
+        return {"instruments/signals": out, "instruments/imu": imu}

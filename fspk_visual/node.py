@@ -1,0 +1,6 @@
+"""The visual node."""
+from fspk_core.section import section_kind
+
+from .model import VisualModel
+
+make_node, participant_spec = section_kind(VisualModel, lambda c, options: VisualModel(c))
