@@ -1,5 +1,6 @@
 """A scripted pilot (cockpit/pilot): levers held at the trim positions, time histories of
-any of the 12 signals of Table 8.1, rotation at V_R, brakes after touchdown.
+any of the 12 signals of Table 8.1, rotation at V_R to a pitch attitude, brakes after
+touchdown.
 
 Signals are the normalised analog inputs of PilotInputs (-1..1, 0..1). Time is measured
 from the first RUN frame. The pilot reads the gear with lag 1 (what it felt last frame).
@@ -20,6 +21,7 @@ SIGNALS = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbr
 class PilotModel(SectionModel):
     name = "pilot"
     inputs = (InputSpec("trim", "airframe/trim", 0),
+              InputSpec("state", "airframe/state", 0),
               InputSpec("air", "airframe/air", 0),
               InputSpec("gear", "gear/loads", 1))
     outputs = ("cockpit/pilot",)
@@ -57,9 +59,13 @@ class PilotModel(SectionModel):
             else:
                 out[name] = v
         if self.rotate and frame.drive:
+            # from V_R the pilot pulls toward the take-off attitude and holds it
             vr = self.rotate["vr_kt"] * KT
-            out["column"] = np.where(inputs["air"]["eas"] >= vr, self.rotate["column"],
-                                     out["column"])
+            pull = np.clip(self.rotate.get("gain_per_deg", 0.08) * (
+                self.rotate["pitch_deg"] - np.degrees(inputs["state"]["theta"])), -0.5, 1.0)
+            self.rotating = getattr(self, "rotating", np.zeros(self.n, dtype=bool)) | (
+                inputs["air"]["eas"] >= vr)
+            out["column"] = np.where(self.rotating, pull, out["column"])
         gear = inputs["gear"]
         if self.brake_delay is not None and gear is not None:
             mains = np.asarray(gear["on_ground"])[:, 1:].all(axis=1)

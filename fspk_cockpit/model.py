@@ -201,7 +201,8 @@ class CockpitModel(SectionModel):
             flap=hp["flap"] + pulse["flap"] + ap["flap"],
             stabilizer=np.clip(stab + pulse["stabilizer"] + ap["stabilizer"],
                                c["DH:MIN"], c["DH:MAX"]),
-            elevator=trim["elevator"] + gr_e * column + pulse["elevator"] + ap["elevator"],
+            # column aft (+) pitches up: elevator trailing edge up, delta_e negative
+            elevator=trim["elevator"] - gr_e * column + pulse["elevator"] + ap["elevator"],
             aileron=gr_a * wheel + hp["aileron_trim"] + pulse["aileron"] + ap["aileron"],
             # right pedal (+) yaws right: rudder trailing edge right, delta_r negative
             rudder=-(gr_r * pedal + hp["rudder_trim"]) + pulse["rudder"] + ap["rudder"],

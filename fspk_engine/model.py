@@ -114,7 +114,7 @@ class EngineModel(SectionModel):
         z_t = np.zeros(self.n)
         if forces is not None:
             qs_min = f_g / c["CJBND"]
-            k_t = np.where(qs_min > 0, qs / np.maximum(qs_min, 1e-9), np.inf)
+            k_t = np.where(qs_min > 0, qs / np.maximum(qs_min, 1e-9), 2.0)
             low = k_t <= 1.0
             x_t = np.where(low, (k_t - 1.0) * (forces["x_a"] - f_g), 0.0)
             z_t = np.where(low, (k_t - 1.0) * forces["z_a"], 0.0)

@@ -1,0 +1,27 @@
+"""Shared set-ups for the tests: models of qstol in the in-process loop."""
+import numpy as np
+
+from fspk_airframe.trim import InitialValues
+from fspk_core.aircraft import load_constants
+from fspk_core.assembly import section_models
+from fspk_core.core import MODE_INIT, CoreLoop
+
+QSTOL = load_constants("qstol")
+APPROACH = InitialValues(tas_kt=78.0, gamma_deg=-6.0, x0_nm=-0.7, h0_ft=500.0, flap_deg=80.0)
+CRUISE = InitialValues(tas_kt=140.0, gamma_deg=0.0, x0_nm=-10.0, h0_ft=3000.0, flap_deg=0.0)
+
+
+def trimmed_loop(initial, flags=None, max_frames=2000, extra=()):
+    models = section_models(QSTOL, initial, flags=flags or {"MASTER": 0})
+    loop = CoreLoop(models + list(extra))
+    for _ in range(max_frames):
+        loop.frame(MODE_INIT)
+        if loop.get("airframe/trim")["converged"][0]:
+            break
+    loop.frame(MODE_INIT)
+    loop.frame(MODE_INIT)
+    return loop
+
+
+def deg(x):
+    return float(np.degrees(np.ravel(x)[0]))

@@ -1,0 +1,109 @@
+"""The aerodynamic model (report §6) and the qstol data set."""
+import json
+import shutil
+
+import numpy as np
+import pytest
+
+from fspk_aero.model import AeroModel
+from fspk_core.check import check_aircraft
+from fspk_core.core import normalize
+from fspk_core.model import FrameInfo
+
+from .helpers import QSTOL
+
+MODEL = AeroModel(QSTOL)
+
+
+def coefficients(alpha=5.0, beta=0.0, flap=80.0, cj=1.0, k_ef=1.0, failed=0, rudder=0.0,
+                 aileron=0.0, q=0.0, h=300.0, model=MODEL, init=True):
+    a = np.radians(alpha)
+    air = normalize("airframe/air", dict(
+        tas=40.0, alpha_ref_deg=alpha, beta_ref_deg=beta, alpha_body=a,
+        beta_body=np.radians(beta), mach=0.12, cos_alpha=np.cos(a), sin_alpha=np.sin(a),
+        q_a=q, q_hat=q * 4.1 / 80.0), 1)
+    eng = normalize("engine/outputs", dict(c_j=cj, c_j_aeo=cj, c_j_left=cj, c_j_right=cj,
+                                           k_ef=k_ef, n_engines=4, failed_engine=failed), 1)
+    ck = normalize("cockpit/controls", dict(flap=np.radians(flap), rudder=np.radians(rudder),
+                                            aileron=np.radians(aileron)), 1)
+    st = normalize("airframe/state", dict(h=h), 1)
+    flags = {"names": ["GRNSW"], "values": np.array([[1]])}
+    out = model.step(FrameInfo(k=0, t=0, dt=0.02, mode=0 if init else 1),
+                     dict(air=air, engine=eng, cockpit=ck, state=st, flags=flags, user=None))
+    return {k: float(np.ravel(v)[0]) if np.ndim(v) <= 1 else v[0]
+            for k, v in out["aero/coefficients"].items()}
+
+
+def test_sideslip_mirrors_the_lateral_coefficients():
+    p, m = coefficients(beta=6.0), coefficients(beta=-6.0)
+    for k in ("c_y", "c_roll", "c_n"):
+        assert p[k] == pytest.approx(-m[k], abs=1e-12)
+    for k in ("c_l", "c_d", "c_m"):
+        assert p[k] == pytest.approx(m[k], abs=1e-12)
+
+
+def test_left_engine_out_mirrors_the_right():
+    right = coefficients(k_ef=0.0, failed=4)
+    left = coefficients(k_ef=0.0, failed=1)
+    for k in ("c_y", "c_roll", "c_n"):
+        assert right[k] == pytest.approx(-left[k], abs=1e-12)
+    assert right["c_roll"] > 0 and right["c_n"] > 0        # right wing drops, nose right
+
+
+@pytest.mark.parametrize("k_ef", [1.0, 0.5, 0.0])
+def test_engine_failure_transition(k_ef):
+    aeo, oei = coefficients(k_ef=1.0, failed=4), coefficients(k_ef=0.0, failed=4)
+    mid = coefficients(k_ef=k_ef, failed=4)
+    w = 1.0 - k_ef
+    for k in ("c_l", "c_roll", "c_n", "alpha_max_deg"):
+        assert mid[k] == pytest.approx(aeo[k] + w * (oei[k] - aeo[k]), abs=1e-9)
+
+
+@pytest.mark.parametrize("flap, cj", [(0.0, 0.1), (80.0, 1.0)])
+def test_static_stability_signs(flap, cj):
+    cm_a = (coefficients(6.0, flap=flap, cj=cj)["c_m"] - coefficients(4.0, flap=flap, cj=cj)["c_m"]) / 2
+    cn_b = (coefficients(beta=2.0, flap=flap, cj=cj)["c_n"]
+            - coefficients(beta=-2.0, flap=flap, cj=cj)["c_n"]) / 4
+    cl_b = (coefficients(beta=2.0, flap=flap, cj=cj)["c_roll"]
+            - coefficients(beta=-2.0, flap=flap, cj=cj)["c_roll"]) / 4
+    assert cm_a < 0 and cn_b > 0 and cl_b < 0
+
+
+def test_tables_clamp_outside_their_range():
+    assert coefficients(alpha=60.0)["wing_body"][0] == pytest.approx(
+        coefficients(alpha=40.0)["wing_body"][0])
+    assert coefficients(cj=9.0)["c_l"] == pytest.approx(coefficients(cj=4.0)["c_l"])
+
+
+def test_downwash_reaches_the_tail_after_delta_t_h():
+    m = AeroModel(QSTOL)
+    coefficients(cj=1.0, model=m, init=True)                 # steady history at C_j = 1
+    after = coefficients(cj=2.0, model=m, init=False)        # the wing's downwash jumps now
+    dt_h = QSTOL["XH"] / 40.0                                 # ~0.36 s: 18 frames
+    assert after["epsilon"] > 0
+    eps_h_now = after["alpha_h_deg"]
+    steady = coefficients(cj=1.0, model=AeroModel(QSTOL))["alpha_h_deg"]
+    assert eps_h_now == pytest.approx(steady, abs=1e-9)       # the tail has not seen it yet
+    for _ in range(int(dt_h / 0.02) + 2):
+        later = coefficients(cj=2.0, model=m, init=False)
+    assert later["alpha_h_deg"] < steady - 0.5                 # now it has
+
+
+def test_qstol_passes_check():
+    ok, lines = check_aircraft("qstol")
+    assert ok, lines
+
+
+def test_broken_data_set_fails_check_with_a_named_error(tmp_path):
+    bad = tmp_path / "broken"
+    shutil.copytree(QSTOL.directory, bad)
+    doc = json.loads((bad / "aero.json").read_text())
+    doc["tables"]["CL_WB"]["axes"][2]["breakpoints"][3] = -50.0
+    (bad / "aero.json").write_text(json.dumps(doc))
+    ok, lines = check_aircraft(str(bad))
+    assert not ok and "aero.json" in lines[-1] and "CL_WB" in lines[-1] and "alpha" in lines[-1]
+    del doc["tables"]["CN_SP"]
+    doc["tables"]["CL_WB"]["axes"][2]["breakpoints"][3] = 4.0
+    (bad / "aero.json").write_text(json.dumps(doc))
+    ok, lines = check_aircraft(str(bad))
+    assert not ok and "CN_SP" in lines[-1] and "missing" in lines[-1]

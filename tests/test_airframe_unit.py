@@ -1,0 +1,113 @@
+"""Airframe tasks (report §4) without ROS."""
+import numpy as np
+import pytest
+
+from fspk_airframe import tasks
+from fspk_airframe.atmosphere import AtmosphereError, atmosphere
+from fspk_airframe.wind import Wind, scale_lengths
+from fspk_core.integrators import AB2
+from fspk_core.units import G0
+
+from .helpers import QSTOL
+
+
+def fall(dt, t_end=10.0):
+    """Free fall with zero forces: MOTION + EARTH through AB2, as the airframe model does."""
+    s = dict(u=np.zeros(1), v=np.zeros(1), w=np.zeros(1), p=np.zeros(1), q=np.zeros(1),
+             r=np.zeros(1), **tasks.direction_cosines(np.zeros(1), np.zeros(1), np.zeros(1)))
+    zero = {k: np.zeros(1) for k in ("x", "y", "z", "l", "m", "n")}
+    ab_v, ab_p = AB2(), AB2()
+    z = np.zeros(1)
+    for _ in range(int(round(t_end / dt))):
+        d = tasks.motion_derivatives(s, zero, QSTOL)
+        zd = tasks.earth_rates(s)[2]
+        w_new = ab_v.step(s["w"], d["w_dot"], dt)
+        z = ab_p.step(z, zd, dt)
+        s["w"] = w_new
+    return float(z[0])
+
+
+def test_free_fall_matches_half_g_t2_to_second_order():
+    exact = 0.5 * G0 * 10.0 ** 2
+    e1 = abs(fall(0.02) - exact)
+    e2 = abs(fall(0.01) - exact)
+    assert e1 / exact < 1e-3
+    assert 3.0 < e1 / e2 < 5.0            # AB2: the error falls ~4x when dt halves
+
+
+def test_constant_body_rates_give_the_right_euler_angles():
+    dt = 0.02
+    ab = AB2()
+    e = np.zeros((3, 1))
+    s = dict(p=np.zeros(1), q=np.array([0.02]), r=np.zeros(1))
+    for _ in range(500):                  # 10 s of pure pitch rate
+        s.update(tasks.direction_cosines(e[0], e[1], e[2]))
+        e = ab.step(e, np.stack(tasks.euler_rates(s)), dt)
+    assert e[1, 0] == pytest.approx(0.2, abs=1e-6)
+    assert abs(e[0, 0]) < 1e-12 and abs(e[2, 0]) < 1e-12
+
+
+def test_dcm_orthonormal_and_heading_through_pi():
+    dt = 0.02
+    ab = AB2()
+    e = np.array([[0.3], [0.1], [3.0]])
+    s = dict(p=np.zeros(1), q=np.zeros(1), r=np.array([0.05]))
+    worst, psis = 0.0, []
+    for _ in range(int(600 / dt)):       # 10 simulated minutes of a steady turn
+        d = tasks.direction_cosines(e[0], e[1], e[2])
+        s.update(d)
+        m = np.array([[d["l1"][0], d["l2"][0], d["l3"][0]], [d["m1"][0], d["m2"][0], d["m3"][0]],
+                      [d["n1"][0], d["n2"][0], d["n3"][0]]])
+        worst = max(worst, np.abs(m @ m.T - np.eye(3)).max())
+        e = ab.step(e, np.stack(tasks.euler_rates(s)), dt)
+        psis.append(e[2, 0])
+    assert worst < 1e-9
+    steps = np.abs(np.diff(psis))
+    assert psis[-1] > 3 * np.pi and steps.max() < 0.01   # passes +-pi without a jump
+
+
+@pytest.mark.parametrize("h, T, p, rho", [(0, 288.15, 101325.0, 1.2250),
+                                          (1000, 281.651, 89874.6, 1.11164),
+                                          (5000, 255.676, 54048.3, 0.736429),
+                                          (11000, 216.774, 22699.9, 0.364801),
+                                          (15000, 216.650, 12111.8, 0.194755),
+                                          (20000, 216.650, 5529.30, 0.0889097)])
+def test_standard_atmosphere(h, T, p, rho):
+    t_, p_, rho_, a_ = atmosphere([h])
+    assert t_[0] == pytest.approx(T, rel=1e-3)
+    assert p_[0] == pytest.approx(p, rel=1e-3)
+    assert rho_[0] == pytest.approx(rho, rel=1e-3)
+    assert a_[0] == pytest.approx(np.sqrt(1.4 * 287.05287 * T), rel=1e-3)
+
+
+def test_atmosphere_out_of_range():
+    with pytest.raises(AtmosphereError, match="outside"):
+        atmosphere([40000.0])
+
+
+def test_dryden_rms_and_spectrum():
+    n, steps, dt = 64, 4000, 0.02
+    seeds = np.array([[7 + 13 * i, 5 + 17 * i, 3 + 19 * i, 1 + 23 * i] for i in range(n)])
+    wind = Wind(n, seeds)
+    wind.settings.sigma_u, wind.settings.gust_z = 2.0, True
+    tas, h = np.full(n, 60.0), np.full(n, 1000.0)           # above 533 m: L = 533.4 m
+    dcm = [np.ones(n), 0, 0, 0, np.ones(n), 0, 0, 0, np.ones(n)]
+    u, v, w = [], [], []
+    for _ in range(steps):
+        out = wind.step(dt, tas, h, QSTOL["SPAN"], dcm, advance=True)
+        u.append(out["u_wind"])
+        v.append(out["v_wind"])
+        w.append(out["w_wind"])
+    u, v, w = (np.array(x)[200:] for x in (u, v, w))
+    for series in (u, v, w):
+        assert np.sqrt(np.mean(series ** 2)) == pytest.approx(2.0, rel=0.05)
+    # u: first order: the autocorrelation at lag tau is exp(-V tau / L)
+    lu = scale_lengths(1000.0)[0]
+    lag = 25
+    r = np.mean(u[lag:] * u[:-lag]) / np.mean(u * u)
+    assert r == pytest.approx(np.exp(-60.0 * lag * dt / lu), abs=0.05)
+    # v, w: the Dryden second-order form crosses zero correlation later than a first order
+    # one would: R(tau) = (1 - V tau / (2L)) exp(-V tau / L)
+    rv = np.mean(v[lag:] * v[:-lag]) / np.mean(v * v)
+    x = 60.0 * lag * dt / lu
+    assert rv == pytest.approx((1 - x / 2) * np.exp(-x), abs=0.05)
