@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import os
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -60,24 +60,20 @@ def _scripted_model(script: Script, watched: list[tuple[str, int]]) -> SectionMo
     inputs = tuple(InputSpec(f"w{i}", t, 1) for i, (t, _) in enumerate(watched))
 
     class Scripted(SectionModel):
-        pass
+        def step(self, frame, got):
+            for inp in self.inputs:
+                if got.get(inp.name) is not None:
+                    self.seen.setdefault(inp.topic, []).append(got[inp.name])
+            k = frame.k - 1 if script.lagged else frame.k
+            if k < 0:
+                return {}
+            values = dict(defaults)
+            values.update(script.values(k, self.seen))
+            return {script.topic: {f: np.atleast_1d(v) if np.ndim(v) == 0 else np.asarray(v)
+                                   for f, v in values.items()}}
 
     Scripted.name, Scripted.inputs = name, inputs
     Scripted.outputs, Scripted.lagged_outputs = outputs, lagged
-
-    def step(self, frame, got):
-        for inp in self.inputs:
-            if got.get(inp.name) is not None:
-                self.seen.setdefault(inp.topic, []).append(got[inp.name])
-        k = frame.k - 1 if script.lagged else frame.k
-        if k < 0:
-            return {}
-        values = dict(defaults)
-        values.update(script.values(k, self.seen))
-        return {script.topic: {f: np.atleast_1d(v) if np.ndim(v) == 0 else np.asarray(v)
-                               for f, v in values.items()}}
-
-    Scripted.step = step
     model = Scripted()
     model.seen = {}
     return model

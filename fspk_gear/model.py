@@ -36,6 +36,16 @@ class GearModel(SectionModel):
         self.t = t
         self.mu0 = t.scalar("MU0")
         self.roll_speed = t.scalar("ROLL_SPEED")
+        # The report ignores tire damping (§5, 5)); at a 50 Hz frame the airframe's AB2 then
+        # meets an undamped tire spring it cannot integrate stably, so a damping ratio
+        # TIRE_DAMPING of the static leg load's critical value is added (0 = the report).
+        self.zeta_tire = t.scalar("TIRE_DAMPING")
+        w = c["WEIT"]
+        share = np.array([-c["LXGL"], c["LXGN"] / 2, c["LXGN"] / 2]) / (c["LXGN"] - c["LXGL"])
+        k_static = np.array([self._slope(t["TIRE_NOSE"], 0.04), self._slope(t["TIRE_MAIN"], 0.05),
+                             self._slope(t["TIRE_MAIN"], 0.05)])
+        self.c_tire = 2.0 * self.zeta_tire * np.sqrt(k_static * share * w / 9.80665)
+        self.dx_prev = None
         self.lx = np.array([c["LXGN"], c["LXGL"], c["LXGR"]])
         self.ly = np.array([0.0, c["LYGL"], c["LYGR"]])
         self.lz = np.array([c["LZGN"], c["LZGL"], c["LZGR"]])
@@ -112,6 +122,10 @@ class GearModel(SectionModel):
                 self._oleo_step(dx, h)
         y = dx - self.x                                                 # (5.2.1)-(5.2.3)
         fv = self.tire_force(y)                                         # (5.2.4)-(5.2.6)
+        if self.dx_prev is not None and frame.drive:                    # tire damping
+            ydot = (dx - self.dx_prev) / frame.dt - self.xdot
+            fv = np.where(fv > 0.0, np.maximum(fv + self.c_tire * ydot, 0.0), 0.0)
+        self.dx_prev = dx
         loaded = fv > 0.0
         fs = np.where(loaded | (self.x > 0), self.oleo_force(self.x), 0.0)   # (5.2.7)-(5.2.9)
         # GEAR

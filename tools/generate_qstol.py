@@ -306,7 +306,7 @@ def gear_tables():
 
 
 def gear_scalars():
-    return {"MU0": 0.02, "ROLL_SPEED": 0.5}
+    return {"MU0": 0.02, "ROLL_SPEED": 0.5, "TIRE_DAMPING": 0.3}
 
 
 def cockpit_tables():
@@ -340,7 +340,8 @@ def main():
     write("aero.json", aero_tables())
     write("engine.json", engine_tables())
     write("gear.json", gear_tables(), {"scalars": gear_scalars(),
-                                       "scalar_units": {"MU0": "-", "ROLL_SPEED": "m/s"}})
+                                       "scalar_units": {"MU0": "-", "ROLL_SPEED": "m/s",
+                                                        "TIRE_DAMPING": "-"}})
     write("cockpit.json", cockpit_tables(), {
         "scalars": {"NOISE_TAU": 0.03, "TRIM_RATE": 0.5, "BRAKE_MAX": 0.35, "STEER_MAX": 60.0,
                     "FPC_GAIN": 1.0},

@@ -25,7 +25,7 @@ constants:
   ZV: 3.6              # m up positive
   XCGBAR: 0.30         # x_cg / MAC (11.1.2 gives XCG = MAC (XCGBAR - 0.25))
   ZCG: 0.3             # m CG above the fuselage reference line
-  H:MIN: 10.17         # ft CG height at rest on the gear (3.10 m; see gear.json)
+  H:MIN: 9.27          # ft CG height at rest on the gear (2.827 m: static strokes, docs/gear.md)
   X:CP: 11.8           # m eye point from the reference point (corrected to the CG)
   Y:CP: -0.55          # m (left seat)
   Z:CP: -1.3           # m (z down: 1.3 m above the reference line)

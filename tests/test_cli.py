@@ -1,0 +1,66 @@
+"""The fspk command's forms other tools depend on, and its exit statuses."""
+import json
+import subprocess
+import sys
+
+import pytest
+
+
+def fspk(*args):
+    return subprocess.run([sys.executable, "-m", "fspk_core.cli", *args], capture_output=True,
+                          text=True, timeout=120)
+
+
+def test_help_lists_the_commands():
+    out = fspk("--help").stdout
+    for cmd in ("run", "trim", "atmosphere", "check", "gyro-horizon"):
+        assert cmd in out
+
+
+def test_atmosphere_json_and_range():
+    r = fspk("atmosphere", "--alt-m", "5000")
+    d = json.loads(r.stdout)
+    assert r.returncode == 0 and set(d) == {"alt_m", "T_K", "p_Pa", "rho_kg_m3", "a_m_s"}
+    assert d["rho_kg_m3"] == pytest.approx(0.73643, rel=1e-3)
+    bad = fspk("atmosphere", "--alt-m", "50000")
+    assert bad.returncode == 2 and "outside" in bad.stderr and "Traceback" not in bad.stderr
+
+
+def test_trim_json():
+    r = fspk("trim", "--aircraft", "qstol", "--tas-kt", "78", "--gamma-deg", "-6", "--h-ft",
+             "500", "--flap-deg", "80")
+    d = json.loads(r.stdout)
+    assert r.returncode == 0 and d["converged"] is True
+    for key in ("U0", "W0", "theta0", "throttle", "elevator", "residuals"):
+        assert key in d
+    bad = fspk("trim", "--tas-kt", "60", "--gamma-deg", "0", "--h-ft", "1000")
+    assert bad.returncode == 1 and json.loads(bad.stdout)["converged"] is False
+
+
+def test_gyro_horizon_form():
+    r = fspk("gyro-horizon", "--c", "0.04", "--case", "constant-aoa", "--t", "1.0")
+    d = json.loads(r.stdout)
+    assert r.returncode == 0 and d["t"] == 1.0
+    assert d["error_rad"] == pytest.approx(4.022e-3, rel=0.01)
+    assert {"x_rad", "y_rad", "error_rad"} <= set(d)
+
+
+def test_check_qstol():
+    r = fspk("check", "qstol")
+    assert r.returncode == 0 and "aircraft qstol: ok" in r.stdout
+
+
+def test_bad_scenario_exits_2_naming_file_and_key(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\naircraft: qstol\nduration_s: 5\ninitial: {tas_kt: 78, "
+                   "flap_deg: 200}\n")
+    r = fspk("run", str(bad), "--out", str(tmp_path / "out"))
+    assert r.returncode == 2 and "bad.yaml" in r.stderr and "flap_deg" in r.stderr
+    bad.write_text("name: x\naircraft: qstol\nduration_s: 5\ninitial: {tas_kt: 78}\n"
+                   "events: [{t: 1, engine_failure: {engine: 7}}]\n")
+    r = fspk("run", str(bad), "--out", str(tmp_path / "out"))
+    assert r.returncode == 2 and "engine must be 1..4" in r.stderr
+    bad.write_text("name: x\naircraft: qstol\nduration_s: 5\ninitial: {tas_kt: 78}\nspeed: 3\n")
+    r = fspk("run", str(bad), "--out", str(tmp_path / "out"))
+    assert r.returncode == 2 and "unknown key(s) speed" in r.stderr
+    assert not (tmp_path / "out").exists()              # no node started
