@@ -68,6 +68,11 @@ class BagWriter:
         self.writer.write(self.connection(topic), int(t_ns), bytes(raw))
         self.count += 1
 
+    def write_string(self, topic: str, t_ns: int, text: str):
+        ts = typestore()
+        msg = ts.types["std_msgs/msg/String"](data=text)
+        self.write(topic, t_ns, bytes(ts.serialize_cdr(msg, "std_msgs/msg/String")))
+
     def flush(self):
         storage = self.writer.storage
         if storage is not None and storage.chunk.bio.tell():

@@ -107,6 +107,43 @@ def cmd_run(args):
     return status
 
 
+def cmd_replay(args):
+    from .aircraft import DataError
+    from .replay import ReplayError, replay
+    from .scenario import ScenarioError
+    if bool(args.inputs) == bool(args.as_sections):
+        raise InputError("replay: give --inputs or --as SECTION[,SECTION...]")
+    out = Path(args.out) if args.out else Path(args.bag).with_name(
+        Path(args.bag).name + "-replay")
+    try:
+        status, summary, result = replay(
+            Path(args.bag), out, inputs=args.inputs,
+            sections=[s for s in (args.as_sections or "").split(",") if s])
+    except (ReplayError, ScenarioError, DataError) as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: replayed {args.bag} -> {out}: {result['compared']} messages compared, "
+          + ("identical" if result["identical"] else "DIFFERENT"))
+    if not result["identical"]:
+        d = result.get("first_difference")
+        if d:
+            print(f"  first difference: frame {d['frame']} {d['topic']}.{d['field']}: "
+                  f"recorded {d['recorded']} replayed {d['replayed']}")
+        for topic, n in result["missing"].items():
+            print(f"  {topic}: {n} frames in only one of the two")
+    return 0 if status == 0 and result["identical"] else 1
+
+
+def cmd_bag_recover(args):
+    from .recovery import RecoveryError, recover
+    try:
+        info = recover(Path(args.dir))
+    except RecoveryError as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: recovered {info['messages']} messages, {info['frames']} frames "
+          f"(last {info['last_frame']}) into {Path(args.dir) / 'run.mcap'}")
+    return 0
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="fspk", description=(
         "fspk: the FSPK-I flight simulation program (NAL TR-702) as a ROS 2 node graph."))
@@ -148,6 +185,19 @@ def build_parser():
     g.add_argument("--eps", type=float, help="erection constant [1/s] (default 1/12)")
     g.add_argument("--a-deg", type=float, help="full-open angle of the air port (default 3)")
     g.set_defaults(func=cmd_gyro)
+    rp = sub.add_parser("replay", help="re-fly a recorded run, or drive live sections from it")
+    rp.add_argument("bag", help="a run's folder (DIR of fspk run)")
+    rp.add_argument("--inputs", action="store_true",
+                    help="replay the recorded pilot inputs and commands through a fresh graph")
+    rp.add_argument("--as", dest="as_sections", metavar="SECTION[,SECTION...]",
+                    help="play these sections' recorded outputs in place of the live nodes")
+    rp.add_argument("--out", help="output folder (default BAG-replay)")
+    rp.set_defaults(func=cmd_replay)
+    b = sub.add_parser("bag", help="bag tools")
+    bsub = b.add_subparsers(dest="bag_command", metavar="BAGCOMMAND")
+    rc = bsub.add_parser("recover", help="a valid bag from a killed run's flushed chunks")
+    rc.add_argument("dir", help="the run's folder")
+    rc.set_defaults(func=cmd_bag_recover)
     return p
 
 

@@ -4,6 +4,8 @@ benchmarks and the check that the graph computes what the models compute.
 """
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from .model import FrameInfo, SectionModel
@@ -12,26 +14,44 @@ from .protocol import MODE_HOLD, MODE_INIT, MODE_RUN, check_acyclic
 from .topics import TOPICS
 
 
+@lru_cache(maxsize=None)
+def _plan(topic: str):
+    """(field, kind, dtype, fixed length) of a topic's message, header and frame left out."""
+    name = TOPICS[topic].split("/")[-1]
+    plan = []
+    for field, typ, length in fields(name):
+        if field in ("header", "frame"):
+            continue
+        if typ == "string":
+            plan.append((field, "string", None, length))
+        elif length == -1:
+            plan.append((field, "sequence", None, length))
+        else:
+            dtype = bool if typ == "bool" else (float if typ.startswith("float") else np.int64)
+            plan.append((field, "number", np.dtype(dtype), length))
+    return tuple(plan)
+
+
 def normalize(topic: str, values: dict, n: int) -> dict:
     """A model's output as its message would carry it: every field present, numeric
     fields as float64 / bool / int arrays with the batch axis first."""
     if not TOPICS[topic].startswith("fspk_msgs/"):
         return values
-    name = TOPICS[topic].split("/")[-1]
     out = {}
-    for field, typ, length in fields(name):
-        if field in ("header", "frame"):
-            continue
-        if typ == "string" or length == -1:
-            out[field] = values.get(field, "" if typ == "string" else [])
-            if length == -1 and typ != "string":
-                out[field] = np.asarray(out[field])[None]
-            continue
-        dtype = bool if typ == "bool" else (float if typ.startswith("float") else np.int64)
-        shape = (n,) if length is None else (n, length)
+    for field, kind, dtype, length in _plan(topic):
         v = values.get(field)
-        out[field] = (np.zeros(shape, dtype=dtype) if v is None
-                      else np.broadcast_to(np.asarray(v).astype(dtype), shape).copy())
+        if kind == "string":
+            out[field] = "" if v is None else v
+        elif kind == "sequence":
+            out[field] = np.asarray([] if v is None else v)[None]
+        else:
+            shape = (n,) if length is None else (n, length)
+            if v is None:
+                out[field] = np.zeros(shape, dtype=dtype)
+            elif isinstance(v, np.ndarray) and v.shape == shape and v.dtype == dtype:
+                out[field] = v.copy()
+            else:
+                out[field] = np.broadcast_to(np.asarray(v).astype(dtype), shape).copy()
     return out
 
 

@@ -54,11 +54,20 @@ def validate(scn: Scenario):
     return c
 
 
-def plan(scn: Scenario) -> list[NodeSpec]:
-    """The nodes of the run: constants, the built sections, the scenario's plug-ins."""
+def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
+    """The nodes of the run: constants, the built sections, the scenario's plug-ins. With a
+    replay plan, the sections it plays are left out and the commands it replays replace the
+    scenario's events."""
     events: dict[str, list] = {}
-    for ev in scn.events:
-        events.setdefault(ev.section, []).append([ev.run_frame(scn.dt), ev.kind, ev.args])
+    frame_events: dict[str, list] = {}
+    played = set(replay.played) if replay else set()
+    if replay is None:
+        for ev in scn.events:
+            events.setdefault(ev.section, []).append([ev.run_frame(scn.dt), ev.kind, ev.args])
+    else:
+        for ev in replay.events:
+            frame_events.setdefault(ev["source"], []).append([ev["frame"], ev["kind"],
+                                                              ev["args"]])
     options = {
         "airframe": {"initial": scn.initial, "seeds": list(scn.seeds), "wind": scn.wind},
         "cockpit": {"flags": scn.flags},
@@ -66,18 +75,18 @@ def plan(scn: Scenario) -> list[NodeSpec]:
     }
     nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft}, on_roster=False)]
     for s in SECTIONS:
-        if available(s):
+        if available(s) and s not in played:
             opts = dict(options.get(s, {}))
             if s in events:
                 opts["events"] = events[s]
+            if s in frame_events:
+                opts["frame_events"] = frame_events[s]
             nodes.append(NodeSpec(s, s, opts))
-    if scn.pilot is not None:
+    if scn.pilot is not None and "pilot" not in played:
         nodes.append(NodeSpec("pilot", "pilot", dict(scn.pilot)))
     for p in scn.plugins:
-        if p["kind"] != "pilot":
+        if p["name"] not in played:
             nodes.append(NodeSpec(p["kind"], p["name"], dict(p["options"])))
-        else:
-            nodes.append(NodeSpec("pilot", p["name"], dict(p["options"])))
     return nodes
 
 
@@ -99,25 +108,33 @@ def missing_sections() -> list[str]:
 
 
 def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
-            policy="abort", deadline_s=1.0, log=print) -> tuple[int, dict]:
-    """Fly the scenario; returns (exit status, summary)."""
+            policy="abort", deadline_s=1.0, log=print, replay=None) -> tuple[int, dict]:
+    """Fly the scenario (or replay a recording of it: `replay` is a ReplayPlan); returns
+    (exit status, summary)."""
     validate(scn)
-    nodes = plan(scn)
+    nodes = plan(scn, replay)
     out.mkdir(parents=True, exist_ok=True)
     bag_dir = out / BAG_NAME
     if bag_dir.exists():
         shutil.rmtree(bag_dir)
-    launcher = Launcher(nodes, ClockConfig(), composed=composed, log_dir=str(out / "logs"))
+    launcher = Launcher(nodes, ClockConfig(), composed=composed, log_dir=str(out / "logs"),
+                        in_process=replay.players() if replay is not None else ())
     specs = launcher.participant_specs()
     gated, foreign = recorded_topics(specs)
     box = {}
+
+    config = {"scenario_path": scn.path, "scenario_yaml": Path(scn.path).read_text(),
+              "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
+              "fixed_point": fixed_point, "rate": rate, "policy": policy,
+              "deadline_s": deadline_s}
 
     def make_recorder(ns, ctx):
         box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
                                   flush_every=max(1, int(round(1.0 / scn.dt))),
                                   extra=tuple(foreign))
+        box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
         return box["rec"]
-    launcher.in_process = [InProcess("recorder", recorder_spec(gated), make_recorder)]
+    launcher.in_process.append(InProcess("recorder", recorder_spec(gated), make_recorder))
     launcher.clock_cfg = ClockConfig(dt=scn.dt, trim_gate=True, init_frames=2,
                                      max_init_frames=scn.max_trim_frames,
                                      run_frames=scn.run_frames, rate=rate,

@@ -261,9 +261,12 @@ def section_kind(model_cls: type[SectionModel], builder):
         def build(msg):
             c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
             return builder(c, options)
-        return SectionNode(model_cls, namespace=namespace, build=build,
+        node = SectionNode(model_cls, namespace=namespace, build=build,
                            participant=participant, context=context,
                            run_events=options.get("events", ()))
+        for frame, kind, args in options.get("frame_events", ()):   # replayed commands
+            node.schedule(int(frame), kind, args)
+        return node
 
     def participant_spec(participant, options):
         return ParticipantSpec(participant, tuple(model_cls.inputs), tuple(model_cls.outputs),

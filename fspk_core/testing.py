@@ -7,6 +7,7 @@
         constants="qstol")
     out = h.run(frames=100)                  # {topic: [message of frame 0, 1, ...]}
     out["engine/outputs"][99].thrust
+    h.events                                 # commands applied, inputs rejected
 
 Everything is real: the node (its own process, or in this process with composed=True),
 the clock, the scripted neighbours and the collector are rclpy nodes talking over Fast DDS,
@@ -128,6 +129,8 @@ class Harness:
             rel = topic[len(self.ns) + 1:]
             out.setdefault(rel, []).append(deserialize(raw, TOPICS[rel]))
         self.outputs = out
+        self.events = [deserialize(raw, TOPICS["events"]) for topic, _, raw in rec.ungated
+                       if topic == full(self.ns, "events")]
         if not self.result.ok:
             raise TestRunError(f"run failed: {self.result.reason}")
         return out

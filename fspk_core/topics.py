@@ -13,6 +13,7 @@ TOPICS: dict[str, str] = {
     "roster": "fspk_msgs/msg/Roster",
     "events": "fspk_msgs/msg/Event",
     "constants": "fspk_msgs/msg/AircraftConstants",
+    "run_config": "std_msgs/msg/String",        # JSON: how the run was made (fspk replay)
     # sections (DESIGN §2 table)
     "airframe/state": "fspk_msgs/msg/AirframeState",
     "airframe/forces": "fspk_msgs/msg/AirframeForces",

@@ -1,0 +1,128 @@
+"""Determinism, replay, recording under signals, bad input from a plug-in (real processes)."""
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fspk_core.launcher import NodeSpec
+from fspk_core.replay import compare, load_recording
+from fspk_core.testing import Harness, Script
+
+SCENARIO = "config/scenarios/approach_engine_failure.yaml"
+
+
+def fspk(*args, timeout=300):
+    return subprocess.run([sys.executable, "-m", "fspk_core.cli", *args], capture_output=True,
+                          text=True, timeout=timeout)
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    base = tmp_path_factory.mktemp("runs")
+    made = {}
+    for name, extra in (("a", []), ("b", []), ("c", ["--composed"]),
+                        ("fa", ["--fixed-point"]), ("fc", ["--fixed-point", "--composed"])):
+        r = fspk("run", SCENARIO, "--duration", "6", "--out", str(base / name), *extra)
+        assert r.returncode == 0, r.stdout + r.stderr
+        made[name] = base / name
+    return made
+
+
+def test_same_scenario_and_seed_same_frames_in_both_layouts(runs):
+    a = load_recording(runs["a"])
+    for other in ("b", "c"):
+        result = compare(a, load_recording(runs[other]))
+        assert result["identical"], result
+        assert result["compared"] > 300 * 10
+
+
+def test_fixed_point_runs_are_deterministic_and_differ_from_float(runs):
+    fa, fc = load_recording(runs["fa"]), load_recording(runs["fc"])
+    assert compare(fa, fc)["identical"]
+    assert not compare(load_recording(runs["a"]), fa)["identical"]
+    summary = json.loads((runs["fa"] / "summary.json").read_text())
+    assert summary["fixed_point"] is True
+
+
+def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
+    r = fspk("replay", str(runs["a"]), "--inputs", "--out", str(tmp_path / "re"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert "identical" in r.stdout
+    s = json.loads((tmp_path / "re" / "summary.json").read_text())
+    assert s["replay"]["identical"] and s["replay"]["played"] == ["pilot"]
+
+
+def test_replay_as_drives_the_instruments_from_the_recording(runs, tmp_path):
+    played = "airframe,cockpit,engine,gear,aero,visual,pilot,scas,dcs"
+    r = fspk("replay", str(runs["a"]), "--as", played, "--out", str(tmp_path / "as"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    s = json.loads((tmp_path / "as" / "summary.json").read_text())
+    assert s["replay"]["identical"] and "instruments" not in s["replay"]["played"]
+    bad = fspk("replay", str(runs["a"]), "--as", "wings", "--out", str(tmp_path / "x"))
+    assert bad.returncode == 2 and "unknown section" in bad.stderr
+
+
+def start_run(out, duration="40"):
+    return subprocess.Popen([sys.executable, "-m", "fspk_core.cli", "run", SCENARIO,
+                             "--duration", duration, "--out", str(out)],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def wait_for_bytes(path: Path, size: int, timeout=90.0):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        if path.exists() and path.stat().st_size > size:
+            return
+        time.sleep(0.2)
+    raise AssertionError(f"{path} never grew past {size} bytes")
+
+
+def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path):
+    p = start_run(tmp_path / "int")
+    wait_for_bytes(tmp_path / "int" / "run" / "run.mcap", 2_000_000)
+    p.send_signal(signal.SIGINT)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 1 and "interrupted" in err
+    rec = load_recording(tmp_path / "int")
+    assert len(rec.frames["airframe/state"]) > 50
+
+
+def test_sigkill_then_bag_recover(tmp_path):
+    p = start_run(tmp_path / "kill")
+    wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 3_000_000)
+    p.kill()
+    p.wait(timeout=30)
+    time.sleep(1.0)
+    orphans = subprocess.run(["pgrep", "-f", f"fspk_core.node_main.*{tmp_path.name}"],
+                             capture_output=True, text=True)
+    assert orphans.stdout.strip() == ""
+    r = fspk("bag", "recover", str(tmp_path / "kill"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    s = json.loads((tmp_path / "kill" / "summary.json").read_text())
+    assert s["recovered"]["frames"] >= 50
+    rec = load_recording(tmp_path / "kill")                     # a valid bag again
+    assert len(rec.frames["frame"]) == s["recovered"]["frames"]
+
+
+def test_nan_from_a_plugged_in_node_is_rejected_and_named():
+    def scas(k, seen):
+        return {"elevator": math.nan if 5 <= k < 8 else 0.01, "aileron": 0.0}
+    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
+                constants="qstol", scripts=[
+                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
+                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0,
+                                                             "elevator": -0.03}),
+                    Script("autopilot/scas", scas)])
+    out = h.run(frames=20, init_frames=1)["cockpit/controls"]
+    elevators = np.array([m.elevator for m in out])
+    assert np.all(np.isfinite(elevators))
+    rejects = [e for e in h.events if e.kind == "reject"]
+    assert len(rejects) == 3 and all("autopilot/scas" in e.detail for e in rejects)
+    assert all("elevator" in e.detail and "nan" in e.detail.lower() for e in rejects)
