@@ -13,3 +13,7 @@ tol_acc: 2.0e-4    # m/s^2
 tol_qdot: 2.0e-5   # rad/s^2
 settle_frames: 10
 alpha_limits_deg: [-10.0, 30.0]
+# With fixed-point emulation the residuals cannot go below the pool's resolution (X, Z are
+# words of 8 and 32 kgf, C_m of 2^-13): the tolerances become
+fixed_point_tol_acc: 5.0e-3   # m/s^2
+fixed_point_tol_qdot: 2.0e-4  # rad/s^2

@@ -90,7 +90,7 @@ class AirframeModel(SectionModel):
             if self.was_run:
                 self.trim.restart(self.trim.initial)
             if have_prev:
-                self.trim.update(deriv, self.prev_air, aero)
+                self.trim.update(deriv, self.prev_air, aero, frame.fixed_point)
             self.state = self.trim.state()
             self._reset_integrators()
             self.was_run = False

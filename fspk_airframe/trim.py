@@ -111,7 +111,7 @@ class TrimSet:
                     theta=theta, psi=z.copy(), x_e=self.x0.copy(), y_e=self.y0.copy(),
                     z_e=self.z0.copy())
 
-    def update(self, deriv: dict, air: dict, aero: dict):
+    def update(self, deriv: dict, air: dict, aero: dict, fixed_point: bool = False):
         """One feedback step from the derivatives the trim point gave in the frame before."""
         if self.initial.on_ground:
             return
@@ -131,8 +131,9 @@ class TrimSet:
             self.stabilizer = np.clip(self.stabilizer + step, c["DH:MIN"], c["DH:MAX"])
         else:
             self.elevator = np.clip(self.elevator + step, c["DE:MIN"], c["DE:MAX"])
-        ok = (np.abs(a_xw) < g["tol_acc"]) & (np.abs(a_zw) < g["tol_acc"]) & \
-            (np.abs(qd) < g["tol_qdot"])
+        tol_acc = g["fixed_point_tol_acc"] if fixed_point else g["tol_acc"]
+        tol_qdot = g["fixed_point_tol_qdot"] if fixed_point else g["tol_qdot"]
+        ok = (np.abs(a_xw) < tol_acc) & (np.abs(a_zw) < tol_acc) & (np.abs(qd) < tol_qdot)
         self.settled = np.where(ok, self.settled + 1, 0)
         alpha_max = aero["alpha_max_deg"] * DEG
         for i in range(self.n):

@@ -130,7 +130,7 @@ def cmd_replay(args):
                   f"recorded {d['recorded']} replayed {d['replayed']}")
         for topic, n in result["missing"].items():
             print(f"  {topic}: {n} frames in only one of the two")
-    return 0 if status == 0 and result["identical"] else 1
+    return 0 if result["identical"] else 1     # a reproduction, whatever the checks say
 
 
 def cmd_bag_recover(args):

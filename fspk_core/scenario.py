@@ -128,8 +128,8 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     name = need("name", str, path.stem)
     aircraft = need("aircraft", str)
     dt = need("dt", float, 0.02, lambda v: 0.001 <= v <= 0.1)
-    duration = duration_s if duration_s is not None else need(
-        "duration_s", float, None, lambda v: 0 < v <= 3600)
+    file_duration = need("duration_s", float, None, lambda v: 0 < v <= 3600)
+    duration = file_duration if duration_s is None else duration_s
     if not (isinstance(duration, (int, float)) and 0 < duration <= 3600):
         raise ScenarioError(f"{where}: duration {duration!r}: must be in (0, 3600] s")
     s = seed if seed is not None else need("seed", int, 0, lambda v: v >= 0)
@@ -177,7 +177,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
         if not isinstance(e, dict) or "t" not in e:
             raise ScenarioError(f"{loc}: needs t (s from the first RUN frame) and one command")
         t = e["t"]
-        if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 <= t <= duration:
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 <= t <= file_duration:
             raise ScenarioError(f"{loc}: t = {t!r} must be within [0, duration_s]")
         cmds = [k for k in e if k != "t"]
         if len(cmds) != 1 or cmds[0] not in EVENT_KINDS:
@@ -199,7 +199,8 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     instruments = doc.get("instruments", {}) or {}
     return Scenario(str(path), name, str(doc.get("description", "")), aircraft, dt,
                     float(duration), seeds, s, dict(initial), dict(flags), wind, pilot,
-                    plugins, sorted(events, key=lambda ev: ev.t), checks, runway, instruments,
+                    plugins, sorted((ev for ev in events if ev.t <= duration),
+                                    key=lambda ev: ev.t), checks, runway, instruments,
                     int(doc.get("max_trim_frames", 3000)))
 
 

@@ -29,8 +29,10 @@ def runs(tmp_path_factory):
     made = {}
     for name, extra in (("a", []), ("b", []), ("c", ["--composed"]),
                         ("fa", ["--fixed-point"]), ("fc", ["--fixed-point", "--composed"])):
-        r = fspk("run", SCENARIO, "--duration", "6", "--out", str(base / name), *extra)
-        assert r.returncode == 0, r.stdout + r.stderr
+        r = fspk("run", SCENARIO, "--duration", "13", "--out", str(base / name), *extra)
+        summary = json.loads((base / name / "summary.json").read_text())
+        # 13 s end before the landing: the run completes, its landing checks cannot pass
+        assert summary["run_frames"] == 650 and summary["reason"].startswith("failed checks")
         made[name] = base / name
     return made
 
