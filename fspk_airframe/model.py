@@ -48,6 +48,7 @@ class AirframeModel(SectionModel):
         self.prev_air = None
         self.prev_alpha = self.prev_beta = None
         self.was_run = False
+        self.strict = True           # batch runs clear it (tasks.airflow)
 
     # ---- commands -------------------------------------------------------------------
     def check_command(self, kind, args):
@@ -88,7 +89,7 @@ class AirframeModel(SectionModel):
             out["airframe/forces"] = {**forces, **deriv}
         if frame.init:
             if self.was_run:
-                self.trim.restart(self.trim.initial)
+                self.trim.restart(self.trim.initials)
             if have_prev:
                 self.trim.update(deriv, self.prev_air, aero, frame.fixed_point)
             self.state = self.trim.state()
@@ -105,7 +106,7 @@ class AirframeModel(SectionModel):
         wind = self.wind.step(frame.dt, self._tas_guess(), h, self.c["SPAN"],
                               [dcm[k] for k in ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2",
                                                 "n3")], advance=frame.drive == 1)
-        air = tasks.airflow(s, wind, self.c)
+        air = tasks.airflow(s, wind, self.c, self.strict)
         first = frame.init or self.prev_alpha is None
         angles, alpha, beta = tasks.flow_angles(air, self.c, self.prev_alpha, self.prev_beta,
                                                 frame.dt, first)

@@ -9,7 +9,7 @@ import numpy as np
 
 from fspk_core.units import G0, RAD2DEG
 
-from .atmosphere import RHO0, atmosphere
+from .atmosphere import H_MAX, H_MIN, RHO0, atmosphere
 
 HALF_PI = np.pi / 2
 V_MIN = 1.0          # m/s: below this the flow angles and rates are held at zero
@@ -75,11 +75,16 @@ def earth_rates(s):
             s["n1"] * u + s["n2"] * v + s["n3"] * w)
 
 
-def airflow(s, wind, c):
-    """TASK AIRFLOW (4.5.1)-(4.5.10) with the standard atmosphere (Fig. 4.5)."""
+def airflow(s, wind, c, strict: bool = True):
+    """TASK AIRFLOW (4.5.1)-(4.5.10) with the standard atmosphere (Fig. 4.5). Not strict
+    (batch runs): an aircraft that left the atmosphere's range sees its nearest edge, so one
+    diverging member does not stop the others."""
     ua, va, wa = s["u"] - wind["u_wind"], s["v"] - wind["v_wind"], s["w"] - wind["w_wind"]
     pa, qa, ra = s["p"] - wind["p_wind"], s["q"] - wind["q_wind"], s["r"] - wind["r_wind"]
-    t, p, rho, cs = atmosphere(-s["z_e"])
+    h = -s["z_e"]
+    if not strict:
+        h = np.clip(np.nan_to_num(h, nan=0.0), H_MIN, H_MAX)
+    t, p, rho, cs = atmosphere(h)
     tas = np.sqrt(ua * ua + va * va + wa * wa)                        # (4.5.7)
     eas = np.sqrt(rho / RHO0) * tas                                   # (4.5.8)
     mach = tas / cs                                                   # (4.5.9)

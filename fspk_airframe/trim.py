@@ -75,20 +75,31 @@ class TrimSet:
         self.c, self.n, self.g = c, n, gains
         self.restart(initial)
 
-    def restart(self, initial: InitialValues):
-        self.initial = iv = initial
+    def restart(self, initial):
+        """Start over from the initial values: one InitialValues for every aircraft, or a
+        list of one per aircraft (all in the air, or all on the ground)."""
+        ivs = list(initial) if isinstance(initial, (list, tuple)) else [initial] * self.n
+        if len(ivs) != self.n:
+            raise ValueError(f"{len(ivs)} initial values for {self.n} aircraft")
+        if len({iv.on_ground for iv in ivs}) != 1:
+            raise ValueError("a batch starts all in the air or all on the ground")
+        self.initial = iv = ivs[0]
+        self.initials = ivs
+
+        def col(f):
+            return np.array([f(x) for x in ivs], dtype=float)
         n = self.n
-        self.v = np.full(n, iv.tas_kt * KT)
-        self.gamma = np.full(n, 0.0 if iv.on_ground else iv.gamma_deg * DEG)
+        self.v = col(lambda x: x.tas_kt * KT)
+        self.gamma = np.zeros(n) if iv.on_ground else col(lambda x: x.gamma_deg * DEG)
         self.alpha = np.zeros(n) if iv.on_ground else np.full(n, 4.0 * DEG)
         self.throttle = np.zeros(n) if iv.on_ground else np.full(n, 50.0)
         self.elevator = np.zeros(n)
         self.stabilizer = np.zeros(n)
-        self.x0 = np.full(n, iv.x0_nm * NM)
-        self.y0 = np.full(n, iv.y0_m)
-        self.z0 = np.full(n, -self.c["H:MIN"] if iv.on_ground else -iv.h0_ft * FT)
-        self.flap = np.full(n, iv.flap_deg * DEG)
-        self.spoiler = np.full(n, iv.spoiler_deg * DEG)
+        self.x0 = col(lambda x: x.x0_nm * NM)
+        self.y0 = col(lambda x: x.y0_m)
+        self.z0 = np.full(n, -self.c["H:MIN"]) if iv.on_ground else col(lambda x: -x.h0_ft * FT)
+        self.flap = col(lambda x: x.flap_deg * DEG)
+        self.spoiler = col(lambda x: x.spoiler_deg * DEG)
         self.settled = np.zeros(n, dtype=int)
         self.residual = np.zeros((4, n))
         self.status = ["converged" if iv.on_ground else "trimming"] * n
@@ -116,6 +127,9 @@ class TrimSet:
         if self.initial.on_ground:
             return
         g, c = self.g, self.c
+        # a converged aircraft stays put: its trim (and so its flight) does not depend on how
+        # many INIT frames the others, or the clock, took
+        moving = ~self.converged
         ca, sa = np.cos(self.alpha), np.sin(self.alpha)
         a_xw = deriv["u_dot"] * ca + deriv["w_dot"] * sa
         a_zw = -deriv["u_dot"] * sa + deriv["w_dot"] * ca
@@ -123,10 +137,11 @@ class TrimSet:
         cm_res = qd * c["IY"] / np.maximum(air["qbar_s"] * c["MAC"], 1.0)
         self.residual = np.stack([deriv["u_dot"], deriv["w_dot"], qd, a_xw / G0])
         lo, hi = (x * DEG for x in g.get("alpha_limits_deg", (-10.0, 30.0)))
-        self.alpha = np.clip(self.alpha + g["K_wO"] * (a_zw / G0) / np.maximum(self.v, 1.0),
-                             lo, hi)
-        self.throttle = np.clip(self.throttle - g["K_dT"] * a_xw / G0, c["DT:MIN"], c["DT:MAX"])
-        step = g["K_cm"] * cm_res * DEG
+        self.alpha = np.where(moving, np.clip(
+            self.alpha + g["K_wO"] * (a_zw / G0) / np.maximum(self.v, 1.0), lo, hi), self.alpha)
+        self.throttle = np.where(moving, np.clip(self.throttle - g["K_dT"] * a_xw / G0,
+                                                 c["DT:MIN"], c["DT:MAX"]), self.throttle)
+        step = np.where(moving, g["K_cm"] * cm_res * DEG, 0.0)
         if c["T:MODE"] == 1.0:
             self.stabilizer = np.clip(self.stabilizer + step, c["DH:MIN"], c["DH:MAX"])
         else:
@@ -134,9 +149,11 @@ class TrimSet:
         tol_acc = g["fixed_point_tol_acc"] if fixed_point else g["tol_acc"]
         tol_qdot = g["fixed_point_tol_qdot"] if fixed_point else g["tol_qdot"]
         ok = (np.abs(a_xw) < tol_acc) & (np.abs(a_zw) < tol_acc) & (np.abs(qd) < tol_qdot)
-        self.settled = np.where(ok, self.settled + 1, 0)
+        self.settled = np.where(moving, np.where(ok, self.settled + 1, 0), self.settled)
         alpha_max = aero["alpha_max_deg"] * DEG
         for i in range(self.n):
+            if not moving[i]:
+                continue
             if ok[i]:
                 self.status[i] = "converged" if self.converged[i] else "trimming"
             elif self.throttle[i] >= c["DT:MAX"] and a_xw[i] < 0:

@@ -181,10 +181,11 @@ class CockpitModel(SectionModel):
                       speedbrake=trim["spoiler"] + z, flap=trim["flap"] + z, aileron_trim=z,
                       rudder_trim=z, steering=z, brake_left=z, brake_right=z)
         ap = {ch: z.copy() for ch in CHANNELS}
-        for engaged, cmd in ((fl["SCAS"] == 1, scas), (fl["DCS"] == 1, dcs)):   # (iii)
+        for engaged, cmd, source in ((fl["SCAS"] == 1, scas, "autopilot/scas"),   # (iii)
+                                     (fl["DCS"] == 1, dcs, "autopilot/dcs")):
             if engaged and cmd is not None:
                 for ch in CHANNELS:
-                    ap[ch] = ap[ch] + self._checked(cmd, ch)
+                    ap[ch] = ap[ch] + self._checked(cmd, ch, source)
         # (iv) input limits on the six levers
         column = np.clip(hp["column"] + pulse["column"], c["DC:MIN"], c["DC:MAX"])
         wheel = np.clip(hp["wheel"] + pulse["wheel"] + ap["wheel_deg"] * DEG,
@@ -216,7 +217,7 @@ class CockpitModel(SectionModel):
                  np.abs(cmd["stabilizer"] - trim["stabilizer"]) > LAMP_STABILIZER)
         return cmd, levers, lamps
 
-    def _checked(self, cmd, ch):
+    def _checked(self, cmd, ch, source):
         """An autopilot channel, clamped to what the surface or lever can do (counted)."""
         c = self.c
         limit = {"wheel_deg": c["DW:MAX"] / DEG, "throttle_pct": c["DT:MAX"],
@@ -228,8 +229,8 @@ class CockpitModel(SectionModel):
         out = np.clip(v, -limit, limit)
         if np.any(out != v):
             self.clamped += 1
-            self.warnings.append((ch, float(np.ravel(v)[0]), f"out of range +-{limit:g}, "
-                                                           f"clamped"))
+            self.warnings.append((source, ch, float(np.ravel(v)[0]),
+                                  f"out of range +-{limit:g}, clamped"))
         return out
 
     def servo(self, cmd, dt, init):

@@ -17,7 +17,8 @@ def section_models(constants: Constants | str, initial, n: int = 1, *, seeds=Non
     from fspk_gear.model import GearModel
     c = load_constants(constants) if isinstance(constants, str) else constants
     models = {
-        "airframe": lambda: AirframeModel(c, initial, n, seeds=seeds or SEEDS, wind=wind),
+        "airframe": lambda: AirframeModel(c, initial, n, seeds=SEEDS if seeds is None else seeds,
+                                          wind=wind),
         "cockpit": lambda: CockpitModel(c, n, flags=FlagSet.load(overrides=flags)),
         "engine": lambda: EngineModel(c, n),
         "gear": lambda: GearModel(c, n),

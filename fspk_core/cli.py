@@ -144,6 +144,29 @@ def cmd_bag_recover(args):
     return 0
 
 
+def cmd_batch(args):
+    from .aircraft import DataError
+    from .batch import parse_vary, run_batch
+    from .scenario import ScenarioError, load_scenario
+    if not 1 <= args.n <= 100000:
+        raise InputError(f"--n must be 1..100000, got {args.n}")
+    try:
+        scn = load_scenario(args.scenario, duration_s=args.duration)
+        vary = parse_vary(args.vary or [], args.n)
+        summary = run_batch(scn, args.n, vary, Path(args.out))
+    except (ScenarioError, DataError) as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: {summary['n']} aircraft x {summary['frames']} frames in "
+          f"{summary['wall_s']:.1f} s ({summary['aircraft_frames_per_s']:.0f} aircraft-frames/s)"
+          f"; {summary['members_passing']} pass every check -> {Path(args.out) / 'batch.csv'}")
+    return 0
+
+
+def cmd_bench(args):
+    from .bench import main as bench_main
+    return bench_main(quick=args.quick)
+
+
 def build_parser():
     p = argparse.ArgumentParser(prog="fspk", description=(
         "fspk: the FSPK-I flight simulation program (NAL TR-702) as a ROS 2 node graph."))
@@ -163,6 +186,17 @@ def build_parser():
     r.add_argument("--deadline", type=float, default=5.0,
                    help="wall-clock seconds a frame may take (default 5)")
     r.set_defaults(func=cmd_run)
+    bt = sub.add_parser("batch", help="N aircraft at once through the models (no ROS)")
+    bt.add_argument("scenario")
+    bt.add_argument("--n", type=int, required=True)
+    bt.add_argument("--vary", action="append", metavar="KEY=LO:HI",
+                    help="spread a value over the members (initial.tas_kt, wind.sigma_u, seed...)")
+    bt.add_argument("--duration", type=float)
+    bt.add_argument("--out", required=True)
+    bt.set_defaults(func=cmd_batch)
+    bn = sub.add_parser("bench", help="speeds of fspk and of JSBSim, side by side")
+    bn.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
+    bn.set_defaults(func=cmd_bench)
     a = sub.add_parser("atmosphere", help="the standard atmosphere at one altitude (JSON)")
     a.add_argument("--alt-m", type=float, required=True)
     a.set_defaults(func=cmd_atmosphere)

@@ -55,7 +55,9 @@ class SectionModel(abc.ABC):
     lagged output it returns the fields of frame k-1 (or omits the topic at the first frame).
     Commands (flags, pulses, engine failures, wind) arrive through `check_command`, which
     raises CommandError with the reason, and `apply_command`, called at the start of the
-    frame the command is scheduled for.
+    frame the command is scheduled for. A model that clamps or refuses part of an input
+    appends (topic, field, value, reason) to `self.warnings`; the node names each in
+    /diagnostics and on `events`.
     """
     name = "section"
     inputs: tuple[InputSpec, ...] = ()

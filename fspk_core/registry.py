@@ -21,6 +21,7 @@ KINDS = {
     "dcs": "fspk_autopilot.dcs_node",
     "pilot": "fspk_autopilot.pilot_node",
     "relay": "fspk_core.relay",
+    "joystick": "fspk_cockpit.joystick",
 }
 
 # The seven sections of the report in the order of Table 3.2.

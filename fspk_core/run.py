@@ -174,6 +174,15 @@ def _flatten_bag(bag_dir: Path, out: Path):
         bag_dir.rmdir()
 
 
+def _jitter(lateness):
+    """p50 / p99 / max of how late each paced frame started (real time or a rate only)."""
+    if not lateness:
+        return None
+    a = np.asarray(lateness)
+    return {"p50": float(np.percentile(a, 50)), "p99": float(np.percentile(a, 99)),
+            "max": float(a.max()), "frames": int(a.size)}
+
+
 def _json(v):
     if isinstance(v, (np.floating, np.integer)):
         return v.item()
@@ -216,5 +225,6 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
             "simulated_s": sim_s, "wall_s": wall, "graph_wall_s": result.wall_s,
             "real_time_factor": sim_s / result.wall_s if result.wall_s > 0 else None,
             "overruns": result.overruns, "fixed_point_overflows": result.overflows,
+            "frame_start_jitter_s": _jitter(result.lateness_s),
             "events": events, "metrics": m, "checks": checks, "final_state": final,
             "culprit": result.culprit}

@@ -151,6 +151,8 @@ class SectionNode(Node):
                           for inp in self.model_cls.inputs}
                 outputs = self.model.step(frame, inputs)
                 self._last_outputs = outputs
+            for topic, field, value, reason in _drain(self.model):
+                self._reject(topic, field, f"{value!r}: {reason}", k)
         except Exception as e:
             self.error = f"{self.participant} at frame {k}: {type(e).__name__}: {e}"
             self.get_logger().error(self.error + "\n" + traceback.format_exc())
@@ -232,6 +234,16 @@ class SectionNode(Node):
         arr.status = [st]
         self._diag_pub.publish(arr)
         self.get_logger().warning(text)
+
+
+def _drain(model):
+    """What the model clamped or refused in this frame: (topic, field, value, reason)."""
+    warnings = getattr(model, "warnings", None)
+    if not warnings:
+        return []
+    out = list(warnings)
+    warnings.clear()
+    return out
 
 
 def _non_finite(values: dict):

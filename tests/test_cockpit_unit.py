@@ -111,3 +111,38 @@ def test_flag_bits_round_trip():
     fs = FlagSet.load(overrides={"GRNSW": 0, "FLAG2": 1})
     back = fs.unpack(fs.bits())
     assert back["GRNSW"] == 0 and back["FLAG2"] == 1 and back["MASTER"] == 1
+
+
+def test_joy_mapping_drives_the_column_and_brakes():
+    from fspk_cockpit.joystick import JoystickModel
+    j = JoystickModel()
+    out = j.pilot(axes=[0.0, -0.5, 1.0, 0.0], buttons=[0, 0, 0, 0, 1, 0])
+    assert out["column"] == 0.5                       # stick back (inverted axis 1)
+    assert out["throttle"] == 0.0 and out["brake_left"] and not out["brake_right"]
+    m = CockpitModel(QSTOL, flags=FlagSet.load(overrides={"MASTER": 1}))
+    controls = cp(frame(m, 0, pilot(**{k: v for k, v in out.items()}), mode=0))
+    assert controls["column_deg"][0] == pytest.approx((0.5 * QSTOL["DC:MAX"] - QSTOL["DC:DB"])
+                                                      / DEG)
+    assert controls["brake_left"][0] > 0 and controls["brake_right"][0] == 0.0
+
+
+def test_gear_ratios_follow_the_equivalent_airspeed():
+    m = CockpitModel(QSTOL, flags=FlagSet.load(overrides={"MASTER": 1}))
+    p = pilot(column=1.0)
+    for eas_kt, ratio in ((60.0, 1.3), (100.0, 1.0), (125.0, 0.85), (250.0, 0.5)):
+        air = normalize("airframe/air", dict(eas=eas_kt * KT), 1)
+        out = m.step(FrameInfo(k=0, t=0, dt=0.02, mode=0),
+                     dict(air=air, trim=trim(), pilot=p, scas=None, dcs=None))
+        c = out["cockpit/controls"]
+        assert c["elevator_gear"][0] == pytest.approx(ratio)
+        assert c["elevator"][0] == pytest.approx(-2 * DEG - ratio * c["column_deg"][0] * DEG)
+
+
+def test_out_of_range_autopilot_command_is_clamped_counted_and_named():
+    m = CockpitModel(QSTOL, flags=FlagSet.load(overrides={"MASTER": 0, "SCAS": 1}))
+    cmd = normalize("autopilot/scas", dict(rudder=2.0), 1)           # 115 deg
+    out = cp(frame(m, 0, scas=cmd, mode=0))
+    assert out["rudder"][0] == pytest.approx(QSTOL["DR:MAX"])
+    assert np.ravel(out["rejected_inputs"])[0] == 1
+    topic, field, value, reason = m.warnings[0]
+    assert (topic, field, value) == ("autopilot/scas", "rudder", 2.0) and "clamped" in reason

@@ -78,3 +78,24 @@ def test_braking_decelerates_as_the_brake_coefficient_says():
     f = loop.get("gear/loads")["tire_force"][0]
     mu_b = 0.35 * (f[1] + f[2]) / f.sum()                  # brakes on the mains only
     assert decel == pytest.approx((mu_b + 0.02) * G0, rel=0.25)
+
+
+def test_steered_taxi_turns_on_the_geometric_radius():
+    from fspk_autopilot.pilot import PilotModel
+    steer = 15.0 / 60.0                                    # 15 deg of the 60 deg tiller
+    pilot = PilotModel(QSTOL, hold_trim=False, inputs={
+        "throttle": [[0.0, 0.04], [60.0, 0.04]], "steering": [[0.0, steer], [60.0, steer]]})
+    loop = trimmed_loop(InitialValues(tas_kt=10.0, flap_deg=0.0), flags={"MASTER": 1},
+                        extra=[pilot])
+    psi, speed = [], []
+    for _ in range(1500):
+        loop.frame(MODE_RUN)
+        s = loop.get("airframe/state")
+        psi.append(s["psi"][0])
+        speed.append(np.hypot(s["x_e_dot"][0], s["y_e_dot"][0]))
+    rate = (psi[-1] - psi[-500]) / (499 * 0.02)
+    radius = np.mean(speed[-500:]) / abs(rate)
+    wheelbase = QSTOL["LXGN"] - QSTOL["LXGL"]
+    geometric = wheelbase / np.tan(np.radians(15.0))
+    assert 2.0 < np.mean(speed[-500:]) < 10.0             # taxi speed
+    assert radius == pytest.approx(geometric, rel=0.10)

@@ -40,3 +40,26 @@ def test_other_scenarios_composed(tmp_path, scenario, duration):
     r, s = run(scenario, tmp_path, "--composed", "--duration", duration)
     assert r.returncode == 0, r.stdout + r.stderr
     assert s["ok"] and s["layout"] == "composed"
+
+
+def test_a_batch_member_flies_what_the_graph_flies(tmp_path):
+    """fspk run and a 3-member batch of the same scenario and seed: member 0 = the graph."""
+    import numpy as np
+
+    from fspk_core.analysis import load_series
+    from fspk_core.batch import build, fly
+    from fspk_core.scenario import load_scenario
+    r, s = run("approach_engine_failure", tmp_path, "--composed", "--duration", "14")
+    graph, _ = load_series(tmp_path)
+    scn = load_scenario("config/scenarios/approach_engine_failure.yaml", duration_s=14)
+    loop, _, _ = build(scn, 3)
+    batch = fly(loop, scn)
+    run_g = graph["frame"]["frame"][graph["frame"]["mode"] == 1]
+    run_b = batch["frame"]["frame"][batch["frame"]["mode"] == 1]
+    assert len(run_g) == len(run_b) == 700
+    for topic, fields in (("airframe/state", ("x_e", "h", "theta", "phi", "q", "p")),
+                          ("airframe/air", ("tas", "alpha_ref_deg"))):
+        g = {f: graph[topic][f][np.isin(graph[topic]["frame"], run_g)] for f in fields}
+        b = {f: batch[topic][f][np.isin(batch[topic]["frame"], run_b), 0] for f in fields}
+        for f in fields:
+            assert np.max(np.abs(g[f] - b[f])) < 1e-9, (topic, f)

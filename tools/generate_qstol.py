@@ -299,9 +299,9 @@ def gear_tables():
         "MU2_MAIN": table([("oleo", "m", x_m)], "kgf*s^2/m^2", [15000.0] * len(x_m),
                           "(5.2.14-15)"),
         "MU_SIDE": table([("cornering", "deg", phi)], "-",
-                         [0.7 * math.tanh(p / 6.0) for p in phi],
+                         [0.7 * math.tanh(p / 3.0) for p in phi],
                          "(5.3.10-5.3.12) side friction vs cornering angle (Fig. 5.5 not in "
-                         "the text): peak 0.7, slope 0.12/deg near zero"),
+                         "the text): peak 0.7, slope 0.23/deg near zero"),
     }
 
 
