@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from fspk_core.aircraft import Constants, load_tables
-from fspk_core.model import FrameInfo, SectionModel
+from fspk_core.model import FrameInfo, SectionModel, flag_values
 from fspk_core.protocol import InputSpec
 from fspk_core.units import DEG
 
@@ -215,7 +215,7 @@ class AeroModel(SectionModel):
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         c = self.c
         air, eng, ck = inputs["air"], inputs["engine"], inputs["cockpit"]
-        flags = _flags(inputs["flags"])
+        flags = flag_values(inputs["flags"])
         n = np.shape(air["tas"])[0]
         alpha = air["alpha_ref_deg"] * DEG
         beta = air["beta_ref_deg"] * DEG
@@ -287,8 +287,3 @@ class AeroModel(SectionModel):
         x_va = self.c["XV"] * np.cos(self.omega_v - alpha_a) / np.cos(self.omega_v)
         return x_va / v
 
-
-def _flags(msg) -> dict:
-    if msg is None:
-        return {}
-    return dict(zip(msg["names"], np.ravel(msg["values"]).astype(int).tolist()))

@@ -12,7 +12,7 @@ import numpy as np
 
 from fspk_core.aircraft import Constants
 from fspk_core.integrators import AB2
-from fspk_core.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.model import CommandError, FrameInfo, SectionModel, ServiceSpec, flag_values
 from fspk_core.protocol import InputSpec
 from fspk_core.units import KT
 
@@ -78,7 +78,7 @@ class AirframeModel(SectionModel):
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         aero, gear, engine = inputs["aero"], inputs["gear"], inputs["engine"]
         if inputs["flags"] is not None:      # TASK WIND's switches (Table 3.4)
-            flags = dict(zip(inputs["flags"]["names"], np.ravel(inputs["flags"]["values"])))
+            flags = flag_values(inputs["flags"])
             ws = self.wind.settings
             ws.gust_x, ws.gust_y, ws.gust_z = (flags.get(k, 0) == 1
                                                for k in ("GUST:X", "GUST:Y", "GUST:Z"))

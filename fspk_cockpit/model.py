@@ -44,7 +44,7 @@ class CockpitModel(SectionModel):
                 ServiceSpec("cockpit/engage", "fspk_msgs/srv/Engage", "engage"))
 
     def __init__(self, constants: Constants, n: int = 1, tables=None, flags: FlagSet | None = None):
-        c = self.c = constants
+        self.c = constants
         self.n = n
         t = self.t = tables or load_tables(constants.directory, "cockpit.json")
         t.require({"DE_GR": ("eas",), "DA_GR": ("eas",), "DR_GR": ("eas",),

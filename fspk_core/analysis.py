@@ -70,7 +70,7 @@ def metrics(series, runway: dict) -> dict:
     ia = _at(series, "airframe/air", run)
     ins = series.get("instruments/signals")
     m = {}
-    phi, theta = np.degrees(st["phi"][i]), np.degrees(st["theta"][i])
+    phi = np.degrees(st["phi"][i])
     m["max_abs_bank_deg"] = float(np.max(np.abs(phi)))
     m["max_alpha_deg"] = float(np.max(air["alpha_ref_deg"][ia]))
     m["max_abs_beta_deg"] = float(np.max(np.abs(air["beta_ref_deg"][ia])))

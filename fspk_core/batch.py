@@ -86,7 +86,6 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
 
 def fly(loop: CoreLoop, scn: Scenario, record: bool = True):
     """The graph's frame schedule in-process; returns per-topic (frames, N[, ...]) series."""
-    n = loop.n
     series = {t: {f: [] for f in fields} for t, fields in RECORD.items()} if record else None
     frames, modes = [], []
     run_left = scn.run_frames

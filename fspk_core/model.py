@@ -6,6 +6,8 @@ from __future__ import annotations
 import abc
 from dataclasses import dataclass
 
+import numpy as np
+
 from .protocol import MODE_HOLD, MODE_INIT, MODE_RUN, InputSpec, ParticipantSpec
 
 
@@ -83,5 +85,12 @@ class SectionModel(abc.ABC):
         raise CommandError(f"{self.name}: unknown command {kind!r}")
 
 
-__all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpec",
+__all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpec", "flag_values",
            "MODE_INIT", "MODE_RUN", "MODE_HOLD"]
+
+
+def flag_values(flags) -> dict[str, int]:
+    """The cockpit's flags (the fields of a cockpit/flags message) as {name: value}."""
+    if flags is None:
+        return {}
+    return dict(zip(flags["names"], np.ravel(flags["values"]).astype(int).tolist()))

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .aircraft import DataError, load_constants
+from .aircraft import load_constants
 from .analysis import load_series, metrics
 from .clock import ClockConfig
 from .launcher import InProcess, Launcher, NodeSpec

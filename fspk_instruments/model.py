@@ -9,7 +9,7 @@ import numpy as np
 import yaml
 
 from fspk_core.aircraft import Constants
-from fspk_core.model import FrameInfo, SectionModel
+from fspk_core.model import FrameInfo, SectionModel, flag_values
 from fspk_core.paths import CONFIG
 from fspk_core.protocol import InputSpec
 from fspk_core.units import FT, G0, KT, NM, RAD2DEG
@@ -71,7 +71,7 @@ class InstrumentsModel(SectionModel):
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         st, air, gear, aero = inputs["state"], inputs["air"], inputs["gear"], inputs["aero"]
         eng, ck, forces = inputs["engine"], inputs["cockpit"], inputs["forces"]
-        flags = dict(zip(inputs["flags"]["names"], np.ravel(inputs["flags"]["values"])))
+        flags = flag_values(inputs["flags"])
         dt, reset = frame.dt, frame.init
         z = np.zeros(self.n)
         # UNIT:CNV (§9.1)

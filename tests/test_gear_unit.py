@@ -4,7 +4,7 @@ import pytest
 
 from fspk_airframe.trim import InitialValues
 from fspk_core.core import MODE_RUN
-from fspk_core.units import G0, KT
+from fspk_core.units import G0
 
 from .helpers import QSTOL, trimmed_loop
 

@@ -84,3 +84,19 @@ def test_eye_point_by_hand():
     assert out["x_eye"][0] == pytest.approx(100 + math.cos(th) * xcp + math.sin(th) * zcp)
     assert out["y_eye"][0] == pytest.approx(5 + ycp)
     assert out["z_eye"][0] == pytest.approx(-50 - math.sin(th) * xcp + math.cos(th) * zcp)
+
+
+def test_unit_conversions():
+    out = run_instruments(-1000.0, 0.0, -304.8)
+    assert out["alt_ft"][0] == pytest.approx(1000.0)
+    assert out["tas_kt"][0] == pytest.approx(40.0 / 0.514444, rel=1e-5)
+    assert out["gamma_deg"][0] == pytest.approx(math.degrees(math.atan2(-4.0, 40.0)))
+
+
+def test_first_order_filters_reach_63_percent_at_tau():
+    from fspk_instruments.model import Lag
+    lag = Lag({"roc": 1.5})
+    lag("roc", np.array([0.0]), 0.02, True)
+    for _ in range(75):                                  # 1.5 s
+        y = lag("roc", np.array([100.0]), 0.02, False)
+    assert y[0] == pytest.approx(63.2, abs=0.1)

@@ -1,7 +1,6 @@
 """Determinism, replay, recording under signals, bad input from a plug-in (real processes)."""
 import json
 import math
-import os
 import signal
 import subprocess
 import sys
@@ -29,7 +28,7 @@ def runs(tmp_path_factory):
     made = {}
     for name, extra in (("a", []), ("b", []), ("c", ["--composed"]),
                         ("fa", ["--fixed-point"]), ("fc", ["--fixed-point", "--composed"])):
-        r = fspk("run", SCENARIO, "--duration", "13", "--out", str(base / name), *extra)
+        fspk("run", SCENARIO, "--duration", "13", "--out", str(base / name), *extra)
         summary = json.loads((base / name / "summary.json").read_text())
         # 13 s end before the landing: the run completes, its landing checks cannot pass
         assert summary["run_frames"] == 650 and summary["reason"].startswith("failed checks")
