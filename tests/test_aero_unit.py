@@ -107,3 +107,54 @@ def test_broken_data_set_fails_check_with_a_named_error(tmp_path):
     (bad / "aero.json").write_text(json.dumps(doc))
     ok, lines = check_aircraft(str(bad))
     assert not ok and "CN_SP" in lines[-1] and "missing" in lines[-1]
+
+
+def test_totals_are_the_component_sums_with_the_cg_corrections():
+    c = coefficients(alpha=6.0, beta=4.0, rudder=3.0, aileron=2.0, q=0.05, h=5.0)
+    comp = ("wing_body", "dynamic", "htail", "vtail", "spoiler", "aileron", "ground", "user")
+    a = np.radians(6.0)
+    xcg, zcg, cbar, b = QSTOL["XCG"], QSTOL["ZCG"], QSTOL["MAC"], QSTOL["SPAN"]
+    cl = sum(c[k][0] for k in comp)                                       # (6.1.1)
+    cd = sum(c[k][1] for k in comp)                                       # (6.1.2)
+    assert c["c_l"] == pytest.approx(cl) and c["c_d"] == pytest.approx(cd)
+    dcm = (cl * (xcg * np.cos(a) + zcg * np.sin(a))
+           - cd * (zcg * np.cos(a) - xcg * np.sin(a))) / cbar             # (6.1.4)
+    assert c["c_m"] == pytest.approx(sum(c[k][2] for k in comp) + dcm)    # (6.1.3)
+    cy = sum(c[k][3] for k in comp)                                       # (6.2.1)
+    assert c["c_roll"] == pytest.approx(sum(c[k][4] for k in comp)
+                                        - cy * (zcg * np.cos(a) - xcg * np.sin(a)) / b)
+    assert c["c_n"] == pytest.approx(sum(c[k][5] for k in comp)
+                                     + cy * (xcg * np.cos(a) + zcg * np.sin(a)) / b)
+
+
+def test_htail_by_hand():
+    """(6.5.1)-(6.5.13) at a chosen point from the table values."""
+    m = AeroModel(QSTOL)
+    c = coefficients(alpha=4.0, flap=40.0, cj=0.5, model=m)
+    t = m.t
+    a = np.radians(4.0)
+    eps = c["epsilon"]
+    om = np.arctan2(QSTOL["ZH"], QSTOL["XH"])
+    x_ha = QSTOL["XH"] * np.cos(om - a) / np.cos(om)
+    z_ha = QSTOL["XH"] * np.sin(om - a) / np.cos(om)
+    alpha_h = a - eps                                 # delta_H = 0, q = 0, no delay at INIT
+    assert np.radians(c["alpha_h_deg"]) == pytest.approx(alpha_h)
+    d0 = np.zeros(1)
+    pg = t["DK_CLH_M"](np.array([0.12]))[0]
+    clt = (1 + pg) * t["CLT"](d0, np.array([alpha_h]))[0]
+    cdt = t["CD0_T"](d0)[0] + t["KIND_T"](d0)[0] * clt ** 2
+    k = c["q_h_ratio"] * QSTOL["SH"] / QSTOL["S"]
+    d_cl = (clt * np.cos(eps) - cdt * np.sin(eps)) * k
+    d_cd = (cdt * np.cos(eps) + clt * np.sin(eps)) * k
+    assert c["htail"][0] == pytest.approx(d_cl)
+    assert c["htail"][1] == pytest.approx(d_cd)
+    assert c["htail"][2] == pytest.approx((d_cd * z_ha - d_cl * x_ha) / QSTOL["MAC"])
+
+
+def test_rudder_antisymmetry_and_spoilers_past_stall():
+    right, left = coefficients(rudder=10.0), coefficients(rudder=-10.0)
+    assert right["vtail"][3] == pytest.approx(-left["vtail"][3])           # (6.6.7)-(6.6.8)
+    assert right["vtail"][5] < 0                                            # positive: yaw left
+    stalled = coefficients(alpha=35.0)
+    assert stalled["alpha_max_deg"] < 35.0
+    assert stalled["spoiler"][4] == 0.0 and stalled["spoiler"][5] == 0.0
