@@ -32,7 +32,7 @@ class SectionNode(Node):
 
     def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
                  build=None, model: SectionModel | None = None, participant: str | None = None,
-                 context=None, run_events=()):
+                 context=None, run_events=(), join: bool = False):
         self.participant = participant or model_cls.name
         super().__init__(self.participant.replace("/", "_"), context=context)
         self.ns = namespace
@@ -81,6 +81,12 @@ class SectionNode(Node):
         for svc in getattr(model_cls, "services", ()):
             self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
                                 lambda req, resp, s=svc: self._on_service(s, req, resp))
+        self.joining = join
+        self.computed: list[int] = []
+        if join:
+            from fspk_msgs.srv import JoinRoster
+            self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
+            self._join_cls = JoinRoster
         self._ready_timer = self.create_timer(0.02, self._announce)
 
     # ---- start-up -------------------------------------------------------------------
@@ -111,10 +117,34 @@ class SectionNode(Node):
     def _announce(self):
         if self.ready_sent or self.model is None or not self.roster_seen:
             return
+        if self.joining:                  # a late participant asks the clock for a frame
+            if not self._join_client.service_is_ready():
+                return
+            self._ready_timer.cancel()
+            req = self._join_cls.Request(participant=self.participant, join=True,
+                                         provides=list(self.model_cls.outputs)
+                                         + list(self.model_cls.lagged_outputs))
+            self._join_client.call_async(req).add_done_callback(self._joined)
+            return
         self.ready_sent = True
         self._ready_timer.cancel()
         self._send_done(READY)
         self._pump()
+
+    def _joined(self, future):
+        resp = future.result()
+        if not resp.ok:
+            self.error = f"{self.participant}: join refused: {resp.message}"
+            self.get_logger().error(self.error)
+            return
+        self.gate.first_frame = self.next_k = int(resp.frame)
+        self.ready_sent = True
+        self._pump()
+
+    def leave(self):
+        """Leave the roster (a participant that joined at run time)."""
+        req = self._join_cls.Request(participant=self.participant, join=False)
+        return self._join_client.call_async(req)
 
     # ---- frames ---------------------------------------------------------------------
     def _on_input(self, topic: str, msg):
@@ -127,6 +157,7 @@ class SectionNode(Node):
         while (self.ready_sent and self.error is None and self.model is not None
                and self.gate.ready(self.next_k)):
             self._compute(self.next_k)
+            self.computed.append(self.next_k)
             self.next_k += 1
 
     def _compute(self, k: int):

@@ -5,8 +5,9 @@ The oleo's equation of motion (5.2.16)-(5.2.21) is a first-order law x_dot =
 sign(e) sqrt(|e| / mu), e = F_V(dx - x) - F_S(x): stiff near e = 0 (its slope is infinite
 there), so it is integrated on its own as the report says, with backward-Euler sub-steps that
 linearise F_V and F_S about the current stroke: mu v|v| + K h v = e has the closed-form
-root used below, stable for any step. `SUBSTEPS` sub-steps per frame keep the stroke's
-touchdown history within 1 % of a 40-sub-step reference at 50 Hz (docs/gear.md).
+root used below, stable for any step. Its error is first order in the sub-step: `SUBSTEPS`
+= 8 keeps a 3 m/s touchdown's stroke history within 5 % (of the peak stroke) of a
+40-sub-step reference at 50 Hz (4 sub-steps: 9 %, 2: 18 %; docs/gear.md).
 """
 from __future__ import annotations
 

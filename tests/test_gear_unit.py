@@ -99,3 +99,30 @@ def test_steered_taxi_turns_on_the_geometric_radius():
     geometric = wheelbase / np.tan(np.radians(15.0))
     assert 2.0 < np.mean(speed[-500:]) < 10.0             # taxi speed
     assert radius == pytest.approx(geometric, rel=0.10)
+
+
+def test_oleo_substeps_meet_their_criterion(monkeypatch):
+    """8 sub-steps stay within 5 % of the peak stroke of a 40-sub-step reference."""
+    import fspk_gear.model as gm
+
+    from .helpers import APPROACH
+
+    def touchdown(substeps):
+        monkeypatch.setattr(gm, "SUBSTEPS", substeps)
+        loop = trimmed_loop(APPROACH)
+        st = loop.by_name["airframe"].state
+        theta = np.radians(4.0)
+        st["theta"] = np.array([theta])
+        st["z_e"] = np.array([-(QSTOL["LZGL"] * np.cos(theta) - QSTOL["LXGL"] * np.sin(theta)
+                                + 0.3)])
+        v = np.hypot(st["u"], st["w"])
+        gamma = -np.arcsin(3.0 / v)
+        st["u"], st["w"] = v * np.cos(theta - gamma), v * np.sin(theta - gamma)
+        strokes = []
+        for _ in range(100):
+            loop.frame(MODE_RUN)
+            strokes.append(loop.get("gear/loads")["oleo"][0][1])
+        return np.array(strokes)
+    default = gm.SUBSTEPS
+    ref = touchdown(40)
+    assert np.max(np.abs(touchdown(default) - ref)) < 0.05 * ref.max()

@@ -105,3 +105,21 @@ def test_lag0_cycle_is_refused_before_start():
         flow["airframe"]["inputs"] = [["aero/coefficients", 0]]
     with pytest.raises(ProtocolError, match="lag-0 cycle: .*airframe"):
         run_relays(False, edit=edit)
+
+
+def test_a_participant_joins_at_run_time():
+    from fspk_core.relay import relay_class
+    from fspk_core.section import SectionNode
+    box = {}
+
+    def joiner(ns, ctx):
+        options = {"inputs": [["airframe/state", 0]], "outputs": []}
+        cls = relay_class("late", options)
+        box["node"] = SectionNode(cls, namespace=ns, model=cls(), participant="late",
+                                  context=ctx, join=True)
+        return box["node"]
+    cfg = ClockConfig(dt=0.02, run_frames=400, deadline_s=5.0)
+    result, frames = run_relays(True, clock=cfg, watchers=[joiner])
+    assert result.ok, result.reason
+    done = box["node"].computed
+    assert done and done == list(range(done[0], result.frames))   # every frame from its first
