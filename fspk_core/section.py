@@ -20,7 +20,7 @@ from . import ros
 from .convert import Converter
 from .fixed_point import FieldQuantizer
 from .model import CommandError, FrameInfo, SectionModel, ServiceSpec
-from .protocol import MODE_RUN, READY, InputGate, InputSpec
+from .protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, InputSpec
 from .topics import TOPICS, full
 
 FRAME_INPUT = InputSpec("frame", "frame", 0)
@@ -40,6 +40,7 @@ class SectionNode(Node):
         self.model = model
         self._build = build
         self.inputs = (FRAME_INPUT,) + tuple(model_cls.inputs)
+        self._untrusted = {i.topic for i in self.inputs if i.untrusted}
         self.gate = InputGate(self.inputs)
         self.lagged = set(model_cls.lagged_outputs)
         self.next_k = 0
@@ -88,6 +89,8 @@ class SectionNode(Node):
             self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
             self._join_cls = JoinRoster
         self._ready_timer = self.create_timer(0.02, self._announce)
+        self._last_progress = time.monotonic()
+        self.create_timer(0.5, self._report_waiting)
 
     # ---- start-up -------------------------------------------------------------------
     def _on_constants(self, msg):
@@ -148,10 +151,28 @@ class SectionNode(Node):
 
     # ---- frames ---------------------------------------------------------------------
     def _on_input(self, topic: str, msg):
-        reason = self.gate.put(topic, int(msg.frame), msg)
+        stamp = int(msg.frame)
+        if topic in self._untrusted and stamp > self.next_k + MAX_WINDOW:
+            # no producer can be further ahead: the clock waits for this node first
+            self._reject(topic, "frame", f"stamped {stamp}, ahead of frame {self.next_k} by "
+                                         f"more than the clock's window")
+            return
+        reason = self.gate.put(topic, stamp, msg)
         if reason:
             self._reject(topic, "frame", reason)
         self._pump()
+
+    def _report_waiting(self):
+        """Say what a participant that holds frame k's tick still waits for (an input that
+        never comes stamped right is named here, not only the late participant)."""
+        if (not self.ready_sent or self.error or self.model is None
+                or time.monotonic() - self._last_progress < 1.0):
+            return
+        k = self.next_k
+        missing = self.gate.missing(k)
+        if missing and f"frame@{k}" not in missing:     # the tick is here, an input is not
+            self._diagnose(DiagnosticStatus.WARN, f"{self.participant} at frame {k} waits for "
+                           f"{', '.join(missing)}", missing)
 
     def _pump(self):
         while (self.ready_sent and self.error is None and self.model is not None
@@ -159,6 +180,7 @@ class SectionNode(Node):
             self._compute(self.next_k)
             self.computed.append(self.next_k)
             self.next_k += 1
+            self._last_progress = time.monotonic()
 
     def _compute(self, k: int):
         start = time.perf_counter()
@@ -257,14 +279,18 @@ class SectionNode(Node):
         text = f"{full(self.ns, topic)}: field {field}: {reason}; rejected"
         if k is not None:
             self._event(k, "reject", {"topic": topic, "field": field, "reason": reason})
+        self._diagnose(DiagnosticStatus.WARN, text, [topic], field=field)
+        self.get_logger().warning(text)
+
+    def _diagnose(self, level, text: str, topics, field: str = ""):
         arr = DiagnosticArray()
-        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name=f"fspk/{self.participant}",
-                              message=text, hardware_id="fspk")
-        st.values = [KeyValue(key="topic", value=topic), KeyValue(key="field", value=field),
+        st = DiagnosticStatus(level=level, name=f"fspk/{self.participant}", message=text,
+                              hardware_id="fspk")
+        st.values = [KeyValue(key="topic", value=",".join(topics)),
+                     KeyValue(key="field", value=field),
                      KeyValue(key="rejected_total", value=str(self.rejected))]
         arr.status = [st]
         self._diag_pub.publish(arr)
-        self.get_logger().warning(text)
 
 
 def _drain(model):

@@ -85,7 +85,7 @@ class Harness:
 
     def __init__(self, node: NodeSpec, scripts: list[Script] = (), *, dt: float = 0.02,
                  constants: str | None = None, composed: bool = False,
-                 clock: ClockConfig | None = None, namespace: str = "/fspk"):
+                 clock: ClockConfig | None = None, namespace: str = "/fspk", watchers=()):
         self.node = node
         self.scripts = list(scripts)
         self.dt = dt
@@ -94,6 +94,7 @@ class Harness:
         self.clock = clock
         self.ns = namespace
         self.result: RunResult | None = None
+        self.watchers = list(watchers)     # make(namespace, context) -> Node, off the roster
 
     def run(self, frames: int, init_frames: int = 1) -> dict[str, list]:
         from .section import SectionNode
@@ -120,7 +121,7 @@ class Harness:
         os.environ["ROS_DOMAIN_ID"] = str(private_domain())
         os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         launcher = Launcher(nodes, cfg, namespace=self.ns, composed=self.composed,
-                            in_process=in_process)
+                            in_process=in_process, watchers=self.watchers)
         self._models = models
         self.result = launcher.run()
         rec = collected["rec"]

@@ -127,3 +127,36 @@ def test_nan_from_a_plugged_in_node_is_rejected_and_named():
     rejects = [e for e in h.events if e.kind == "reject"]
     assert len(rejects) == 3 and all("autopilot/scas" in e.detail for e in rejects)
     assert all("elevator" in e.detail and "nan" in e.detail.lower() for e in rejects)
+
+
+def test_a_message_stamped_ahead_is_rejected_and_named():
+    from diagnostic_msgs.msg import DiagnosticArray
+    from fspk_msgs.msg import AutopilotCommand
+    from rclpy.node import Node
+
+    from fspk_core import ros
+    box = {"diag": []}
+
+    class Bogus(Node):
+        """A plug-in gone wrong: one command stamped 10000 frames ahead."""
+        def __init__(self, ns, ctx):
+            super().__init__("bogus", context=ctx)
+            self.pub = self.create_publisher(AutopilotCommand, f"{ns}/autopilot/scas",
+                                             ros.DATA_QOS)
+            self.create_subscription(DiagnosticArray, "/diagnostics",
+                                     lambda m: box["diag"].append(m), ros.VOLATILE_QOS)
+            self.timer = self.create_timer(0.3, self.send)
+
+        def send(self):
+            self.timer.cancel()
+            msg = AutopilotCommand(frame=10000, elevator=0.5)
+            self.pub.publish(msg)
+    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
+                constants="qstol", watchers=[Bogus], scripts=[
+                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
+                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0}),
+                    Script("autopilot/scas", lambda k, seen: {"elevator": 0.01})])
+    out = h.run(frames=120, init_frames=1)["cockpit/controls"]
+    assert all(abs(m.elevator - 0.01) < 1e-9 for m in out[2:])     # the bogus one never used
+    texts = [s.message for m in box["diag"] for s in m.status]
+    assert any("autopilot/scas" in t and "ahead" in t for t in texts), texts
