@@ -13,10 +13,22 @@ from rclpy.node import Node
 from . import ros
 from .bag import BagWriter, cdr_frame, topic_types
 from .protocol import READY, InputGate, InputSpec, ParticipantSpec
-from .topics import full
+from .topics import TOPICS, full
 
 UNGATED = ("events", "done", "roster", "constants", "/clock", "/diagnostics")
 PARTICIPANT = "recorder"
+
+
+def recorded_topics(specs):
+    """(per-frame fspk topics with their lag, other topics) the participants publish: the
+    recorder waits for the first kind every frame; the second (sensor_msgs) carry no frame
+    index and are recorded as they come."""
+    gated, foreign = [], []
+    for sp in specs:
+        for topic, lag in [(t, 0) for t in sp.outputs] + [(t, 1) for t in sp.lagged_outputs]:
+            (gated if TOPICS[topic].startswith("fspk_msgs/") else foreign).append(
+                (topic, lag) if TOPICS[topic].startswith("fspk_msgs/") else topic)
+    return gated, foreign
 
 
 def recorder_spec(gated: list[tuple[str, int]]) -> ParticipantSpec:

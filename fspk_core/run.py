@@ -13,7 +13,7 @@ from .analysis import load_series, metrics
 from .clock import ClockConfig
 from .launcher import InProcess, Launcher, NodeSpec
 from .model import CommandError
-from .recorder import RecorderNode, recorder_spec
+from .recorder import RecorderNode, recorded_topics, recorder_spec
 from .registry import SECTIONS, available
 from .scenario import Scenario, ScenarioError
 
@@ -88,19 +88,6 @@ def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
         if p["name"] not in played:
             nodes.append(NodeSpec(p["kind"], p["name"], dict(p["options"])))
     return nodes
-
-
-def recorded_topics(specs):
-    """(per-frame fspk topics with their lag, other topics) the participants publish: the
-    recorder waits for the first kind every frame; the second (sensor_msgs) carry no frame
-    index and are recorded as they come."""
-    from .topics import TOPICS
-    gated, foreign = [], []
-    for sp in specs:
-        for topic, lag in [(t, 0) for t in sp.outputs] + [(t, 1) for t in sp.lagged_outputs]:
-            (gated if TOPICS[topic].startswith("fspk_msgs/") else foreign).append(
-                (topic, lag) if TOPICS[topic].startswith("fspk_msgs/") else topic)
-    return gated, foreign
 
 
 def missing_sections() -> list[str]:

@@ -30,7 +30,7 @@ from .launcher import InProcess, Launcher, NodeSpec
 from .model import SectionModel
 from .msgdefs import default_values
 from .protocol import InputSpec
-from .recorder import RecorderNode, recorder_spec
+from .recorder import RecorderNode, recorded_topics, recorder_spec
 from .topics import TOPICS, full
 
 
@@ -99,10 +99,11 @@ class Harness:
     def run(self, frames: int, init_frames: int = 1) -> dict[str, list]:
         from .section import SectionNode
         spec = self.node.spec()
-        watched = [(t, 0) for t in spec.outputs] + [(t, 1) for t in spec.lagged_outputs]
+        watched, foreign = recorded_topics([spec])
         # Scripts see the node's frame-k outputs at k+1 (lag 1); its lagged outputs are
         # left out, since reading them would close a lag-0 loop through the node.
-        models = [_scripted_model(s, [(t, 1) for t in spec.outputs]) for s in self.scripts]
+        models = [_scripted_model(s, [(t, 1) for t, lag in watched if lag == 0])
+                  for s in self.scripts]
         in_process = [InProcess(m.name, m.spec(), lambda ns, ctx, m=m: SectionNode(
             type(m), namespace=ns, model=m, participant=m.name, context=ctx)) for m in models]
         collected = {}

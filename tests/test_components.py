@@ -67,3 +67,36 @@ def test_gear_node_on_the_ground_carries_the_weight():
     loads = h.run(frames=3, init_frames=3)["gear/loads"][-1]
     assert all(loads.on_ground)
     assert -loads.z_g == pytest.approx(c["WEIT"], rel=0.05)
+
+
+def test_instruments_and_visual_nodes_against_scripted_neighbours():
+    import math
+    state = {"x_e": -1000.0, "y_e": 0.0, "z_e": -1000.0 * 6.0 / 57.29577951308232,
+             "x_e_dot": 40.0, "z_e_dot": 4.2, "h": 104.7, "n3": 1.0, "l1": 1.0, "m2": 1.0}
+    common = [Script("airframe/state", lambda k, seen: state),
+              Script("airframe/air", lambda k, seen: {"tas": 40.0, "eas": 40.0, "mach": 0.12,
+                                                      "pressure": 101325.0})]
+    h = Harness(NodeSpec("instruments", "instruments", {}), constants="qstol", composed=True,
+                scripts=common + [
+                    Script("gear/loads", lambda k, seen: {}),
+                    Script("aero/coefficients", lambda k, seen: {"alpha_max_deg": 14.0}),
+                    Script("engine/outputs", lambda k, seen: {"n_engines": 4,
+                                                              "thrust_level": [0.6] * 4}),
+                    Script("cockpit/controls", lambda k, seen: {}),
+                    Script("cockpit/flags", lambda k, seen: {"names": ["INSTSW", "STALL"],
+                                                             "values": [1, 1]}),
+                    Script("airframe/forces", lambda k, seen: {"a_z": -9.80665}, lagged=True)])
+    sig = h.run(frames=30, init_frames=2)["instruments/signals"][-1]
+    assert sig.gs_dots == pytest.approx(0.0, abs=1e-9)       # on the 6 deg beam
+    assert sig.n_z == pytest.approx(1.0, abs=1e-6)
+    assert sig.power_left == pytest.approx(0.6) and sig.alt_ft == pytest.approx(
+        -state["z_e"] / 0.3048)
+    assert sig.tas_kt == pytest.approx(40.0 / 0.514444, rel=1e-5)
+    v = Harness(NodeSpec("visual", "visual", {}), constants="qstol", composed=True,
+                scripts=common + [Script("instruments/signals", lambda k, seen: {})])
+    eye = v.run(frames=5, init_frames=5)["visual/eyepoint"][-1]
+    from fspk_core.aircraft import load_constants
+    c = load_constants("qstol")
+    assert eye.x_eye == pytest.approx(state["x_e"] + c["X:CP"])
+    assert eye.z_eye == pytest.approx(state["z_e"] + c["Z:CP"])
+    assert math.isfinite(eye.x_vd) and abs(eye.x_vd) <= 1.0
