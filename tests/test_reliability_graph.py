@@ -12,6 +12,7 @@ import pytest
 
 from fspk_core.launcher import NodeSpec
 from fspk_core.replay import compare, load_recording
+from fspk_core.clock import ClockConfig
 from fspk_core.testing import Harness, Script
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
@@ -138,25 +139,30 @@ def test_a_message_stamped_ahead_is_rejected_and_named():
     box = {"diag": []}
 
     class Bogus(Node):
-        """A plug-in gone wrong: one command stamped 10000 frames ahead."""
+        """A plug-in gone wrong: commands stamped 10000 frames ahead, sent until one has been
+        refused after /diagnostics matched (discovery between processes takes a while)."""
         def __init__(self, ns, ctx):
             super().__init__("bogus", context=ctx)
             self.pub = self.create_publisher(AutopilotCommand, f"{ns}/autopilot/scas",
                                              ros.DATA_QOS)
             self.create_subscription(DiagnosticArray, "/diagnostics",
                                      lambda m: box["diag"].append(m), ros.VOLATILE_QOS)
-            self.timer = self.create_timer(0.3, self.send)
+            self.sent = 0
+            self.timer = self.create_timer(0.2, self.send)
 
         def send(self):
-            self.timer.cancel()
-            msg = AutopilotCommand(frame=10000, elevator=0.5)
-            self.pub.publish(msg)
+            if box["diag"] or self.sent > 40:
+                self.timer.cancel()
+                return
+            self.pub.publish(AutopilotCommand(frame=10000 + self.sent, elevator=0.5))
+            self.sent += 1
     h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
                 constants="qstol", watchers=[Bogus], scripts=[
                     Script("airframe/air", lambda k, seen: {"eas": 40.0}),
                     Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0}),
                     Script("autopilot/scas", lambda k, seen: {"elevator": 0.01})])
-    out = h.run(frames=120, init_frames=1)["cockpit/controls"]
+    h.clock = ClockConfig(dt=0.02, rate=2.0)          # paced: 3 s of wall time for discovery
+    out = h.run(frames=300, init_frames=1)["cockpit/controls"]
     assert all(abs(m.elevator - 0.01) < 1e-9 for m in out[2:])     # the bogus one never used
     texts = [s.message for m in box["diag"] for s in m.status]
     assert any("autopilot/scas" in t and "ahead" in t for t in texts), texts
