@@ -8,15 +8,14 @@ data with a message naming file and key.
 """
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from . import units
+from .files import read_document
 from .fixed_point import load_pool
 from .paths import CONFIG
 from .tables import Table, TableError
@@ -88,12 +87,7 @@ def _unit(key: str) -> str:
 def load_constants(name_or_path: str) -> Constants:
     folder = aircraft_dir(name_or_path)
     path = folder / "constants.yaml"
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise DataError(f"{path}: missing") from None
-    except yaml.YAMLError as e:
-        raise DataError(f"{path}: not valid YAML: {e}") from None
+    doc = read_document(path, DataError)
     if not isinstance(doc, dict) or not isinstance(doc.get("constants"), dict):
         raise DataError(f"{path}: needs a mapping 'constants:'")
     raw = doc["constants"]
@@ -222,13 +216,8 @@ class UnitTable:
 
 def load_tables(folder: Path, filename: str) -> TableSet:
     path = Path(folder) / filename
-    try:
-        doc = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise DataError(f"{path}: missing") from None
-    except json.JSONDecodeError as e:
-        raise DataError(f"{path}: not valid JSON: {e}") from None
-    tables = doc.get("tables")
+    doc = read_document(path, DataError)
+    tables = doc.get("tables") if isinstance(doc, dict) else None
     if not isinstance(tables, dict):
         raise DataError(f"{path}: needs an object 'tables'")
     out = TableSet(path)

@@ -9,8 +9,7 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
+from .files import read_document
 from .model import CommandError
 
 KNOWN = {"name", "description", "aircraft", "dt", "duration_s", "seed", "seeds", "initial",
@@ -101,12 +100,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
                   duration_s: float | None = None) -> Scenario:
     path = Path(path)
     where = str(path)
-    try:
-        doc = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ScenarioError(f"{where}: no such scenario file") from None
-    except yaml.YAMLError as e:
-        raise ScenarioError(f"{where}: not valid YAML: {e}") from None
+    doc = read_document(path, ScenarioError, "no such scenario file")
     if not isinstance(doc, dict):
         raise ScenarioError(f"{where}: must be a mapping")
     unknown = sorted(set(doc) - KNOWN)
