@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from fspk_core.units import G0
+
 T0, P0, RHO0 = 288.15, 101325.0, 1.225
-R_AIR, GAMMA, G0 = 287.05287, 1.4, 9.80665
+R_AIR, GAMMA = 287.05287, 1.4
 R_EARTH = 6356766.0
 H_MIN, H_MAX = -500.0, 32000.0
 # layer bases: geopotential altitude [m], temperature [K], lapse [K/m]

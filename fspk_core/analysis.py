@@ -8,6 +8,7 @@ import numpy as np
 
 from .bag import deserialize, read_messages
 from .topics import TOPICS, full
+from .units import KT
 
 SERIES_TOPICS = ("frame", "airframe/state", "airframe/air", "airframe/trim", "cockpit/controls",
                  "engine/outputs", "gear/loads", "aero/coefficients", "instruments/signals",
@@ -77,7 +78,7 @@ def metrics(series, runway: dict) -> dict:
     m["max_abs_pitch_rate_deg_s"] = float(np.max(np.abs(np.degrees(st["q"][i]))))
     m["min_height_m"] = float(np.min(st["h"][i]))
     m["max_height_m"] = float(np.max(st["h"][i]))
-    m["final_tas_kt"] = float(air["tas"][ia][-1] / 0.514444)
+    m["final_tas_kt"] = float(air["tas"][ia][-1] / KT)
     gspeed = np.hypot(st["x_e_dot"][i], st["y_e_dot"][i])
     m["final_gamma_deg"] = float(np.degrees(np.arctan2(-st["z_e_dot"][i][-1],
                                                        max(gspeed[-1], 1e-6))))

@@ -15,6 +15,8 @@ def section_models(constants: Constants | str, initial, n: int = 1, *, seeds=Non
     from fspk_cockpit.switch import FlagSet
     from fspk_engine.model import EngineModel
     from fspk_gear.model import GearModel
+    from fspk_instruments.model import InstrumentsModel
+    from fspk_visual.model import VisualModel
     c = load_constants(constants) if isinstance(constants, str) else constants
     models = {
         "airframe": lambda: AirframeModel(c, initial, n, seeds=SEEDS if seeds is None else seeds,
@@ -24,12 +26,7 @@ def section_models(constants: Constants | str, initial, n: int = 1, *, seeds=Non
         "gear": lambda: GearModel(c, n),
         "aero": lambda: AeroModel(c, n),
     }
-    try:
-        from fspk_instruments.model import InstrumentsModel
-        from fspk_visual.model import VisualModel
-        models["instruments"] = lambda: InstrumentsModel(c, n)
-        models["visual"] = lambda: VisualModel(c, n)
-    except ImportError:
-        pass
+    models["instruments"] = lambda: InstrumentsModel(c, n)
+    models["visual"] = lambda: VisualModel(c, n)
     names = sections or list(models)
     return [models[s]() for s in names]

@@ -68,6 +68,7 @@ def cmd_run(args):
     from .aircraft import DataError
     from .run import execute
     from .scenario import ScenarioError, load_scenario
+    from .units import RAD2DEG
     try:
         scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration)
     except ScenarioError as e:
@@ -88,7 +89,7 @@ def cmd_run(args):
     if tr:
         print(f"  trim: converged={tr['converged']} after {tr['init_frames']} INIT frames, "
               f"throttle {tr['throttle_pct']:.1f} %, elevator "
-              f"{tr['elevator'] * 57.29578:.2f} deg, theta0 {tr['theta0'] * 57.29578:.2f} deg")
+              f"{tr['elevator'] * RAD2DEG:.2f} deg, theta0 {tr['theta0'] * RAD2DEG:.2f} deg")
     rtf = summary.get("real_time_factor")
     print(f"  flew {summary['run_frames']} frames ({summary['simulated_s']:.1f} s) in "
           f"{summary['graph_wall_s']:.1f} s: {rtf:.1f}x real time" if rtf else

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.units import DEG, G0
+from fspk_core.units import DEG, G0, KT
 
 from .assembly import section_models
 from .core import MODE_INIT, CoreLoop
@@ -91,7 +91,7 @@ def solve_trim(aircraft: str, initial, max_iter: int = 30, tol: float = 2e-6) ->
                                     f"{alpha_max:.1f} deg")
     elif not lo <= x[2] <= hi:
         converged, status = False, (f"{lever} out of travel: {x[2] / DEG:.2f} deg")
-    v = initial.tas_kt * 0.514444
+    v = initial.tas_kt * KT
     out.update(U0=float(v * np.cos(x[0])), W0=float(v * np.sin(x[0])),
                theta0=float(initial.gamma_deg * DEG + x[0]), alpha_deg=float(x[0] / DEG),
                throttle=float(x[1]), **{lever: float(x[2])},

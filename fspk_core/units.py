@@ -15,6 +15,7 @@ KGF = G0                # 1 kgf in N
 KT = 1852.0 / 3600.0    # 1 kt in m/s
 FT = 0.3048             # 1 ft in m
 NM = 1852.0             # 1 n.m. in m
+KMH = 1.0 / 3.6         # 1 km/h in m/s (the 1942 paper's unit)
 DEG = math.pi / 180.0   # 1 deg in rad
 RAD2DEG = 180.0 / math.pi  # report's 57.2958 (9.2.4)
 

@@ -16,6 +16,7 @@ import numpy as np
 from fspk_core.aircraft import Constants, load_tables
 from fspk_core.model import FrameInfo, SectionModel
 from fspk_core.protocol import InputSpec
+from fspk_core.units import G0
 
 SUBSTEPS = 8
 LEGS = ("N", "L", "R")
@@ -45,7 +46,7 @@ class GearModel(SectionModel):
         share = np.array([-c["LXGL"], c["LXGN"] / 2, c["LXGN"] / 2]) / (c["LXGN"] - c["LXGL"])
         k_static = np.array([self._slope(t["TIRE_NOSE"], 0.04), self._slope(t["TIRE_MAIN"], 0.05),
                              self._slope(t["TIRE_MAIN"], 0.05)])
-        self.c_tire = 2.0 * self.zeta_tire * np.sqrt(k_static * share * w / 9.80665)
+        self.c_tire = 2.0 * self.zeta_tire * np.sqrt(k_static * share * w / G0)
         self.dx_prev = None
         self.lx = np.array([c["LXGN"], c["LXGL"], c["LXGR"]])
         self.ly = np.array([0.0, c["LYGL"], c["LYGR"]])

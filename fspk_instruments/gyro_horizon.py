@@ -18,10 +18,11 @@ import math
 
 import numpy as np
 
+from fspk_core.units import G0, KMH
+
 EPS_DEFAULT = 1.0 / 12.0        # s^-1: erection from 30 deg in 2 minutes (the paper)
 A_DEFAULT = math.radians(3.0)   # rad: full-open angle; eps a = 0.00436 rad/s is the slope
                                 # of Table 2's x in regime IV
-G = 9.80665
 
 
 def sat(e, a):
@@ -74,7 +75,7 @@ def turn_entry(c: float, case: str, t_end: float, v_kmh: float = 300.0,
     atan(beta t) (constant speed), beta = V c / g. Returns (x, y, [(t, regime) changes])."""
     if case not in ("constant-aoa", "constant-speed"):
         raise ValueError(f"case must be constant-aoa or constant-speed, got {case!r}")
-    beta = v_kmh / 3.6 * c / G
+    beta = v_kmh * KMH * c / G0
 
     def bank(t):
         return beta * t if case == "constant-aoa" else math.atan(beta * t)

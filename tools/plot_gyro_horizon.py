@@ -7,13 +7,14 @@ from pathlib import Path
 
 import numpy as np
 
-from fspk_instruments.gyro_horizon import A_DEFAULT, EPS_DEFAULT, G, derivatives, rk4
+from fspk_core.units import G0 as G, KMH
+from fspk_instruments.gyro_horizon import A_DEFAULT, EPS_DEFAULT, derivatives, rk4
 
 OUT = Path(__file__).resolve().parent.parent / "docs" / "img" / "gyro_horizon.png"
 
 
 def main(c=0.04, v_kmh=300.0, bank_deg=30.0, t_end=120.0, dt=0.01):
-    v = v_kmh / 3.6
+    v = v_kmh * KMH
     beta = v * c / G
     t_full = np.radians(bank_deg) / beta
     ts, true, ind, err = [], [], [], []
