@@ -10,6 +10,7 @@ The runner drives `poll()`; whoever spins the executor calls it between spins.
 """
 from __future__ import annotations
 
+import array
 import time
 from dataclasses import dataclass, field
 
@@ -62,6 +63,7 @@ class RunResult:
     first_run_frame: int | None = None
     overflows: dict[str, int] = field(default_factory=dict)
     overruns: int = 0
+    restarts: dict[str, int] = field(default_factory=dict)   # policy hold: died and back
     lateness_s: list[float] = field(default_factory=list)
     wall_s: float = 0.0
 
@@ -70,7 +72,7 @@ class ClockNode(Node):
     def __init__(self, config: ClockConfig, *, namespace: str = "/fspk", context=None):
         config.check()
         super().__init__("clock", context=context)
-        from fspk_msgs.msg import Done, Frame, Roster, TrimValues
+        from fspk_msgs.msg import Checkpoint, Done, Frame, Roster, TrimValues
         from fspk_msgs.srv import ClockControl, JoinRoster
         self.cfg = config
         self.ns = namespace
@@ -79,6 +81,8 @@ class ClockNode(Node):
         self.joined_at = {name: 0 for name in self.roster}
         self.done_upto = {name: -1 for name in self.roster}
         self._done_sets: dict[str, set[int]] = {name: set() for name in self.roster}
+        # policy hold: each participant's latest states, to restart it from (by frame)
+        self.checkpoints: dict[str, dict[int, bytes]] = {name: {} for name in self.roster}
         self.ready: set[str] = set()
         self.next_k = 0
         self.mode = MODE_INIT
@@ -102,6 +106,9 @@ class ClockNode(Node):
         self.clock_pub = self.create_publisher(Clock, "/clock", ros.VOLATILE_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
         self.create_subscription(Done, full(namespace, "done"), self._on_done, ros.PROTOCOL_QOS)
+        if config.policy == "hold":
+            self.create_subscription(Checkpoint, full(namespace, "checkpoint"),
+                                     self._on_checkpoint, ros.PROTOCOL_QOS)
         if config.trim_gate:
             self.create_subscription(TrimValues, full(namespace, "airframe/trim"),
                                      self._on_trim, ros.DATA_QOS)
@@ -130,7 +137,7 @@ class ClockNode(Node):
         k = int(msg.frame)
         if k == READY:
             self.ready.add(name)
-        else:
+        elif k > self.done_upto[name]:          # (a restarted participant redoes frames)
             done = self._done_sets[name]
             done.add(k)
             while self.done_upto[name] + 1 in done:
@@ -138,7 +145,25 @@ class ClockNode(Node):
                 self.done_upto[name] += 1
             if msg.overflows:
                 self.result.overflows[name] = self.result.overflows.get(name, 0) + msg.overflows
+            self._prune_checkpoints(name)
         self.poll()
+
+    def _on_checkpoint(self, msg):
+        name = msg.participant
+        if name in self.checkpoints:
+            self.checkpoints[name][int(msg.frame)] = bytes(msg.state)
+            self._prune_checkpoints(name)
+
+    def _base_checkpoint(self, name: str):
+        """The frame of the newest checkpoint of a completed frame of `name`, or None."""
+        upto = self.done_upto[name]
+        return max((f for f in self.checkpoints[name] if f <= upto), default=None)
+
+    def _prune_checkpoints(self, name: str):
+        base = self._base_checkpoint(name)
+        if base is not None:
+            for f in [f for f in self.checkpoints[name] if f < base]:
+                del self.checkpoints[name][f]
 
     def _on_trim(self, msg):
         self.trim[int(msg.frame)] = bool(msg.converged)
@@ -175,7 +200,9 @@ class ClockNode(Node):
 
     def _on_join(self, req, resp):
         name = req.participant
-        if req.join:
+        if req.rejoin:
+            self._rejoin(name, resp)
+        elif req.join:
             if name in self.roster:
                 resp.ok, resp.message = False, f"{name!r} is already on the roster"
                 return resp
@@ -184,6 +211,7 @@ class ClockNode(Node):
             self.joined_at[name] = first
             self.done_upto[name] = first - 1
             self._done_sets[name] = set()
+            self.checkpoints[name] = {}
             self.ready.add(name)
             self._publish_roster(first)
             resp.ok, resp.message, resp.frame = True, f"{name} joins at frame {first}", first
@@ -191,13 +219,36 @@ class ClockNode(Node):
             if name not in self.roster:
                 resp.ok, resp.message = False, f"{name!r} is not on the roster"
                 return resp
-            for table in (self.roster, self.joined_at, self.done_upto, self._done_sets):
+            for table in (self.roster, self.joined_at, self.done_upto, self._done_sets,
+                          self.checkpoints):
                 table.pop(name, None)
             self.ready.discard(name)
             self._publish_roster(self.next_k)
             resp.ok, resp.message, resp.frame = True, f"{name} left at frame {self.next_k}", \
                 self.next_k
         self.poll()
+        return resp
+
+    def _rejoin(self, name: str, resp):
+        """A restarted participant comes back: it resumes after its newest checkpoint of a
+        completed frame (redoing, identically, any frame after it), or at its first frame."""
+        if self.cfg.policy != "hold":
+            resp.ok, resp.message = False, "rejoin needs policy hold"
+        elif name not in self.roster:
+            resp.ok, resp.message = False, f"{name!r} is not on the roster"
+        else:
+            base = self._base_checkpoint(name)
+            if base is None and self.done_upto[name] >= self.joined_at[name]:
+                resp.ok, resp.message = False, f"no checkpoint of {name!r} to resume from"
+            else:
+                first = self.joined_at[name] if base is None else base + 1
+                resp.ok, resp.frame = True, first
+                resp.message = f"{name} rejoins at frame {first}"
+                if base is not None:
+                    resp.checkpoint = array.array("B", self.checkpoints[name][base])
+                self._diagnose(DiagnosticStatus.OK, resp.message, [name])
+        if not resp.ok:
+            self.get_logger().error(f"rejoin of {name!r} refused: {resp.message}")
         return resp
 
     # ---- the frame loop -------------------------------------------------------------
@@ -319,6 +370,7 @@ class ClockNode(Node):
         msg.frame = first_frame
         msg.participants = list(self.roster)
         msg.provides = [",".join(p) for p in self.roster.values()]
+        msg.checkpoint = self.cfg.policy == "hold"
         self.roster_pub.publish(msg)
 
     def _check_deadline(self):

@@ -39,7 +39,7 @@ class InProcess:
 class Launcher:
     def __init__(self, nodes: list[NodeSpec], clock: ClockConfig, *, namespace: str = "/fspk",
                  composed: bool = False, in_process: list[InProcess] = (),
-                 watchers=(), log_dir: str | None = None, on_start=None):
+                 watchers=(), log_dir: str | None = None, on_start=None, restarts: int = 3):
         self.nodes = list(nodes)
         self.clock_cfg = clock
         self.ns = namespace
@@ -49,6 +49,8 @@ class Launcher:
         self.log_dir = log_dir
         self.on_start = on_start       # called with the launcher once the clock exists
         self.procs: dict[str, subprocess.Popen] = {}
+        self.restarts = restarts       # policy hold: restarts of a died process, each
+        self.restarted: dict[str, int] = {}
         self._stop = False
         self.clock: ClockNode | None = None
         self.context = None
@@ -99,13 +101,13 @@ class Launcher:
         self._local_nodes.append(node)
         self.executor.add_node(node)
 
-    def _spawn(self, n: NodeSpec):
+    def _spawn(self, n: NodeSpec, rejoin: bool = False):
         cmd = [sys.executable, "-m", "fspk_core.node_main", n.kind, n.participant, self.ns,
-               json.dumps(n.options)]
+               json.dumps(n.options)] + (["--rejoin"] if rejoin else [])
         out = None
         if self.log_dir:
             os.makedirs(self.log_dir, exist_ok=True)
-            out = open(os.path.join(self.log_dir, f"{n.participant}.log"), "w")
+            out = open(os.path.join(self.log_dir, f"{n.participant}.log"), "a" if rejoin else "w")
         self.procs[n.participant] = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT
                                                      if out else None, env=os.environ.copy())
 
@@ -127,13 +129,25 @@ class Launcher:
         return clock.result
 
     def _check_children(self):
-        for name, proc in self.procs.items():
+        """A died node ends the run (policy abort), or is started again and rejoins the
+        running frame from its last checkpoint (policy hold, up to `restarts` times)."""
+        for name, proc in list(self.procs.items()):
             code = proc.poll()
-            if code is not None and not self.clock.finished:
-                self.clock._diagnose(2, f"{name}: process exited with status {code}", [name])
-                if self.clock_cfg.policy == "abort" or name not in self.clock.roster:
-                    self.clock._finish(False, f"{name}: process exited with status {code}",
-                                       name)
+            if code is None or self.clock.finished:
+                continue
+            text = f"{name}: process exited with status {code}"
+            count = self.restarted.get(name, 0)
+            if self.clock_cfg.policy == "abort" or count >= self.restarts:
+                self.clock._diagnose(2, text, [name])
+                again = f" (restarted {count} times)" if count else ""
+                self.clock._finish(False, text + again, name)
+                return
+            self.restarted[name] = self.clock.result.restarts[name] = count + 1
+            self.clock._diagnose(1, f"{text}; restarting it (policy hold, restart {count + 1} "
+                                    f"of {self.restarts})", [name])
+            self.clock.get_logger().warning(f"{text}; restarting it")
+            node = next(n for n in self.nodes if n.participant == name)
+            self._spawn(node, rejoin=node.on_roster)
 
     def _teardown(self):
         for proc in self.procs.values():

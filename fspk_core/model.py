@@ -4,6 +4,7 @@ the ROS node (`fspk_core.section`), the in-process core loop and the batch runne
 from __future__ import annotations
 
 import abc
+import pickle
 from dataclasses import dataclass
 
 import numpy as np
@@ -67,6 +68,9 @@ class SectionModel(abc.ABC):
     lagged_outputs: tuple[str, ...] = ()
     commands: tuple[str, ...] = ()
     services: tuple[ServiceSpec, ...] = ()
+    # Attributes built from the aircraft data that no frame changes: left out of `snapshot()`,
+    # since a restarted participant rebuilds them from the same constants.
+    static_attrs: tuple[str, ...] = ("c", "t")
 
     def spec(self) -> ParticipantSpec:
         return ParticipantSpec(self.name, tuple(self.inputs), tuple(self.outputs),
@@ -83,6 +87,16 @@ class SectionModel(abc.ABC):
 
     def apply_command(self, kind: str, args: dict) -> None:
         raise CommandError(f"{self.name}: unknown command {kind!r}")
+
+    def snapshot(self) -> bytes:
+        """Everything a later frame depends on (integrators, filters, delay lines, latched
+        commands), pickled: with `restore` it makes a model built afresh from the same
+        data continue bit for bit (policy hold's restart, docs/reliability.md)."""
+        return pickle.dumps({k: v for k, v in vars(self).items()
+                             if k not in self.static_attrs}, protocol=pickle.HIGHEST_PROTOCOL)
+
+    def restore(self, snapshot: bytes) -> None:
+        vars(self).update(pickle.loads(snapshot))
 
 
 __all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpec", "flag_values",

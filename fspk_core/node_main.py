@@ -1,5 +1,6 @@
 """Entry point of one node process started by the launcher:
-python -m fspk_core.node_main KIND PARTICIPANT NAMESPACE OPTIONS_JSON
+python -m fspk_core.node_main KIND PARTICIPANT NAMESPACE OPTIONS_JSON [--rejoin]
+(--rejoin: this process replaces a died one and resumes the running frame, policy hold).
 """
 from __future__ import annotations
 
@@ -31,6 +32,8 @@ def main(argv=None):
     signal.signal(signal.SIGTERM, lambda *_: stop.append(1))
     signal.signal(signal.SIGINT, lambda *_: stop.append(1))
     node = factory(kind)(namespace, participant, options, None)
+    if "--rejoin" in argv[4:]:
+        node.rejoin()
     executor = ros.make_executor()
     executor.add_node(node)
     try:

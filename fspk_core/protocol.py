@@ -141,6 +141,10 @@ class InputGate:
         buf[stamp] = msg
         return None
 
+    def held(self, topic: str, stamp: int):
+        """The message buffered for `topic` at `stamp`, or None."""
+        return self._buffers[topic].get(stamp)
+
     def needed_stamp(self, inp: InputSpec, k: int) -> int | None:
         stamp = k - inp.lag
         if stamp < self.first_frame:

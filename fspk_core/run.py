@@ -211,7 +211,8 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
             "trim": trim, "frames": result.frames, "run_frames": result.run_frames,
             "simulated_s": sim_s, "wall_s": wall, "graph_wall_s": result.wall_s,
             "real_time_factor": sim_s / result.wall_s if result.wall_s > 0 else None,
-            "overruns": result.overruns, "fixed_point_overflows": result.overflows,
+            "overruns": result.overruns, "restarts": result.restarts,
+            "fixed_point_overflows": result.overflows,
             "frame_start_jitter_s": _jitter(result.lateness_s),
             "events": events, "metrics": m, "checks": checks, "final_state": final,
             "culprit": result.culprit}

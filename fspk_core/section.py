@@ -8,13 +8,16 @@ can be replayed. No physics here.
 """
 from __future__ import annotations
 
+import array
 import json
+import pickle
 import time
 import traceback
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
+from rclpy.serialization import serialize_message
 
 from . import ros
 from .convert import Converter
@@ -45,7 +48,8 @@ class SectionNode(Node):
         self.lagged = set(model_cls.lagged_outputs)
         self.next_k = 0
         self.ready_sent = False
-        self.roster_seen = not any(i.optional for i in self.inputs)
+        self.roster_seen = False      # READY waits for it: it says whether to checkpoint
+        self.checkpointing = False
         self.rejected = 0
         self.error: str | None = None
         self._scheduled: dict[int, list[tuple[str, dict]]] = {}
@@ -68,14 +72,16 @@ class SectionNode(Node):
             self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
             self._conv_out[topic] = Converter(cls)
             self._quant[topic] = FieldQuantizer(topic)
-        from fspk_msgs.msg import AircraftConstants, Done, Event, Roster
+        from fspk_msgs.msg import AircraftConstants, Checkpoint, Done, Event, Roster
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
+        self._ckpt_pub = self.create_publisher(Checkpoint, full(namespace, "checkpoint"),
+                                               ros.PROTOCOL_QOS)
+        self._ckpt_cls = Checkpoint
         self._event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
         self._done_cls, self._event_cls = Done, Event
-        if not self.roster_seen:
-            self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
-                                     ros.LATCHED_QOS)
+        self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
+                                 ros.LATCHED_QOS)
         if self.model is None:
             self.create_subscription(AircraftConstants, full(namespace, "constants"),
                                      self._on_constants, ros.LATCHED_QOS)
@@ -83,11 +89,11 @@ class SectionNode(Node):
             self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
                                 lambda req, resp, s=svc: self._on_service(s, req, resp))
         self.joining = join
+        self.rejoining = False
         self.computed: list[int] = []
-        if join:
-            from fspk_msgs.srv import JoinRoster
-            self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
-            self._join_cls = JoinRoster
+        from fspk_msgs.srv import JoinRoster
+        self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
+        self._join_cls = JoinRoster
         self._ready_timer = self.create_timer(0.02, self._announce)
         self._last_progress = time.monotonic()
         self.create_timer(0.5, self._report_waiting)
@@ -105,6 +111,7 @@ class SectionNode(Node):
 
     def _on_roster(self, msg):
         self.roster_seen = True
+        self.checkpointing = bool(msg.checkpoint)
         live = {}
         for provides in msg.provides:
             for topic in filter(None, provides.split(",")):
@@ -120,11 +127,12 @@ class SectionNode(Node):
     def _announce(self):
         if self.ready_sent or self.model is None or not self.roster_seen:
             return
-        if self.joining:                  # a late participant asks the clock for a frame
+        if self.joining or self.rejoining:    # ask the clock for the frame to start at
             if not self._join_client.service_is_ready():
                 return
             self._ready_timer.cancel()
-            req = self._join_cls.Request(participant=self.participant, join=True,
+            req = self._join_cls.Request(participant=self.participant, join=self.joining,
+                                         rejoin=self.rejoining,
                                          provides=list(self.model_cls.outputs)
                                          + list(self.model_cls.lagged_outputs))
             self._join_client.call_async(req).add_done_callback(self._joined)
@@ -140,9 +148,37 @@ class SectionNode(Node):
             self.error = f"{self.participant}: join refused: {resp.message}"
             self.get_logger().error(self.error)
             return
-        self.gate.first_frame = self.next_k = int(resp.frame)
+        self.next_k = int(resp.frame)
+        if self.rejoining:
+            # Back in the running frame: lag-1 inputs of the first frame are real (the
+            # producers' transient-local history holds them), so first_frame stays 0.
+            if len(resp.checkpoint):
+                self._restore(bytes(resp.checkpoint))
+            self.get_logger().info(f"{self.participant}: rejoined at frame {self.next_k}")
+        else:
+            self.gate.first_frame = self.next_k
         self.ready_sent = True
         self._pump()
+
+    def rejoin(self):
+        """This process replaces one of the same participant that died (policy hold): it
+        resumes from the clock's last checkpoint of it instead of starting at frame 0."""
+        self.rejoining = True
+
+    def _checkpoint(self, k: int):
+        msg = self._ckpt_cls()
+        msg.frame, msg.participant = k, self.participant
+        state = {"model": self.model.snapshot(), "scheduled": self._scheduled,
+                 "run_scheduled": self._run_scheduled, "last_outputs": self._last_outputs,
+                 "last_valid": self._last_valid}
+        msg.state = array.array("B", pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+        self._ckpt_pub.publish(msg)
+
+    def _restore(self, blob: bytes):
+        state = pickle.loads(blob)
+        self.model.restore(state["model"])
+        self._scheduled, self._run_scheduled = state["scheduled"], state["run_scheduled"]
+        self._last_outputs, self._last_valid = state["last_outputs"], state["last_valid"]
 
     def leave(self):
         """Leave the roster (a participant that joined at run time)."""
@@ -152,11 +188,16 @@ class SectionNode(Node):
     # ---- frames ---------------------------------------------------------------------
     def _on_input(self, topic: str, msg):
         stamp = int(msg.frame)
-        if topic in self._untrusted and stamp > self.next_k + MAX_WINDOW:
-            # no producer can be further ahead: the clock waits for this node first
+        if (topic in self._untrusted and stamp > self.next_k + MAX_WINDOW
+                and not (self.rejoining and not self.ready_sent)):
+            # No producer can be further ahead: the clock waits for this node first (a
+            # restarted node learns its frame from the clock; until then it only buffers).
             self._reject(topic, "frame", f"stamped {stamp}, ahead of frame {self.next_k} by "
                                          f"more than the clock's window")
             return
+        held = self.gate.held(topic, stamp)
+        if held is not None and serialize_message(held) == serialize_message(msg):
+            return              # a restarted producer redoing a frame (policy hold)
         reason = self.gate.put(topic, stamp, msg)
         if reason:
             self._reject(topic, "frame", reason)
@@ -219,6 +260,8 @@ class SectionNode(Node):
             if frame.fixed_point:
                 overflows += self._quant[topic].apply(msg)
             self._pub[topic].publish(msg)
+        if self.checkpointing:
+            self._checkpoint(k)
         self._send_done(k, time.perf_counter() - start, overflows)
 
     def _input_values(self, inp: InputSpec, msg, k: int):

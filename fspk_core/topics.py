@@ -11,6 +11,7 @@ TOPICS: dict[str, str] = {
     "frame": "fspk_msgs/msg/Frame",
     "done": "fspk_msgs/msg/Done",
     "roster": "fspk_msgs/msg/Roster",
+    "checkpoint": "fspk_msgs/msg/Checkpoint",  # policy hold only; not recorded
     "events": "fspk_msgs/msg/Event",
     "constants": "fspk_msgs/msg/AircraftConstants",
     "run_config": "std_msgs/msg/String",        # JSON: how the run was made (fspk replay)

@@ -40,6 +40,7 @@ class EngineModel(SectionModel):
     outputs = ("engine/outputs",)
     commands = ("engine_failure",)
     services = (ServiceSpec("engine/failure", "fspk_msgs/srv/EngineFailure", "engine_failure"),)
+    static_attrs = ("c", "f_max")
 
     def __init__(self, constants: Constants, n: int = 1, tables=None):
         self.c = constants

@@ -1,6 +1,7 @@
 """Determinism, replay, recording under signals, bad input from a plug-in (real processes)."""
 import json
 import math
+import os
 import signal
 import subprocess
 import sys
@@ -71,9 +72,9 @@ def test_replay_as_drives_the_instruments_from_the_recording(runs, tmp_path):
     assert bad.returncode == 2 and "unknown section" in bad.stderr
 
 
-def start_run(out, duration="40"):
+def start_run(out, duration="40", extra=()):
     return subprocess.Popen([sys.executable, "-m", "fspk_core.cli", "run", SCENARIO,
-                             "--duration", duration, "--out", str(out)],
+                             "--duration", duration, "--out", str(out), *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
@@ -111,6 +112,57 @@ def test_sigkill_then_bag_recover(tmp_path):
     assert s["recovered"]["frames"] >= 50
     rec = load_recording(tmp_path / "kill")                     # a valid bag again
     assert len(rec.frames["frame"]) == s["recovered"]["frames"]
+
+
+def node_pid(participant: str, timeout=60.0) -> int:
+    """The pid of the node process `fspk run` started for `participant`."""
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < timeout:
+        for d in filter(str.isdigit, os.listdir("/proc")):
+            try:
+                cmd = Path(f"/proc/{d}/cmdline").read_bytes().split(b"\0")
+            except OSError:
+                continue
+            if b"fspk_core.node_main" in cmd and cmd[cmd.index(b"fspk_core.node_main") + 2] \
+                    == participant.encode():
+                return int(d)
+        time.sleep(0.1)
+    raise AssertionError(f"no node process of {participant}")
+
+
+def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path):
+    p = start_run(tmp_path / "abort")
+    wait_for_bytes(tmp_path / "abort" / "run" / "run.mcap", 2_000_000)
+    os.kill(node_pid("gear"), signal.SIGKILL)
+    out, err = p.communicate(timeout=120)
+    assert p.returncode == 1 and "gear: process exited with status -9" in err
+    s = json.loads((tmp_path / "abort" / "summary.json").read_text())
+    assert s["culprit"] == "gear" and not s["ok"]
+    assert len(load_recording(tmp_path / "abort").frames["gear/loads"]) == s["frames"]
+
+
+def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs, tmp_path):
+    """Killed mid-run and restarted by fspk run, a section rejoins the running frame from its
+    last checkpoint: every topic of every frame equals the uninterrupted run's. The airframe
+    holds the most state; the cockpit reads a plug-in's (untrusted) topic."""
+    out = tmp_path / "hold"
+    p = start_run(out, duration="13", extra=["--policy", "hold"])
+    wait_for_bytes(out / "run" / "run.mcap", 1_500_000)
+    for victim in ("airframe", "cockpit"):
+        os.kill(node_pid(victim), signal.SIGKILL)
+        log = out / "logs" / f"{victim}.log"
+        t0 = time.monotonic()
+        while "rejoined at frame" not in log.read_text() and time.monotonic() - t0 < 60:
+            time.sleep(0.1)
+    _, err = p.communicate(timeout=240)
+    for victim in ("airframe", "cockpit"):
+        assert f"{victim}: process exited with status -9; restarting it" in err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["run_frames"] == 650, s["reason"]
+    assert s["restarts"] == {"airframe": 1, "cockpit": 1}
+    result = compare(load_recording(runs["a"]), load_recording(out))
+    assert result["identical"], result
+    assert result["compared"] > 300 * 10
 
 
 def test_nan_from_a_plugged_in_node_is_rejected_and_named():

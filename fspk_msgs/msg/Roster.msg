@@ -5,3 +5,4 @@ std_msgs/Header header
 uint64 frame              # first frame this roster applies to
 string[] participants
 string[] provides
+bool checkpoint           # policy hold: send a Checkpoint after every frame
