@@ -120,16 +120,21 @@ class InputGate:
     `first_frame` is the first frame this participant computes: a lag-1 input is not
     required for it (there is no frame before), so the model then sees None. An optional
     input is required only from the frame its producer joined the roster (`live_from`).
+    An untrusted input's stamps must follow each other one by one: its producer publishes
+    every frame in order and DDS keeps one writer's order, so a stamp that skips frames is
+    a wrong one.
     """
     inputs: tuple[InputSpec, ...]
     first_frame: int = 0
     live_from: dict[str, int] = field(default_factory=dict)   # optional topic -> frame
     _buffers: dict[str, dict[int, object]] = field(default_factory=dict)
     _oldest: int = 0
+    _last: dict[str, int] = field(default_factory=dict)      # untrusted topic -> stamp
 
     def __post_init__(self):
         for inp in self.inputs:
             self._buffers.setdefault(inp.topic, {})
+        self._untrusted = {inp.topic for inp in self.inputs if inp.untrusted}
 
     def put(self, topic: str, stamp: int, msg: object) -> str | None:
         """Buffer a message; returns why it was refused, or None."""
@@ -138,8 +143,17 @@ class InputGate:
             return f"stamped {stamp}, older than the oldest frame still needed ({self._oldest})"
         if stamp in buf:
             return f"a second message stamped {stamp}"
+        if topic in self._untrusted:
+            last = self._last.get(topic)
+            if last is not None and stamp > last + 1:
+                return f"stamped {stamp} right after {last}: skips a frame (a wrong stamp)"
+            self._last[topic] = max(stamp, last if last is not None else stamp)
         buf[stamp] = msg
         return None
+
+    def later_stamps(self, topic: str, stamp: int) -> list[int]:
+        """Stamps buffered for `topic` after `stamp` (held while `stamp` is missing)."""
+        return sorted(s for s in self._buffers[topic] if s > stamp)
 
     def held(self, topic: str, stamp: int):
         """The message buffered for `topic` at `stamp`, or None."""
@@ -163,11 +177,16 @@ class InputGate:
         return True
 
     def missing(self, k: int) -> list[str]:
+        """What frame k lacks, as topic@stamp; a producer publishes its frames in order, so
+        later stamps held while this one is missing name a producer that stamps wrongly."""
         out = []
         for inp in self.inputs:
             stamp = self.needed_stamp(inp, k)
             if stamp is not None and stamp not in self._buffers[inp.topic]:
-                out.append(f"{inp.topic}@{stamp}")
+                later = self.later_stamps(inp.topic, stamp)
+                held = (f" (has {later[0]}..{later[-1]} but not {stamp}: its producer "
+                        f"stamps frames wrongly)" if later else "")
+                out.append(f"{inp.topic}@{stamp}{held}")
         return out
 
     def take(self, k: int) -> dict[str, object]:

@@ -188,10 +188,11 @@ class SectionNode(Node):
     # ---- frames ---------------------------------------------------------------------
     def _on_input(self, topic: str, msg):
         stamp = int(msg.frame)
-        if (topic in self._untrusted and stamp > self.next_k + MAX_WINDOW
+        if (topic in self._untrusted and stamp >= self.next_k + MAX_WINDOW
                 and not (self.rejoining and not self.ready_sent)):
-            # No producer can be further ahead: the clock waits for this node first (a
-            # restarted node learns its frame from the clock; until then it only buffers).
+            # Until this node is done with next_k the clock ticks at most next_k - 1 + window,
+            # so no producer can be further ahead (a restarted node learns its frame from the
+            # clock; until then it only buffers).
             self._reject(topic, "frame", f"stamped {stamp}, ahead of frame {self.next_k} by "
                                          f"more than the clock's window")
             return
@@ -211,7 +212,7 @@ class SectionNode(Node):
             return
         k = self.next_k
         missing = self.gate.missing(k)
-        if missing and f"frame@{k}" not in missing:     # the tick is here, an input is not
+        if missing and not missing[0].startswith("frame@"):   # the tick is here, an input not
             self._diagnose(DiagnosticStatus.WARN, f"{self.participant} at frame {k} waits for "
                            f"{', '.join(missing)}", missing)
 

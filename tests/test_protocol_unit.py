@@ -72,3 +72,20 @@ def test_optional_input_needed_from_its_live_frame():
     assert not gate.ready(4)
     gate.put("autopilot/scas", 3, "x")
     assert gate.ready(4)
+
+
+def test_untrusted_stamps_must_follow_one_by_one():
+    gate = InputGate((InputSpec("ap", "autopilot/dcs", 0, untrusted=True),))
+    assert gate.put("autopilot/dcs", 0, "m0") is None
+    assert gate.put("autopilot/dcs", 1, "m1") is None
+    assert "skips a frame" in gate.put("autopilot/dcs", 3, "m3")     # 2 never came
+    assert gate.put("autopilot/dcs", 2, "m2") is None
+    assert [gate.take(k)["ap"] for k in range(3)] == ["m0", "m1", "m2"]
+
+
+def test_missing_names_a_producer_that_stamps_ahead():
+    gate = InputGate((InputSpec("ap", "autopilot/dcs", 0, untrusted=True),))
+    gate.put("autopilot/dcs", 1, "meant for 0")         # off by one from its first frame
+    gate.put("autopilot/dcs", 2, "meant for 1")
+    assert gate.missing(0) == ["autopilot/dcs@0 (has 1..2 but not 0: its producer stamps "
+                               "frames wrongly)"]

@@ -218,3 +218,63 @@ def test_a_message_stamped_ahead_is_rejected_and_named():
     assert all(abs(m.elevator - 0.01) < 1e-9 for m in out[2:])     # the bogus one never used
     texts = [s.message for m in box["diag"] for s in m.status]
     assert any("autopilot/scas" in t and "ahead" in t for t in texts), texts
+
+
+def test_a_plugin_stamping_one_frame_ahead_is_named():
+    """Within the window an early stamp looks legal; the consumer, holding the later stamps
+    but not the one it needs, names the topic and says its producer stamps wrongly."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    from fspk_msgs.msg import AutopilotCommand, Done, Frame
+    from fspk_msgs.srv import JoinRoster
+    from rclpy.node import Node
+
+    from fspk_core import ros
+    from fspk_core.testing import TestRunError
+    texts = []
+
+    class OffByOne(Node):
+        """A plug-in on the roster that stamps its command for frame k with k + 1."""
+        def __init__(self, ns, ctx):
+            super().__init__("off_by_one", context=ctx)
+            self.pub = self.create_publisher(AutopilotCommand, f"{ns}/autopilot/scas",
+                                             ros.DATA_QOS)
+            self.done = self.create_publisher(Done, f"{ns}/done", ros.PROTOCOL_QOS)
+            self.create_subscription(Frame, f"{ns}/frame", self.tick, ros.PROTOCOL_QOS)
+            self.create_subscription(DiagnosticArray, "/diagnostics",
+                                     lambda m: texts.extend(s.message for s in m.status),
+                                     ros.VOLATILE_QOS)
+            self.join_client = self.create_client(JoinRoster, f"{ns}/clock/join")
+            self.first, self.ticks = None, []
+            self.timer = self.create_timer(0.05, self.join)
+
+        def join(self):
+            if not self.join_client.service_is_ready():
+                return
+            self.timer.cancel()
+            req = JoinRoster.Request(participant="off_by_one", join=True,
+                                     provides=["autopilot/scas"])
+            self.join_client.call_async(req).add_done_callback(self.joined)
+
+        def joined(self, future):
+            self.first = int(future.result().frame)
+            for k in self.ticks:
+                self.answer(k)
+
+        def tick(self, msg):
+            if self.first is None:
+                self.ticks.append(int(msg.frame))
+            else:
+                self.answer(int(msg.frame))
+
+        def answer(self, k):
+            if k >= self.first:
+                self.pub.publish(AutopilotCommand(frame=k + 1, elevator=0.01))
+                self.done.publish(Done(frame=k, participant="off_by_one"))
+    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
+                constants="qstol", watchers=[OffByOne], scripts=[
+                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
+                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0})])
+    h.clock = ClockConfig(dt=0.02, deadline_s=4.0)     # the consumer reports after 1 s
+    with pytest.raises(TestRunError, match="cockpit"):
+        h.run(frames=3000, init_frames=1)
+    assert any("autopilot/scas@" in t and "stamps frames wrongly" in t for t in texts), texts
