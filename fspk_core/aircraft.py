@@ -209,9 +209,7 @@ class UnitTable:
         self.unit = unit
 
     def __call__(self, *x):
-        args = [v if s == 1.0 else v / s for v, s in zip(x, self.in_scale)]
-        out = self.table._grid(args)
-        return out if self.out_scale == 1.0 else out * self.out_scale
+        return self.table._grid(x, self.in_scale, self.out_scale)
 
 
 def load_tables(folder: Path, filename: str) -> TableSet:

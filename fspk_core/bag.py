@@ -5,7 +5,6 @@ message definitions, raw CDR bytes pass through unchanged, SIGKILL loses the ope
 """
 from __future__ import annotations
 
-import struct
 from functools import lru_cache
 from pathlib import Path
 
@@ -31,17 +30,6 @@ def topic_types(namespace: str) -> dict[str, str]:
     out = {full(namespace, t): typ for t, typ in TOPICS.items()}
     out.update(GLOBAL_TOPICS)
     return out
-
-
-def cdr_frame(raw: bytes) -> int:
-    """The `frame` field of a serialized fspk message (header, then uint64 frame), read
-    without deserializing: CDR little-endian, fields aligned to their size from byte 4."""
-    if raw[1] != 1:
-        raise ValueError("not little-endian CDR")
-    (length,) = struct.unpack_from("<I", raw, 4 + 8)
-    pos = (8 + 4 + length + 7) & ~7
-    (frame,) = struct.unpack_from("<Q", raw, 4 + pos)
-    return frame
 
 
 class BagWriter:

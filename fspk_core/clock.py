@@ -19,6 +19,7 @@ from rclpy.node import Node
 from rosgraph_msgs.msg import Clock
 
 from . import ros
+from .cdr import codec
 from .protocol import (MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
                        READY, ProtocolError)
 from .topics import full
@@ -99,13 +100,15 @@ class ClockNode(Node):
         self._pace0 = None          # (frame, wall time) pacing is measured from
         self._last_late_report = 0.0
         self._t_start = time.monotonic()
-        self._frame_cls, self._roster_cls = Frame, Roster
+        self._roster_cls = Roster
         self.frame_pub = self.create_publisher(Frame, full(namespace, "frame"), ros.PROTOCOL_QOS)
         self.roster_pub = self.create_publisher(Roster, full(namespace, "roster"),
                                                 ros.LATCHED_QOS)
         self.clock_pub = self.create_publisher(Clock, "/clock", ros.VOLATILE_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
-        self.create_subscription(Done, full(namespace, "done"), self._on_done, ros.PROTOCOL_QOS)
+        self._done_codec = codec("fspk_msgs/msg/Done")
+        self.create_subscription(Done, full(namespace, "done"), self._on_done, ros.PROTOCOL_QOS,
+                                 raw=True)
         if config.policy == "hold":
             self.create_subscription(Checkpoint, full(namespace, "checkpoint"),
                                      self._on_checkpoint, ros.PROTOCOL_QOS)
@@ -127,14 +130,15 @@ class ClockNode(Node):
         self._timer = self.create_timer(0.001 if self.cfg.rate > 0 else 0.02, self.poll)
 
     # ---- inputs ---------------------------------------------------------------------
-    def _on_done(self, msg):
-        name = msg.participant
+    def _on_done(self, raw):
+        msg = self._done_codec.values(raw)
+        name = msg["participant"]
         if name not in self.roster:
             return
-        if msg.error:
-            self._finish(False, msg.error, name)
+        if msg["error"]:
+            self._finish(False, msg["error"], name)
             return
-        k = int(msg.frame)
+        k = msg["frame"]
         if k == READY:
             self.ready.add(name)
         elif k > self.done_upto[name]:          # (a restarted participant redoes frames)
@@ -143,8 +147,9 @@ class ClockNode(Node):
             while self.done_upto[name] + 1 in done:
                 done.discard(self.done_upto[name] + 1)
                 self.done_upto[name] += 1
-            if msg.overflows:
-                self.result.overflows[name] = self.result.overflows.get(name, 0) + msg.overflows
+            if msg["overflows"]:
+                self.result.overflows[name] = (self.result.overflows.get(name, 0)
+                                               + msg["overflows"])
             self._prune_checkpoints(name)
         self.poll()
 
@@ -346,23 +351,19 @@ class ClockNode(Node):
         return MODE_RUN
 
     def _publish_frame(self, k: int, mode: int):
-        msg = self._frame_cls()
         t_ns = k * self.dt_ns
-        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(t_ns, 1_000_000_000)
-        msg.frame = k
-        msg.t = t_ns * 1e-9
-        msg.dt = self.cfg.dt
-        msg.mode = mode
-        msg.fixed_point = self.cfg.fixed_point
-        msg.run_frame = self.run_frame if mode == MODE_RUN else 0
+        c = codec("fspk_msgs/msg/Frame")
+        raw = c.encode(c.plain(k, t_ns, {"t": t_ns * 1e-9, "dt": self.cfg.dt, "mode": mode,
+                                         "fixed_point": self.cfg.fixed_point,
+                                         "run_frame": self.run_frame if mode == MODE_RUN else 0}))
         if mode == MODE_RUN:
             self.run_frame += 1
             self.result.run_frames = self.run_frame
         self.published_at[k] = time.monotonic()
         self.published_at.pop(k - 64, None)
-        self.frame_pub.publish(msg)
+        self.frame_pub.publish(raw)
         clock = Clock()
-        clock.clock = msg.header.stamp
+        clock.clock.sec, clock.clock.nanosec = divmod(t_ns, 1_000_000_000)
         self.clock_pub.publish(clock)
 
     def _publish_roster(self, first_frame: int):

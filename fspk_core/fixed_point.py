@@ -3,7 +3,7 @@
 `Jq` is a 16-bit word whose least significant bit is 2^-q (range ±2^(15-q)), `Kq` a 32-bit
 word with LSB 2^-q (range ±2^(31-q)), `I` an integer flag. Attributes apply to the value in
 the report's unit. With emulation on, a section passes every pool variable it publishes
-through `FieldQuantizer.apply` before the message leaves the node: round to the word,
+through `FieldQuantizer.apply` before the message is encoded: round to the word,
 saturate at the range, count overflows.
 """
 from __future__ import annotations
@@ -125,19 +125,19 @@ class FieldQuantizer:
                                field_si / report_si, entry.attr))
         self.overflows: dict[str, int] = {}
 
-    def apply(self, msg) -> int:
-        """Quantize the message's pool fields in place; returns this call's overflow count."""
+    def apply(self, plain: dict) -> int:
+        """Quantize the pool fields of a message's plain values ({field: float or list},
+        fspk_core.cdr) in place; returns this call's overflow count."""
         count = 0
         for symbol, name, index, scale, attr in self.items:
-            holder = getattr(msg, name)
-            value = holder if index is None else holder[index]
+            value = plain[name] if index is None else plain[name][index]
             q, over = attr.quantize(value * scale)
             if over:
                 count += 1
                 self.overflows[symbol] = self.overflows.get(symbol, 0) + 1
             out = float(q) / scale
             if index is None:
-                setattr(msg, name, out)
+                plain[name] = out
             else:
-                holder[index] = out
+                plain[name][index] = out
         return count

@@ -53,7 +53,7 @@ class SectionModel(abc.ABC):
 
     Subclasses set `name`, `inputs` (InputSpec, lag 0/1), `outputs` (topics stamped k) and
     `lagged_outputs` (topics published during frame k stamped k-1), and implement `step`.
-    `step(frame, inputs)` gets each input's fields (batch convention of fspk_core.convert;
+    `step(frame, inputs)` gets each input's fields (batch convention of fspk_core.cdr;
     None where a lag-1 input has no earlier frame) and returns {topic: {field: value}}; for a
     lagged output it returns the fields of frame k-1 (or omits the topic at the first frame).
     Commands (flags, pulses, engine failures, wind) arrive through `check_command`, which

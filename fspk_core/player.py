@@ -6,7 +6,7 @@ from __future__ import annotations
 from rclpy.node import Node
 
 from . import ros
-from .bag import cdr_frame
+from .cdr import done, frame_of
 from .protocol import READY, InputGate, InputSpec, ParticipantSpec
 from .topics import TOPICS, full
 
@@ -29,7 +29,6 @@ class PlayerNode(Node):
         self.pubs = {t: self.create_publisher(ros.msg_class(TOPICS[t]), full(namespace, t),
                                               ros.DATA_QOS) for t in recorded}
         self._done = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
-        self._done_cls = Done
         self.create_subscription(Frame, full(namespace, "frame"), self._on_frame,
                                  ros.PROTOCOL_QOS, raw=True)
         self.missing: list[tuple[str, int]] = []
@@ -40,15 +39,14 @@ class PlayerNode(Node):
         self._send(READY)
 
     def _send(self, k):
-        d = self._done_cls()
-        d.frame, d.participant = k, self.participant
+        error = ""
         if self.missing:
             topic, stamp = self.missing[0]
-            d.error = f"{self.participant}: the recording has no {topic} stamped {stamp}"
-        self._done.publish(d)
+            error = f"{self.participant}: the recording has no {topic} stamped {stamp}"
+        self._done.publish(done(k, self.participant, error=error))
 
     def _on_frame(self, raw):
-        self.gate.put("frame", cdr_frame(raw), raw)
+        self.gate.put("frame", frame_of(raw), raw)
         while self.gate.ready(self.next_k):
             k = self.next_k
             self.gate.take(k)

@@ -139,7 +139,7 @@ class InputGate:
     def put(self, topic: str, stamp: int, msg: object) -> str | None:
         """Buffer a message; returns why it was refused, or None."""
         buf = self._buffers[topic]
-        if stamp < self._oldest:
+        if self.stale(stamp):
             return f"stamped {stamp}, older than the oldest frame still needed ({self._oldest})"
         if stamp in buf:
             return f"a second message stamped {stamp}"
@@ -154,6 +154,10 @@ class InputGate:
     def later_stamps(self, topic: str, stamp: int) -> list[int]:
         """Stamps buffered for `topic` after `stamp` (held while `stamp` is missing)."""
         return sorted(s for s in self._buffers[topic] if s > stamp)
+
+    def stale(self, stamp: int) -> bool:
+        """No frame still to compute needs a message of this stamp."""
+        return stamp < self._oldest
 
     def held(self, topic: str, stamp: int):
         """The message buffered for `topic` at `stamp`, or None."""

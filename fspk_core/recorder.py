@@ -11,7 +11,8 @@ from __future__ import annotations
 from rclpy.node import Node
 
 from . import ros
-from .bag import BagWriter, cdr_frame, topic_types
+from .bag import BagWriter, topic_types
+from .cdr import codec, done, frame_of
 from .protocol import READY, InputGate, InputSpec, ParticipantSpec
 from .topics import TOPICS, full
 
@@ -67,7 +68,6 @@ class RecorderNode(Node):
             self.create_subscription(ros.msg_class(types[name]), name,
                                      lambda raw, n=name: self._on_ungated(n, raw), qos, raw=True)
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
-        self._done_cls = Done
         self._ready_timer = self.create_timer(0.02, self._announce)
 
     def _announce(self):
@@ -75,12 +75,10 @@ class RecorderNode(Node):
         self._send_done(READY)
 
     def _send_done(self, k: int):
-        done = self._done_cls()
-        done.frame, done.participant = k, PARTICIPANT
-        self._done_pub.publish(done)
+        self._done_pub.publish(done(k, PARTICIPANT))
 
     def _on_gated(self, topic: str, raw: bytes):
-        self.gate.put(topic, cdr_frame(raw), raw)
+        self.gate.put(topic, frame_of(raw), raw)
         while self.gate.ready(self.next_k):
             k = self.next_k
             got = self.gate.take(k)
@@ -101,10 +99,9 @@ class RecorderNode(Node):
             self._send_done(k)
 
     def _frame_time(self, raw: bytes) -> int:
-        from .bag import deserialize
-        msg = deserialize(raw, "fspk_msgs/msg/Frame")
-        self._dt_ns = int(round(msg.dt * 1e9))
-        return msg.header.stamp.sec * 1_000_000_000 + msg.header.stamp.nanosec
+        f = codec("fspk_msgs/msg/Frame").values(raw)
+        self._dt_ns = int(round(f["dt"] * 1e9))
+        return f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
 
     def _store(self, topic: str, stamp: int, t_ns: int, raw: bytes):
         if self.bag:

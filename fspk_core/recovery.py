@@ -11,7 +11,8 @@ import json
 import shutil
 from pathlib import Path
 
-from .bag import BagWriter, cdr_frame
+from .bag import BagWriter
+from .cdr import frame_of
 from .run import BAG_NAME
 
 
@@ -53,7 +54,7 @@ def recover(out: Path, namespace: str = "/fspk") -> dict:
             writer.types[topic] = schemas[sid]
         writer.write(topic, t_ns, data)
         if topic == frame_topic:
-            frames.add(cdr_frame(data))
+            frames.add(frame_of(data))
     writer.close()
     for name in (f"{BAG_NAME}.recovered.mcap", "metadata.yaml"):
         target = out / (f"{BAG_NAME}.mcap" if name.endswith(".mcap") else name)

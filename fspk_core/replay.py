@@ -11,7 +11,8 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .bag import canonical, cdr_frame, deserialize, read_messages
+from .bag import canonical, deserialize, read_messages
+from .cdr import frame_of
 from .topics import TOPICS
 
 CONFIG_TOPIC = "run_config"
@@ -47,7 +48,7 @@ def load_recording(bag_dir: Path, namespace: str = "/fspk") -> Recording:
             rec.events.append({"frame": int(ev.frame), "source": ev.source, "kind": ev.kind,
                                "args": json.loads(ev.detail or "{}")})
         elif TOPICS.get(rel, "").startswith("fspk_msgs/") and rel not in NOT_COMPARED:
-            rec.frames.setdefault(rel, {})[cdr_frame(raw)] = bytes(raw)
+            rec.frames.setdefault(rel, {})[frame_of(raw)] = bytes(raw)
     if not rec.config:
         raise ReplayError(f"{bag_dir}: no {CONFIG_TOPIC} in the recording (not made by fspk run)")
     return rec

@@ -17,10 +17,9 @@ import traceback
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
-from rclpy.serialization import serialize_message
 
 from . import ros
-from .convert import Converter
+from .cdr import CodecError, codec, done, frame_of
 from .fixed_point import FieldQuantizer
 from .model import CommandError, FrameInfo, SectionModel, ServiceSpec
 from .protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, InputSpec
@@ -58,19 +57,24 @@ class SectionNode(Node):
             self._run_scheduled.setdefault(int(run_frame), []).append((kind, args))
         self._last_outputs: dict | None = None
         self._last_valid: dict[str, dict] = {}
+        # policy hold: the encoded outputs of the last frames, in the checkpoint, sent again
+        # after a restart for a consumer whose producer died before it read them
+        self._recent: dict[int, list[tuple[str, bytes]]] = {}
         self._frame_dt_ns = 0
-        self._conv_in = {}
+        # Raw in and out: fspk_core.cdr reads and writes the bytes (rclpy's message objects
+        # cost more than a model at N = 1).
+        self._codec = {}
         for inp in self.inputs:
-            cls = ros.msg_class(TOPICS[inp.topic])
-            self._conv_in.setdefault(inp.topic, Converter(cls))
-            self.create_subscription(cls, full(namespace, inp.topic),
-                                     lambda m, t=inp.topic: self._on_input(t, m), ros.DATA_QOS
-                                     if inp.topic != "frame" else ros.PROTOCOL_QOS)
-        self._pub, self._conv_out, self._quant = {}, {}, {}
+            self._codec[inp.topic] = codec(TOPICS[inp.topic])
+            self.create_subscription(ros.msg_class(TOPICS[inp.topic]), full(namespace, inp.topic),
+                                     lambda raw, t=inp.topic: self._on_input(t, raw),
+                                     ros.DATA_QOS if inp.topic != "frame" else ros.PROTOCOL_QOS,
+                                     raw=True)
+        self._pub, self._quant = {}, {}
         for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
             cls = ros.msg_class(TOPICS[topic])
             self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
-            self._conv_out[topic] = Converter(cls)
+            self._codec[topic] = codec(TOPICS[topic])
             self._quant[topic] = FieldQuantizer(topic)
         from fspk_msgs.msg import AircraftConstants, Checkpoint, Done, Event, Roster
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
@@ -79,7 +83,7 @@ class SectionNode(Node):
         self._ckpt_cls = Checkpoint
         self._event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
         self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
-        self._done_cls, self._event_cls = Done, Event
+        self._event_cls = Event
         self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
                                  ros.LATCHED_QOS)
         if self.model is None:
@@ -154,6 +158,9 @@ class SectionNode(Node):
             # producers' transient-local history holds them), so first_frame stays 0.
             if len(resp.checkpoint):
                 self._restore(bytes(resp.checkpoint))
+                for k in sorted(self._recent):
+                    for topic, raw in self._recent[k]:
+                        self._pub[topic].publish(raw)
             self.get_logger().info(f"{self.participant}: rejoined at frame {self.next_k}")
         else:
             self.gate.first_frame = self.next_k
@@ -170,7 +177,7 @@ class SectionNode(Node):
         msg.frame, msg.participant = k, self.participant
         state = {"model": self.model.snapshot(), "scheduled": self._scheduled,
                  "run_scheduled": self._run_scheduled, "last_outputs": self._last_outputs,
-                 "last_valid": self._last_valid}
+                 "last_valid": self._last_valid, "recent": self._recent}
         msg.state = array.array("B", pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
         self._ckpt_pub.publish(msg)
 
@@ -179,6 +186,7 @@ class SectionNode(Node):
         self.model.restore(state["model"])
         self._scheduled, self._run_scheduled = state["scheduled"], state["run_scheduled"]
         self._last_outputs, self._last_valid = state["last_outputs"], state["last_valid"]
+        self._recent = state["recent"]
 
     def leave(self):
         """Leave the roster (a participant that joined at run time)."""
@@ -186,8 +194,12 @@ class SectionNode(Node):
         return self._join_client.call_async(req)
 
     # ---- frames ---------------------------------------------------------------------
-    def _on_input(self, topic: str, msg):
-        stamp = int(msg.frame)
+    def _on_input(self, topic: str, raw: bytes):
+        try:
+            stamp = frame_of(raw)
+        except (ValueError, IndexError) as e:      # not CDR a user's node could send
+            self._reject(topic, "frame", f"unreadable message: {e}")
+            return
         if (topic in self._untrusted and stamp >= self.next_k + MAX_WINDOW
                 and not (self.rejoining and not self.ready_sent)):
             # Until this node is done with next_k the clock ticks at most next_k - 1 + window,
@@ -196,10 +208,10 @@ class SectionNode(Node):
             self._reject(topic, "frame", f"stamped {stamp}, ahead of frame {self.next_k} by "
                                          f"more than the clock's window")
             return
-        held = self.gate.held(topic, stamp)
-        if held is not None and serialize_message(held) == serialize_message(msg):
-            return              # a restarted producer redoing a frame (policy hold)
-        reason = self.gate.put(topic, stamp, msg)
+        if self.gate.held(topic, stamp) == raw or (topic not in self._untrusted
+                                                   and self.gate.stale(stamp)):
+            return              # a restarted producer redoing or resending a frame (hold)
+        reason = self.gate.put(topic, stamp, raw)
         if reason:
             self._reject(topic, "frame", reason)
         self._pump()
@@ -227,11 +239,12 @@ class SectionNode(Node):
     def _compute(self, k: int):
         start = time.perf_counter()
         got = self.gate.take(k)
-        fmsg = got.pop("frame")
-        self._frame_dt_ns = int(round(fmsg.dt * 1e9))
-        frame = FrameInfo(k=k, t=fmsg.t, dt=fmsg.dt, mode=fmsg.mode,
-                          fixed_point=fmsg.fixed_point, run_frame=fmsg.run_frame)
-        t_ns = fmsg.header.stamp.sec * 1_000_000_000 + fmsg.header.stamp.nanosec
+        f = self._codec["frame"].values(got.pop("frame"))
+        self._frame_dt_ns = int(round(f["dt"] * 1e9))
+        frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
+                          fixed_point=f["fixed_point"], run_frame=f["run_frame"])
+        t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
+        overflows, encoded = 0, []
         try:
             due = list(self._scheduled.pop(k, ()))
             if frame.mode == MODE_RUN:
@@ -248,27 +261,36 @@ class SectionNode(Node):
                 self._last_outputs = outputs
             for topic, field, value, reason in _drain(self.model):
                 self._reject(topic, field, f"{value!r}: {reason}", k)
+            for topic, values in outputs.items():
+                stamp = k - 1 if topic in self.lagged else k
+                plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * self._frame_dt_ns,
+                                                 values)
+                if frame.fixed_point:
+                    overflows += self._quant[topic].apply(plain)
+                encoded.append((topic, self._codec[topic].encode(plain)))
         except Exception as e:
             self.error = f"{self.participant} at frame {k}: {type(e).__name__}: {e}"
             self.get_logger().error(self.error + "\n" + traceback.format_exc())
             self._send_done(k)
             return
-        overflows = 0
-        for topic, values in outputs.items():
-            stamp = k - 1 if topic in self.lagged else k
-            msg = self._conv_out[topic].to_msg(stamp, t_ns - (k - stamp) * self._frame_dt_ns,
-                                               values)
-            if frame.fixed_point:
-                overflows += self._quant[topic].apply(msg)
-            self._pub[topic].publish(msg)
+        for topic, raw in encoded:
+            self._pub[topic].publish(raw)
         if self.checkpointing:
+            self._recent[k] = encoded
+            self._recent.pop(k - MAX_WINDOW - 1, None)
             self._checkpoint(k)
         self._send_done(k, time.perf_counter() - start, overflows)
 
-    def _input_values(self, inp: InputSpec, msg, k: int):
-        if msg is None:
+    def _input_values(self, inp: InputSpec, raw, k: int):
+        if raw is None:
             return None
-        values = self._conv_in[inp.topic].from_msg(msg)
+        try:
+            values = self._codec[inp.topic].fields(raw)
+        except CodecError as e:
+            if not inp.untrusted:
+                raise
+            self._reject(inp.topic, "", str(e), k)
+            return self._last_valid.get(inp.topic)
         if inp.untrusted:
             bad = _non_finite(values)
             if bad:
@@ -280,13 +302,8 @@ class SectionNode(Node):
         return values
 
     def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0):
-        done = self._done_cls()
-        done.frame = k
-        done.participant = self.participant
-        done.compute_s = compute_s
-        done.overflows = overflows
-        done.error = self.error or ""
-        self._done_pub.publish(done)
+        self._done_pub.publish(done(k, self.participant, compute_s, overflows,
+                                    self.error or ""))
 
     # ---- commands -------------------------------------------------------------------
     def _on_service(self, svc: ServiceSpec, req, resp):

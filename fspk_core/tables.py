@@ -74,41 +74,41 @@ class _Grid:
         step = [0 if one else st for one, st in zip(self.single, self.strides)]
         self.offsets = [sum(step[d] for d in range(n) if (c >> d) & 1) for c in range(1 << n)]
         self.offsets_arr = np.array(self.offsets, dtype=np.intp)
-        self.bp = [a.tolist() for a in axes]
         self.inner = [a[1:-1] for a in axes]
-        self.inner_list = [b[1:-1] for b in self.bp]
+        self.locate = [_zero if one else _locator(a.tolist())
+                       for one, a in zip(self.single, axes)]
+        self.point = _unrolled(self) if n <= 3 else self._generic_point
 
-    def __call__(self, x):
+    def __call__(self, x, in_scale=None, out_scale=1.0):
         """One point (scalars or arrays of one element: the result has the largest of their
-        shapes) or a batch."""
+        shapes) or a batch. Arguments are divided by `in_scale`, the result multiplied by
+        `out_scale` (unit conversion), on either path in the same order."""
         xs = []
         shape = ()
         for v in x:
             if v.__class__ is np.ndarray:
                 if v.size != 1:
-                    return self.batch(x)
+                    return self.batch(x, in_scale, out_scale)
                 if v.ndim > len(shape):
                     shape = v.shape
-                xs.append(float(v.reshape(-1)[0]))
+                xs.append(v.item())
             else:
                 xs.append(float(v))
+        if in_scale is not None:
+            xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
         out = self.point(xs)
+        if out_scale != 1.0:
+            out = out * out_scale
         if shape == (1,):
             return np.array([out])
         return np.full(shape, out) if shape else np.float64(out)
 
-    def point(self, xs):
+    def _generic_point(self, xs):
         base = 0
         ts = []
-        for d in range(self.n):
-            if self.single[d]:
-                ts.append(0.0)
-                continue
-            bp = self.bp[d]
-            xc = min(max(xs[d], bp[0]), bp[-1])
-            i = bisect_right(self.inner_list[d], xc)
-            lo = bp[i]
-            ts.append((xc - lo) / (bp[i + 1] - lo))
+        for d, loc in enumerate(self.locate):
+            i, t = loc(xs[d])
+            ts.append(t)
             base += i * self.strides[d]
         flat = self.flat_list
         vals = [flat[base + o] for o in self.offsets]
@@ -117,8 +117,10 @@ class _Grid:
             vals = [vals[j] * u + vals[j + 1] * t for j in range(0, len(vals), 2)]
         return vals[0]
 
-    def batch(self, x):
+    def batch(self, x, in_scale=None, out_scale=1.0):
         xs = [np.asarray(v, dtype=float) for v in x]
+        if in_scale is not None:
+            xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
         shape = xs[0].shape
         if any(v.shape != shape for v in xs):
             xs = np.broadcast_arrays(*xs)
@@ -138,4 +140,67 @@ class _Grid:
         for t in ts:
             pairs = vals.reshape((-1, 2) + shape)
             vals = pairs[:, 0] * (1.0 - t) + pairs[:, 1] * t
-        return vals[0]
+        return vals[0] if out_scale == 1.0 else vals[0] * out_scale
+
+
+def _zero(x):
+    return 0, 0.0
+
+
+def _locator(bp: list[float]):
+    """x -> (cell index, fraction in the cell), x clamped to the breakpoints."""
+    inner, first, last = bp[1:-1], bp[0], bp[-1]
+
+    def locate(x):
+        xc = min(max(x, first), last)
+        i = bisect_right(inner, xc)
+        lo = bp[i]
+        return i, (xc - lo) / (bp[i + 1] - lo)
+    return locate
+
+
+def _unrolled(grid):
+    """The point lookup of a 1-, 2- or 3-D table written out: the generic loop's arithmetic,
+    in its order (so the bits stay the batch path's), without its lists (2-4x faster)."""
+    f, o = grid.flat_list, grid.offsets
+    s, loc = grid.strides, grid.locate
+    if grid.n == 1:
+        l0, = loc
+        o0, o1 = o
+
+        def point(xs):
+            i, t = l0(xs[0])
+            return f[i + o0] * (1.0 - t) + f[i + o1] * t
+    elif grid.n == 2:
+        l0, l1 = loc
+        s0, s1 = s
+        o0, o1, o2, o3 = o
+
+        def point(xs):
+            i, t = l0(xs[0])
+            j, r = l1(xs[1])
+            b = i * s0 + j * s1
+            u = 1.0 - t
+            a0 = f[b + o0] * u + f[b + o1] * t
+            a1 = f[b + o2] * u + f[b + o3] * t
+            return a0 * (1.0 - r) + a1 * r
+    else:
+        l0, l1, l2 = loc
+        s0, s1, s2 = s
+        o0, o1, o2, o3, o4, o5, o6, o7 = o
+
+        def point(xs):
+            i, t = l0(xs[0])
+            j, r = l1(xs[1])
+            k, q = l2(xs[2])
+            b = i * s0 + j * s1 + k * s2
+            u = 1.0 - t
+            a0 = f[b + o0] * u + f[b + o1] * t
+            a1 = f[b + o2] * u + f[b + o3] * t
+            a2 = f[b + o4] * u + f[b + o5] * t
+            a3 = f[b + o6] * u + f[b + o7] * t
+            v = 1.0 - r
+            c0 = a0 * v + a1 * r
+            c1 = a2 * v + a3 * r
+            return c0 * (1.0 - q) + c1 * q
+    return point

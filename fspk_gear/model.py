@@ -64,7 +64,9 @@ class GearModel(SectionModel):
         return float(np.ravel((f(np.array([y])) - f(np.array([y - d]))) / d)[0])
 
     def _per_leg(self, nose, main, x):
-        return np.stack([nose(x[:, 0]), main(x[:, 1]), main(x[:, 2])], axis=1)
+        out = np.empty_like(x)          # (filling columns: np.stack costs 3x as much at N = 1)
+        out[:, 0], out[:, 1], out[:, 2] = nose(x[:, 0]), main(x[:, 1]), main(x[:, 2])
+        return out
 
     def tire_force(self, y):
         """(5.2.4)-(5.2.6); zero off the ground; stiff past T:MAX (the tire bottoms)."""

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from fspk_core.cdr import codec
 from fspk_core.fixed_point import Attribute, FieldQuantizer, load_pool
 from fspk_core.integrators import AB2
 from fspk_core.tables import Table, TableError
@@ -112,18 +113,18 @@ def test_every_table_a1_symbol_is_in_the_pool():
 
 
 def test_field_quantizer_converts_units_and_counts_overflows():
-    from fspk_msgs.msg import AirData
     fq = FieldQuantizer("airframe/air")
-    m = AirData(rho=1.225,           # SI kg/m^3 -> 0.12492 kgf s^2/m^4
-                alpha_ref_deg=5.0,
-                qbar_s=3.0e6,        # N: 3e6 / g = 305915 kgf, inside QS's J-5 range
-                tas=300.0)           # J7: +-256 m/s -> overflow
+    m = codec("fspk_msgs/msg/AirData").plain(0, 0, {
+        "rho": 1.225,                # SI kg/m^3 -> 0.12492 kgf s^2/m^4
+        "alpha_ref_deg": 5.0,
+        "qbar_s": 3.0e6,             # N: 3e6 / g = 305915 kgf, inside QS's J-5 range
+        "tas": 300.0})               # J7: +-256 m/s -> overflow
     n = fq.apply(m)
     assert n == 1 and fq.overflows == {"TAS": 1}
-    assert m.tas == pytest.approx((2 ** 15 - 1) / 128)
-    assert m.rho == pytest.approx(1.225, rel=1e-4) and m.rho != 1.225
-    assert m.alpha_ref_deg == round(5.0 * 256) / 256
+    assert m["tas"] == pytest.approx((2 ** 15 - 1) / 128)
+    assert m["rho"] == pytest.approx(1.225, rel=1e-4) and m["rho"] != 1.225
+    assert m["alpha_ref_deg"] == round(5.0 * 256) / 256
     assert fq.apply(m) == 0                # the saturated value is in range
-    m.tas = -300.0
+    m["tas"] = -300.0
     fq.apply(m)
     assert fq.overflows == {"TAS": 2}

@@ -147,14 +147,19 @@ def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs,
     holds the most state; the cockpit reads a plug-in's (untrusted) topic."""
     out = tmp_path / "hold"
     p = start_run(out, duration="13", extra=["--policy", "hold"])
-    wait_for_bytes(out / "run" / "run.mcap", 1_500_000)
-    for victim in ("airframe", "cockpit"):
-        os.kill(node_pid(victim), signal.SIGKILL)
-        log = out / "logs" / f"{victim}.log"
-        t0 = time.monotonic()
-        while "rejoined at frame" not in log.read_text() and time.monotonic() - t0 < 60:
-            time.sleep(0.1)
-    _, err = p.communicate(timeout=240)
+    try:
+        wait_for_bytes(out / "run" / "run.mcap", 1_500_000)
+        # The cockpit dies just after the airframe is back: before the airframe has read
+        # the cockpit's last outputs, which the restarted cockpit then sends again.
+        for victim in ("airframe", "cockpit"):
+            os.kill(node_pid(victim), signal.SIGKILL)
+            log = out / "logs" / f"{victim}.log"
+            t0 = time.monotonic()
+            while "rejoined at frame" not in log.read_text() and time.monotonic() - t0 < 60:
+                time.sleep(0.1)
+        _, err = p.communicate(timeout=240)
+    finally:
+        p.kill()
     for victim in ("airframe", "cockpit"):
         assert f"{victim}: process exited with status -9; restarting it" in err
     s = json.loads((out / "summary.json").read_text())
