@@ -9,6 +9,7 @@ can be replayed. No physics here.
 from __future__ import annotations
 
 import array
+import gc
 import json
 import pickle
 import time
@@ -143,6 +144,10 @@ class SectionNode(Node):
             return
         self.ready_sent = True
         self._ready_timer.cancel()
+        # What start-up built (modules, tables, the model) leaves the garbage collector's
+        # sight: a full collection then scans only what frames allocate, and pauses a
+        # frame for a few ms instead of tens (docs/performance.md).
+        gc.freeze()
         self._send_done(READY)
         self._pump()
 
