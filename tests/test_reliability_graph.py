@@ -72,10 +72,23 @@ def test_replay_as_drives_the_instruments_from_the_recording(runs, tmp_path):
     assert bad.returncode == 2 and "unknown section" in bad.stderr
 
 
-def start_run(out, duration="40", extra=()):
-    return subprocess.Popen([sys.executable, "-m", "fspk_core.cli", "run", SCENARIO,
-                             "--duration", duration, "--out", str(out), *extra],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+@pytest.fixture
+def start_run():
+    """Start `fspk run` in the background; whatever a failed test leaves running is killed
+    (its nodes follow it: PR_SET_PDEATHSIG)."""
+    started = []
+
+    def start(out, duration="40", extra=()):
+        p = subprocess.Popen([sys.executable, "-m", "fspk_core.cli", "run", SCENARIO,
+                              "--duration", duration, "--out", str(out), *extra],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        started.append(p)
+        return p
+    yield start
+    for p in started:
+        if p.poll() is None:
+            p.kill()
+            p.communicate()
 
 
 def wait_for_bytes(path: Path, size: int, timeout=90.0):
@@ -87,7 +100,7 @@ def wait_for_bytes(path: Path, size: int, timeout=90.0):
     raise AssertionError(f"{path} never grew past {size} bytes")
 
 
-def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path):
+def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path, start_run):
     p = start_run(tmp_path / "int")
     wait_for_bytes(tmp_path / "int" / "run" / "run.mcap", 2_000_000)
     p.send_signal(signal.SIGINT)
@@ -97,7 +110,7 @@ def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path):
     assert len(rec.frames["airframe/state"]) > 50
 
 
-def test_sigkill_then_bag_recover(tmp_path):
+def test_sigkill_then_bag_recover(tmp_path, start_run):
     p = start_run(tmp_path / "kill")
     wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 3_000_000)
     p.kill()
@@ -130,7 +143,7 @@ def node_pid(participant: str, timeout=60.0) -> int:
     raise AssertionError(f"no node process of {participant}")
 
 
-def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path):
+def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path, start_run):
     p = start_run(tmp_path / "abort")
     wait_for_bytes(tmp_path / "abort" / "run" / "run.mcap", 2_000_000)
     os.kill(node_pid("gear"), signal.SIGKILL)
@@ -141,25 +154,23 @@ def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path):
     assert len(load_recording(tmp_path / "abort").frames["gear/loads"]) == s["frames"]
 
 
-def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs, tmp_path):
+def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs, tmp_path,
+                                                                           start_run):
     """Killed mid-run and restarted by fspk run, a section rejoins the running frame from its
     last checkpoint: every topic of every frame equals the uninterrupted run's. The airframe
     holds the most state; the cockpit reads a plug-in's (untrusted) topic."""
     out = tmp_path / "hold"
     p = start_run(out, duration="13", extra=["--policy", "hold"])
-    try:
-        wait_for_bytes(out / "run" / "run.mcap", 1_500_000)
-        # The cockpit dies just after the airframe is back: before the airframe has read
-        # the cockpit's last outputs, which the restarted cockpit then sends again.
-        for victim in ("airframe", "cockpit"):
-            os.kill(node_pid(victim), signal.SIGKILL)
-            log = out / "logs" / f"{victim}.log"
-            t0 = time.monotonic()
-            while "rejoined at frame" not in log.read_text() and time.monotonic() - t0 < 60:
-                time.sleep(0.1)
-        _, err = p.communicate(timeout=240)
-    finally:
-        p.kill()
+    wait_for_bytes(out / "run" / "run.mcap", 1_500_000)
+    # The cockpit dies just after the airframe is back: before the airframe has read the
+    # cockpit's last outputs, which the restarted cockpit then sends again.
+    for victim in ("airframe", "cockpit"):
+        os.kill(node_pid(victim), signal.SIGKILL)
+        log = out / "logs" / f"{victim}.log"
+        t0 = time.monotonic()
+        while "rejoined at frame" not in log.read_text() and time.monotonic() - t0 < 60:
+            time.sleep(0.1)
+    _, err = p.communicate(timeout=240)
     for victim in ("airframe", "cockpit"):
         assert f"{victim}: process exited with status -9; restarting it" in err
     s = json.loads((out / "summary.json").read_text())
