@@ -12,7 +12,7 @@ import numpy as np
 from fspk_core.aircraft import Constants
 from fspk_core.model import FrameInfo, SectionModel
 from fspk_core.protocol import InputSpec
-from fspk_core.units import KT
+from fspk_core.units import KT, RAD2DEG
 
 SIGNALS = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
            "aileron_trim", "rudder_trim", "steering")
@@ -30,6 +30,7 @@ class PilotModel(SectionModel):
                  inputs: dict | None = None, brakes_after_touchdown_s: float | None = None,
                  rotate: dict | None = None):
         self.c, self.n = constants, n
+        self.rotating = np.zeros(n, dtype=bool)        # past V_R (rotate: pulling up)
         self.hold_trim = hold_trim
         self.history = {}
         for name, points in (inputs or {}).items():
@@ -62,9 +63,8 @@ class PilotModel(SectionModel):
             # from V_R the pilot pulls toward the take-off attitude and holds it
             vr = self.rotate["vr_kt"] * KT
             pull = np.clip(self.rotate.get("gain_per_deg", 0.08) * (
-                self.rotate["pitch_deg"] - np.degrees(inputs["state"]["theta"])), -0.5, 1.0)
-            self.rotating = getattr(self, "rotating", np.zeros(self.n, dtype=bool)) | (
-                inputs["air"]["eas"] >= vr)
+                self.rotate["pitch_deg"] - inputs["state"]["theta"] * RAD2DEG), -0.5, 1.0)
+            self.rotating = self.rotating | (inputs["air"]["eas"] >= vr)
             out["column"] = np.where(self.rotating, pull, out["column"])
         gear = inputs["gear"]
         if self.brake_delay is not None and gear is not None:

@@ -8,7 +8,7 @@ import numpy as np
 
 from .bag import deserialize, read_messages
 from .topics import TOPICS, full
-from .units import KT
+from .units import KT, RAD2DEG
 
 SERIES_TOPICS = ("frame", "airframe/state", "airframe/air", "airframe/trim", "cockpit/controls",
                  "engine/outputs", "gear/loads", "aero/coefficients", "instruments/signals",
@@ -71,16 +71,16 @@ def metrics(series, runway: dict) -> dict:
     ia = _at(series, "airframe/air", run)
     ins = series.get("instruments/signals")
     m = {}
-    phi = np.degrees(st["phi"][i])
+    phi = st["phi"][i] * RAD2DEG
     m["max_abs_bank_deg"] = float(np.max(np.abs(phi)))
     m["max_alpha_deg"] = float(np.max(air["alpha_ref_deg"][ia]))
     m["max_abs_beta_deg"] = float(np.max(np.abs(air["beta_ref_deg"][ia])))
-    m["max_abs_pitch_rate_deg_s"] = float(np.max(np.abs(np.degrees(st["q"][i]))))
+    m["max_abs_pitch_rate_deg_s"] = float(np.max(np.abs(st["q"][i])) * RAD2DEG)
     m["min_height_m"] = float(np.min(st["h"][i]))
     m["max_height_m"] = float(np.max(st["h"][i]))
     m["final_tas_kt"] = float(air["tas"][ia][-1] / KT)
     gspeed = np.hypot(st["x_e_dot"][i], st["y_e_dot"][i])
-    m["final_gamma_deg"] = float(np.degrees(np.arctan2(-st["z_e_dot"][i][-1],
+    m["final_gamma_deg"] = float(RAD2DEG * (np.arctan2(-st["z_e_dot"][i][-1],
                                                        max(gspeed[-1], 1e-6))))
     m["max_abs_y_m"] = float(np.max(np.abs(st["y_e"][i])))
     if gear is not None:

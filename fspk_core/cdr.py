@@ -2,7 +2,8 @@
 
 The section nodes subscribe raw and publish bytes: building and reading a rclpy message
 (property setters, a Header and a Time object each) cost more than a section's model at
-N = 1 (docs/performance.md). A `Codec` is compiled from the .msg file: runs of fixed-size
+N = 1 (docs/performance.md). A `Codec` is compiled from the message class's field types
+(nested messages expanded): runs of fixed-size
 fields become one `struct` (little-endian CDR, each field aligned to its size from byte 4,
 zero padding), strings and sequences are read one by one. rclpy and rosbags read what it
 writes as the message rclpy would have written, and it reads what rclpy writes
@@ -65,15 +66,17 @@ def frame_of(raw: bytes) -> int:
     without decoding the rest."""
     if raw[:2] != ENCAPSULATION[:2]:
         raise CodecError("not little-endian CDR")
-    (length,) = struct.unpack_from("<I", raw, 4 + 8)
-    pos = (8 + 4 + length + 7) & ~7
-    (frame,) = struct.unpack_from("<Q", raw, 4 + pos)
+    try:
+        (length,) = struct.unpack_from("<I", raw, 4 + 8)
+        (frame,) = struct.unpack_from("<Q", raw, 4 + _align(8 + 4 + length, 8))
+    except struct.error as e:
+        raise CodecError(f"unreadable message ({e})") from None
     return frame
 
 
 def _flatten(type_name: str, prefix: str = ""):
-    """(wire name, base type, None | array length | -1 for a sequence, model field, index
-    in it) of every leaf of a message, nested messages expanded in order."""
+    """(dotted name, base type, None | array length | -1 for a sequence) of every leaf of a
+    message, nested messages expanded in order."""
     from . import ros
     cls = ros.msg_class(type_name)
     for field, rostype in cls.get_fields_and_field_types().items():
@@ -122,8 +125,9 @@ class Codec:
                 self.kinds[top] = (dtype, True, leaves + [name])
             else:
                 self.kinds[name] = (dtype, length is not None, None)
-        self.defaults = {n: ("" if t == "string" else [] if length == -1 else
-                             [_zero(t)] * length if length else _zero(t))
+        # immutable: `plain` copies this dict shallowly for every message
+        self.defaults = {n: ("" if t == "string" else () if length == -1 else
+                             (_zero(t),) * length if length else _zero(t))
                          for n, t, length in items}
 
     # ---- decoding -------------------------------------------------------------------

@@ -106,7 +106,8 @@ class ClockNode(Node):
                                                 ros.LATCHED_QOS)
         self.clock_pub = self.create_publisher(Clock, "/clock", ros.VOLATILE_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
-        self._done_codec = codec("fspk_msgs/msg/Done")
+        self._done_codec, self._frame_codec = codec("fspk_msgs/msg/Done"), codec(
+            "fspk_msgs/msg/Frame")
         self.create_subscription(Done, full(namespace, "done"), self._on_done, ros.PROTOCOL_QOS,
                                  raw=True)
         if config.policy == "hold":
@@ -352,7 +353,7 @@ class ClockNode(Node):
 
     def _publish_frame(self, k: int, mode: int):
         t_ns = k * self.dt_ns
-        c = codec("fspk_msgs/msg/Frame")
+        c = self._frame_codec
         raw = c.encode(c.plain(k, t_ns, {"t": t_ns * 1e-9, "dt": self.cfg.dt, "mode": mode,
                                          "fixed_point": self.cfg.fixed_point,
                                          "run_frame": self.run_frame if mode == MODE_RUN else 0}))

@@ -126,8 +126,9 @@ class FieldQuantizer:
         self.overflows: dict[str, int] = {}
 
     def apply(self, plain: dict) -> int:
-        """Quantize the pool fields of a message's plain values ({field: float or list},
-        fspk_core.cdr) in place; returns this call's overflow count."""
+        """Quantize the pool fields of a message's plain values ({field: float or
+        sequence}, fspk_core.cdr), replacing them in `plain`; returns this call's overflow
+        count."""
         count = 0
         for symbol, name, index, scale, attr in self.items:
             value = plain[name] if index is None else plain[name][index]
@@ -139,5 +140,5 @@ class FieldQuantizer:
             if index is None:
                 plain[name] = out
             else:
-                plain[name][index] = out
+                plain[name] = (*plain[name][:index], out, *plain[name][index + 1:])
         return count

@@ -50,7 +50,6 @@ class Launcher:
         self.on_start = on_start       # called with the launcher once the clock exists
         self.procs: dict[str, subprocess.Popen] = {}
         self.restarts = restarts       # policy hold: restarts of a died process, each
-        self.restarted: dict[str, int] = {}
         self._stop = False
         self.clock: ClockNode | None = None
         self.context = None
@@ -136,13 +135,13 @@ class Launcher:
             if code is None or self.clock.finished:
                 continue
             text = f"{name}: process exited with status {code}"
-            count = self.restarted.get(name, 0)
+            count = self.clock.result.restarts.get(name, 0)
             if self.clock_cfg.policy == "abort" or count >= self.restarts:
                 self.clock._diagnose(2, text, [name])
                 again = f" (restarted {count} times)" if count else ""
                 self.clock._finish(False, text + again, name)
                 return
-            self.restarted[name] = self.clock.result.restarts[name] = count + 1
+            self.clock.result.restarts[name] = count + 1
             self.clock._diagnose(1, f"{text}; restarting it (policy hold, restart {count + 1} "
                                     f"of {self.restarts})", [name])
             self.clock.get_logger().warning(f"{text}; restarting it")

@@ -134,7 +134,7 @@ class InputGate:
     def __post_init__(self):
         for inp in self.inputs:
             self._buffers.setdefault(inp.topic, {})
-        self._untrusted = {inp.topic for inp in self.inputs if inp.untrusted}
+        self.untrusted = {inp.topic for inp in self.inputs if inp.untrusted}
 
     def put(self, topic: str, stamp: int, msg: object) -> str | None:
         """Buffer a message; returns why it was refused, or None."""
@@ -143,7 +143,7 @@ class InputGate:
             return f"stamped {stamp}, older than the oldest frame still needed ({self._oldest})"
         if stamp in buf:
             return f"a second message stamped {stamp}"
-        if topic in self._untrusted:
+        if topic in self.untrusted:
             last = self._last.get(topic)
             if last is not None and stamp > last + 1:
                 return f"stamped {stamp} right after {last}: skips a frame (a wrong stamp)"

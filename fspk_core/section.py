@@ -43,7 +43,6 @@ class SectionNode(Node):
         self.model = model
         self._build = build
         self.inputs = (FRAME_INPUT,) + tuple(model_cls.inputs)
-        self._untrusted = {i.topic for i in self.inputs if i.untrusted}
         self.gate = InputGate(self.inputs)
         self.lagged = set(model_cls.lagged_outputs)
         self.next_k = 0
@@ -61,7 +60,6 @@ class SectionNode(Node):
         # policy hold: the encoded outputs of the last frames, in the checkpoint, sent again
         # after a restart for a consumer whose producer died before it read them
         self._recent: dict[int, list[tuple[str, bytes]]] = {}
-        self._frame_dt_ns = 0
         # Raw in and out: fspk_core.cdr reads and writes the bytes (rclpy's message objects
         # cost more than a model at N = 1).
         self._codec = {}
@@ -202,10 +200,10 @@ class SectionNode(Node):
     def _on_input(self, topic: str, raw: bytes):
         try:
             stamp = frame_of(raw)
-        except (ValueError, IndexError) as e:      # not CDR a user's node could send
+        except CodecError as e:                    # not CDR a user's node could send
             self._reject(topic, "frame", f"unreadable message: {e}")
             return
-        if (topic in self._untrusted and stamp >= self.next_k + MAX_WINDOW
+        if (topic in self.gate.untrusted and stamp >= self.next_k + MAX_WINDOW
                 and not (self.rejoining and not self.ready_sent)):
             # Until this node is done with next_k the clock ticks at most next_k - 1 + window,
             # so no producer can be further ahead (a restarted node learns its frame from the
@@ -213,7 +211,7 @@ class SectionNode(Node):
             self._reject(topic, "frame", f"stamped {stamp}, ahead of frame {self.next_k} by "
                                          f"more than the clock's window")
             return
-        if self.gate.held(topic, stamp) == raw or (topic not in self._untrusted
+        if self.gate.held(topic, stamp) == raw or (topic not in self.gate.untrusted
                                                    and self.gate.stale(stamp)):
             return              # a restarted producer redoing or resending a frame (hold)
         reason = self.gate.put(topic, stamp, raw)
@@ -245,7 +243,7 @@ class SectionNode(Node):
         start = time.perf_counter()
         got = self.gate.take(k)
         f = self._codec["frame"].values(got.pop("frame"))
-        self._frame_dt_ns = int(round(f["dt"] * 1e9))
+        dt_ns = int(round(f["dt"] * 1e9))
         frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
                           fixed_point=f["fixed_point"], run_frame=f["run_frame"])
         t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
@@ -268,7 +266,7 @@ class SectionNode(Node):
                 self._reject(topic, field, f"{value!r}: {reason}", k)
             for topic, values in outputs.items():
                 stamp = k - 1 if topic in self.lagged else k
-                plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * self._frame_dt_ns,
+                plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * dt_ns,
                                                  values)
                 if frame.fixed_point:
                     overflows += self._quant[topic].apply(plain)
