@@ -8,9 +8,9 @@ from __future__ import annotations
 import argparse
 import json
 
-from fspk_core.clock import ClockConfig
-from fspk_core.launcher import Launcher, NodeSpec
-from fspk_core.relay import report_dataflow
+from fspk_core.runtime.clock import ClockConfig
+from fspk_core.runtime.launcher import Launcher, NodeSpec
+from fspk_core.runtime.relay import report_dataflow
 
 
 def measure(composed: bool, frames: int, window: int) -> float:

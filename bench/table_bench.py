@@ -7,7 +7,7 @@ from collections import defaultdict
 
 import numpy as np
 
-from fspk_core.aircraft import aircraft_dir, load_tables
+from fspk_core.data.aircraft import aircraft_dir, load_tables
 
 
 def main(repeat: int = 2000):

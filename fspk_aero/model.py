@@ -4,16 +4,16 @@ Order of work in a frame: WINGBODY (6.3), AERO:DYN (6.4), GROUND (6.9) and the d
 (6.1.5), then HTAIL (6.5) with the downwash that left the wing Delta T_H ago, VTAIL (6.6) with
 the sidewash of Delta T_V ago, SPOILER (6.7), AILERON (6.8), and the sums with the CG
 corrections AERO:LNG (6.1.1-6.1.4) and AERO:LTD (6.2.1-6.2.5). Tables take SI arguments and
-return SI (fspk_core.aircraft.UnitTable); the report's tables are in degrees.
+return SI (fspk_core.data.aircraft.UnitTable); the report's tables are in degrees.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.aircraft import Constants, load_tables
-from fspk_core.model import FrameInfo, SectionModel, flag_values
-from fspk_core.protocol import InputSpec
-from fspk_core.units import DEG
+from fspk_core.data.aircraft import Constants, load_tables
+from fspk_core.contract.model import FrameInfo, SectionModel, flag_values
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import DEG
 
 from .delay import DelayLine
 

@@ -1,5 +1,5 @@
 """The aerodynamic-model node."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .model import AeroModel
 

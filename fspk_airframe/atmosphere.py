@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.units import G0
+from fspk_core.numerics.units import G0
 
 T0, P0, RHO0 = 288.15, 101325.0, 1.225
 R_AIR, GAMMA = 287.05287, 1.4

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 from rclpy.node import Node
 
-from fspk_core import ros
-from fspk_core.aircraft import load_constants
-from fspk_core.protocol import ParticipantSpec
-from fspk_core.topics import full
+from fspk_core.runtime import ros
+from fspk_core.data.aircraft import load_constants
+from fspk_core.contract.protocol import ParticipantSpec
+from fspk_core.runtime.topics import full
 
 
 class ConstantsNode(Node):

@@ -10,11 +10,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.aircraft import Constants
-from fspk_core.integrators import AB2
-from fspk_core.model import CommandError, FrameInfo, SectionModel, ServiceSpec, flag_values
-from fspk_core.protocol import InputSpec
-from fspk_core.units import KT
+from fspk_core.data.aircraft import Constants
+from fspk_core.numerics.integrators import AB2
+from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec, flag_values
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import KT
 
 from . import tasks
 from .trim import InitialValues, TrimSet, load_trim_gains

@@ -1,5 +1,5 @@
 """The airframe-motion node: AirframeModel in the frame (options: initial, seeds)."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .model import AirframeModel
 from .trim import InitialValues

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.units import G0, RAD2DEG
+from fspk_core.numerics.units import G0, RAD2DEG
 
 from .atmosphere import H_MAX, H_MIN, RHO0, atmosphere
 

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 import numpy as np
 import yaml
 
-from fspk_core.aircraft import Constants
-from fspk_core.model import CommandError
+from fspk_core.data.aircraft import Constants
+from fspk_core.contract.model import CommandError
 from fspk_core.paths import CONFIG
-from fspk_core.units import DEG, FT, G0, KT, NM
+from fspk_core.numerics.units import DEG, FT, G0, KT, NM
 
 GROUND_START_KT = 30.0
 

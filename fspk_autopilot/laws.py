@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.model import FrameInfo, SectionModel
-from fspk_core.protocol import InputSpec
-from fspk_core.units import DEG, KT
+from fspk_core.contract.model import FrameInfo, SectionModel
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import DEG, KT
 
 ZERO = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator", "aileron",
         "rudder")

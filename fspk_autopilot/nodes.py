@@ -1,6 +1,6 @@
-"""Making the plug-in nodes (kinds "scas", "dcs", "pilot"; see fspk_core.registry)."""
-from fspk_core.protocol import ParticipantSpec
-from fspk_core.section import SectionNode
+"""Making the plug-in nodes (kinds "scas", "dcs", "pilot"; see fspk_core.runtime.registry)."""
+from fspk_core.contract.protocol import ParticipantSpec
+from fspk_core.runtime.section import SectionNode
 
 
 def law_kind(cls):

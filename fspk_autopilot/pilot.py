@@ -9,10 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.aircraft import Constants
-from fspk_core.model import FrameInfo, SectionModel
-from fspk_core.protocol import InputSpec
-from fspk_core.units import KT, RAD2DEG
+from fspk_core.data.aircraft import Constants
+from fspk_core.contract.model import FrameInfo, SectionModel
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import KT, RAD2DEG
 
 SIGNALS = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
            "aileron_trim", "rudder_trim", "steering")

@@ -1,5 +1,5 @@
 """The scripted-pilot plug-in node (cockpit/pilot)."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .pilot import PilotModel
 

@@ -8,9 +8,8 @@ import math
 import numpy as np
 import yaml
 
-from fspk_core.model import FrameInfo, SectionModel
+from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
-from fspk_core.protocol import ParticipantSpec
 
 SIGNALS = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
            "aileron_trim", "rudder_trim", "steering")
@@ -68,23 +67,3 @@ class JoystickModel(SectionModel):
         axes, buttons = self.latest if self.latest is not None else ((), ())
         values = self.pilot(axes, buttons)
         return {"cockpit/pilot": {k: np.atleast_1d(v) for k, v in values.items()}}
-
-
-def make_node(namespace, participant, options, context):
-    from sensor_msgs.msg import Joy
-
-    from fspk_core import ros
-    from fspk_core.section import SectionNode
-    from fspk_core.topics import full
-    model = JoystickModel()
-    node = SectionNode(JoystickModel, namespace=namespace, model=model,
-                       participant=participant, context=context)
-
-    def on_joy(msg):
-        model.latest = (list(msg.axes), list(msg.buttons))
-    node.create_subscription(Joy, full(namespace, "cockpit/joy"), on_joy, ros.VOLATILE_QOS)
-    return node
-
-
-def participant_spec(participant, options):
-    return ParticipantSpec(participant, (), JoystickModel.outputs)

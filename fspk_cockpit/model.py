@@ -10,10 +10,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.aircraft import Constants, load_tables
-from fspk_core.model import CommandError, FrameInfo, SectionModel, ServiceSpec
-from fspk_core.protocol import InputSpec
-from fspk_core.units import DEG
+from fspk_core.data.aircraft import Constants, load_tables
+from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import DEG
 
 from .switch import FlagSet
 

@@ -1,5 +1,5 @@
 """The cockpit node (options: flags, the initial flag values)."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .model import CockpitModel
 from .switch import FlagSet

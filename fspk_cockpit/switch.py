@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import yaml
 
-from fspk_core.model import CommandError
+from fspk_core.contract.model import CommandError
 from fspk_core.paths import CONFIG
 
 FLAGS_FILE = CONFIG / "flags.yaml"

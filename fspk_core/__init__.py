@@ -1,2 +1,2 @@
-"""fspk_core: what every FSPK-I section shares (frame protocol, clock, section runtime,
-fixed-point pool, tables, integrators, aircraft data, launcher, CLI, bags)."""
+"""fspk_core: what every FSPK-I section shares, in sub-packages by layer (lowest first):
+numerics, contract, data, runtime, recording, testing, commands (docs/architecture.md)."""

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.aircraft import Constants, load_tables
-from fspk_core.model import CommandError, FrameInfo, SectionModel, ServiceSpec
-from fspk_core.protocol import InputSpec
+from fspk_core.data.aircraft import Constants, load_tables
+from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.contract.protocol import InputSpec
 
 MAX_ENGINES = 4
 CJ_CAP_FACTOR = 2.0        # C_j is capped at this times CJBND (finite at q = 0)

@@ -1,5 +1,5 @@
 """The engine node."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .model import EngineModel
 

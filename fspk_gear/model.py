@@ -13,10 +13,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from fspk_core.aircraft import Constants, load_tables
-from fspk_core.model import FrameInfo, SectionModel
-from fspk_core.protocol import InputSpec
-from fspk_core.units import G0
+from fspk_core.data.aircraft import Constants, load_tables
+from fspk_core.contract.model import FrameInfo, SectionModel
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import G0
 
 SUBSTEPS = 8
 LEGS = ("N", "L", "R")

@@ -1,5 +1,5 @@
 """The landing-gear node."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .model import GearModel
 

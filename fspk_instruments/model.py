@@ -8,11 +8,11 @@ from __future__ import annotations
 import numpy as np
 import yaml
 
-from fspk_core.aircraft import Constants
-from fspk_core.model import FrameInfo, SectionModel, flag_values
+from fspk_core.data.aircraft import Constants
+from fspk_core.contract.model import FrameInfo, SectionModel, flag_values
 from fspk_core.paths import CONFIG
-from fspk_core.protocol import InputSpec
-from fspk_core.units import FT, G0, KT, NM, RAD2DEG
+from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.units import FT, G0, KT, NM, RAD2DEG
 
 from .gyro_horizon import GyroHorizon
 

@@ -1,5 +1,5 @@
 """The instruments node (options: gyro_horizon)."""
-from fspk_core.section import section_kind
+from fspk_core.runtime.section import section_kind
 
 from .model import InstrumentsModel, load_settings
 

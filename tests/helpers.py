@@ -2,9 +2,9 @@
 import numpy as np
 
 from fspk_airframe.trim import InitialValues
-from fspk_core.aircraft import load_constants
-from fspk_core.assembly import section_models
-from fspk_core.core import MODE_INIT, CoreLoop
+from fspk_core.data.aircraft import load_constants
+from fspk_core.commands.assembly import section_models
+from fspk_core.runtime.core import MODE_INIT, CoreLoop
 
 QSTOL = load_constants("qstol")
 APPROACH = InitialValues(tas_kt=78.0, gamma_deg=-6.0, x0_nm=-0.7, h0_ft=500.0, flap_deg=80.0)

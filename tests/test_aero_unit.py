@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from fspk_aero.model import AeroModel
-from fspk_core.check import check_aircraft
-from fspk_core.core import normalize
-from fspk_core.model import FrameInfo
+from fspk_core.commands.check import check_aircraft
+from fspk_core.runtime.core import normalize
+from fspk_core.contract.model import FrameInfo
 
 from .helpers import QSTOL
 

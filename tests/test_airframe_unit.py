@@ -5,8 +5,8 @@ import pytest
 from fspk_airframe import tasks
 from fspk_airframe.atmosphere import AtmosphereError, atmosphere
 from fspk_airframe.wind import Wind, scale_lengths
-from fspk_core.integrators import AB2
-from fspk_core.units import G0
+from fspk_core.numerics.integrators import AB2
+from fspk_core.numerics.units import G0
 
 from .helpers import QSTOL
 

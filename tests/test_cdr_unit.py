@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from rclpy.serialization import deserialize_message, serialize_message
 
-from fspk_core import ros
-from fspk_core.bag import canonical
-from fspk_core.cdr import Codec, CodecError, _flatten
-from fspk_core.msgdefs import all_msg_names
+from fspk_core.runtime import ros
+from fspk_core.recording.bag import canonical
+from fspk_core.runtime.cdr import Codec, CodecError, _flatten
+from fspk_core.runtime.msgdefs import all_msg_names
 
 
 def _random_plain(type_name, rng):

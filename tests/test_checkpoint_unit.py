@@ -4,9 +4,9 @@ import copy
 
 import numpy as np
 
-from fspk_core.batch import build
-from fspk_core.core import MODE_INIT, MODE_RUN
-from fspk_core.scenario import load_scenario
+from fspk_core.commands.batch import build
+from fspk_core.runtime.core import MODE_INIT, MODE_RUN
+from fspk_core.commands.scenario import load_scenario
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 

@@ -7,7 +7,7 @@ import pytest
 
 
 def fspk(*args):
-    return subprocess.run([sys.executable, "-m", "fspk_core.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", *args], capture_output=True,
                           text=True, timeout=120)
 
 

@@ -4,9 +4,9 @@ import pytest
 
 from fspk_cockpit.model import CockpitModel
 from fspk_cockpit.switch import FlagSet
-from fspk_core.core import normalize
-from fspk_core.model import CommandError, FrameInfo
-from fspk_core.units import DEG, KT
+from fspk_core.runtime.core import normalize
+from fspk_core.contract.model import CommandError, FrameInfo
+from fspk_core.numerics.units import DEG, KT
 
 from .helpers import QSTOL
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from fspk_core.launcher import NodeSpec
+from fspk_core.runtime.launcher import NodeSpec
 from fspk_core.testing import Harness, Script
 
 

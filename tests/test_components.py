@@ -2,9 +2,9 @@
 import numpy as np
 import pytest
 
-from fspk_core.launcher import NodeSpec
+from fspk_core.runtime.launcher import NodeSpec
 from fspk_core.testing import Harness, Script
-from fspk_core.units import G0
+from fspk_core.numerics.units import G0
 
 APPROACH = {"tas_kt": 78.0, "gamma_deg": -6.0, "x0_nm": -0.7, "h0_ft": 500.0, "flap_deg": 80.0}
 
@@ -28,9 +28,9 @@ def test_airframe_node_falls_freely_with_no_forces():
 
 def test_aero_node_computes_what_its_model_computes():
     from fspk_aero.model import AeroModel
-    from fspk_core.aircraft import load_constants
-    from fspk_core.core import normalize
-    from fspk_core.model import FrameInfo
+    from fspk_core.data.aircraft import load_constants
+    from fspk_core.runtime.core import normalize
+    from fspk_core.contract.model import FrameInfo
     air = {"tas": 40.0, "alpha_ref_deg": 5.0, "alpha_body": np.radians(5.0), "mach": 0.12,
            "cos_alpha": np.cos(np.radians(5.0)), "sin_alpha": np.sin(np.radians(5.0))}
     eng = {"c_j": 1.0, "c_j_aeo": 1.0, "c_j_left": 1.0, "c_j_right": 1.0, "k_ef": 1.0,
@@ -57,7 +57,7 @@ def test_aero_node_computes_what_its_model_computes():
 
 
 def test_gear_node_on_the_ground_carries_the_weight():
-    from fspk_core.aircraft import load_constants
+    from fspk_core.data.aircraft import load_constants
     c = load_constants("qstol")
     h_static = c["H:MIN"]
     state = {"h": h_static, "z_e": -h_static, "n3": 1.0, "u": 0.0}
@@ -95,7 +95,7 @@ def test_instruments_and_visual_nodes_against_scripted_neighbours():
     v = Harness(NodeSpec("visual", "visual", {}), constants="qstol", composed=True,
                 scripts=common + [Script("instruments/signals", lambda k, seen: {})])
     eye = v.run(frames=5, init_frames=5)["visual/eyepoint"][-1]
-    from fspk_core.aircraft import load_constants
+    from fspk_core.data.aircraft import load_constants
     c = load_constants("qstol")
     assert eye.x_eye == pytest.approx(state["x_e"] + c["X:CP"])
     assert eye.z_eye == pytest.approx(state["z_e"] + c["Z:CP"])

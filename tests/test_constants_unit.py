@@ -3,8 +3,8 @@ import shutil
 
 import pytest
 
-from fspk_core.aircraft import DataError, load_constants
-from fspk_core.units import G0, KGF
+from fspk_core.data.aircraft import DataError, load_constants
+from fspk_core.numerics.units import G0, KGF
 
 from .helpers import QSTOL
 

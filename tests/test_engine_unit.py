@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from fspk_core.model import CommandError, FrameInfo
+from fspk_core.contract.model import CommandError, FrameInfo
 from fspk_engine.model import EngineModel
 
 from .helpers import QSTOL

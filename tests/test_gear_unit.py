@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 
 from fspk_airframe.trim import InitialValues
-from fspk_core.core import MODE_RUN
-from fspk_core.units import G0
+from fspk_core.runtime.core import MODE_RUN
+from fspk_core.numerics.units import G0
 
 from .helpers import QSTOL, trimmed_loop
 

@@ -4,9 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from fspk_core.core import normalize
-from fspk_core.model import FrameInfo
-from fspk_core.units import RAD2DEG
+from fspk_core.runtime.core import normalize
+from fspk_core.contract.model import FrameInfo
+from fspk_core.numerics.units import RAD2DEG
 from fspk_instruments.gyro_horizon import turn_entry
 from fspk_instruments.model import InstrumentsModel
 from fspk_visual.model import VisualModel

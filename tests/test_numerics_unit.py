@@ -2,10 +2,10 @@
 import numpy as np
 import pytest
 
-from fspk_core.cdr import codec
-from fspk_core.fixed_point import Attribute, FieldQuantizer, load_pool
-from fspk_core.integrators import AB2
-from fspk_core.tables import Table, TableError
+from fspk_core.runtime.cdr import codec
+from fspk_core.numerics.fixed_point import Attribute, FieldQuantizer, load_pool
+from fspk_core.numerics.integrators import AB2
+from fspk_core.numerics.tables import Table, TableError
 
 
 def table2():

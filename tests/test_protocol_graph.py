@@ -5,14 +5,14 @@ import pytest
 from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
 
-from fspk_core import ros
-from fspk_core.bag import canonical
-from fspk_core.clock import ClockConfig
-from fspk_core.launcher import InProcess, Launcher, NodeSpec
-from fspk_core.protocol import ProtocolError
-from fspk_core.recorder import RecorderNode, recorder_spec
-from fspk_core.relay import report_dataflow
-from fspk_core.topics import TOPICS
+from fspk_core.runtime import ros
+from fspk_core.recording.bag import canonical
+from fspk_core.runtime.clock import ClockConfig
+from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
+from fspk_core.contract.protocol import ProtocolError
+from fspk_core.recording.recorder import RecorderNode, recorder_spec
+from fspk_core.runtime.relay import report_dataflow
+from fspk_core.runtime.topics import TOPICS
 
 
 def run_relays(composed, frames=40, delay_s=0.0, edit=None, clock=None, watchers=()):
@@ -108,8 +108,8 @@ def test_lag0_cycle_is_refused_before_start():
 
 
 def test_a_participant_joins_at_run_time():
-    from fspk_core.relay import relay_class
-    from fspk_core.section import SectionNode
+    from fspk_core.runtime.relay import relay_class
+    from fspk_core.runtime.section import SectionNode
     box = {}
 
     def joiner(ns, ctx):

@@ -1,9 +1,9 @@
 """Unit tests of the frame protocol logic (no ROS)."""
 import pytest
 
-from fspk_core.protocol import (InputGate, InputSpec, ParticipantSpec, ProtocolError,
+from fspk_core.contract.protocol import (InputGate, InputSpec, ParticipantSpec, ProtocolError,
                                 check_acyclic)
-from fspk_core.relay import participant_spec, report_dataflow
+from fspk_core.runtime.relay import participant_spec, report_dataflow
 
 
 def P(name, inputs, outputs, lagged=()):

@@ -11,16 +11,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from fspk_core.launcher import NodeSpec
-from fspk_core.replay import compare, load_recording
-from fspk_core.clock import ClockConfig
+from fspk_core.runtime.launcher import NodeSpec
+from fspk_core.commands.replay import compare, load_recording
+from fspk_core.runtime.clock import ClockConfig
 from fspk_core.testing import Harness, Script
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 
 
 def fspk(*args, timeout=300):
-    return subprocess.run([sys.executable, "-m", "fspk_core.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", *args], capture_output=True,
                           text=True, timeout=timeout)
 
 
@@ -79,7 +79,7 @@ def start_run():
     started = []
 
     def start(out, duration="40", extra=()):
-        p = subprocess.Popen([sys.executable, "-m", "fspk_core.cli", "run", SCENARIO,
+        p = subprocess.Popen([sys.executable, "-m", "fspk_core.commands.cli", "run", SCENARIO,
                               "--duration", duration, "--out", str(out), *extra],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         started.append(p)
@@ -116,7 +116,7 @@ def test_sigkill_then_bag_recover(tmp_path, start_run):
     p.kill()
     p.wait(timeout=30)
     time.sleep(1.0)
-    orphans = subprocess.run(["pgrep", "-f", f"fspk_core.node_main.*{tmp_path.name}"],
+    orphans = subprocess.run(["pgrep", "-f", f"fspk_core.runtime.node_main.*{tmp_path.name}"],
                              capture_output=True, text=True)
     assert orphans.stdout.strip() == ""
     r = fspk("bag", "recover", str(tmp_path / "kill"))
@@ -136,7 +136,7 @@ def node_pid(participant: str, timeout=60.0) -> int:
                 cmd = Path(f"/proc/{d}/cmdline").read_bytes().split(b"\0")
             except OSError:
                 continue
-            if b"fspk_core.node_main" in cmd and cmd[cmd.index(b"fspk_core.node_main") + 2] \
+            if b"fspk_core.runtime.node_main" in cmd and cmd[cmd.index(b"fspk_core.runtime.node_main") + 2] \
                     == participant.encode():
                 return int(d)
         time.sleep(0.1)
@@ -203,7 +203,7 @@ def test_a_message_stamped_ahead_is_rejected_and_named():
     from fspk_msgs.msg import AutopilotCommand
     from rclpy.node import Node
 
-    from fspk_core import ros
+    from fspk_core.runtime import ros
     box = {"diag": []}
 
     class Bogus(Node):
@@ -244,7 +244,7 @@ def test_a_plugin_stamping_one_frame_ahead_is_named():
     from fspk_msgs.srv import JoinRoster
     from rclpy.node import Node
 
-    from fspk_core import ros
+    from fspk_core.runtime import ros
     from fspk_core.testing import TestRunError
     texts = []
 

@@ -9,7 +9,7 @@ from mcap_ros2.decoder import DecoderFactory
 
 
 def run(scenario, out, *extra):
-    r = subprocess.run([sys.executable, "-m", "fspk_core.cli", "run",
+    r = subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", "run",
                         f"config/scenarios/{scenario}.yaml", "--out", str(out), *extra],
                        capture_output=True, text=True, timeout=600)
     summary = json.loads((out / "summary.json").read_text())
@@ -46,9 +46,9 @@ def test_a_batch_member_flies_what_the_graph_flies(tmp_path):
     """fspk run and a 3-member batch of the same scenario and seed: member 0 = the graph."""
     import numpy as np
 
-    from fspk_core.analysis import load_series
-    from fspk_core.batch import build, fly
-    from fspk_core.scenario import load_scenario
+    from fspk_core.commands.analysis import load_series
+    from fspk_core.commands.batch import build, fly
+    from fspk_core.commands.scenario import load_scenario
     r, s = run("approach_engine_failure", tmp_path, "--composed", "--duration", "14")
     graph, _ = load_series(tmp_path)
     scn = load_scenario("config/scenarios/approach_engine_failure.yaml", duration_s=14)

@@ -3,9 +3,9 @@ import numpy as np
 import pytest
 
 from fspk_airframe.trim import InitialValues
-from fspk_core.core import MODE_RUN
-from fspk_core.offline_trim import solve_trim
-from fspk_core.units import KT
+from fspk_core.runtime.core import MODE_RUN
+from fspk_core.commands.offline_trim import solve_trim
+from fspk_core.numerics.units import KT
 
 from .helpers import APPROACH, CRUISE, deg, trimmed_loop
 

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from fspk_core.units import G0 as G, KMH
+from fspk_core.numerics.units import G0 as G, KMH
 from fspk_instruments.gyro_horizon import A_DEFAULT, EPS_DEFAULT, derivatives, rk4
 
 OUT = Path(__file__).resolve().parent.parent / "docs" / "img" / "gyro_horizon.png"

@@ -1,0 +1,155 @@
+"""`fspk batch`: N aircraft at once through the section models, no ROS (Monte Carlo).
+
+The models are vectorised over their first axis: one CoreLoop flies every member, each with
+its own initial condition and turbulence seeds. The frame schedule is the graph's (INIT until
+the trim stamped k-2 has converged, then RUN), and a converged trim stays put, so a member
+flies what `fspk run` of the same scenario and seed flies.
+"""
+from __future__ import annotations
+
+import csv
+import json
+import time
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from fspk_core.commands.analysis import metrics
+from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
+from fspk_core.commands.scenario import Scenario, ScenarioError, seeds_for
+
+VARIABLE = {"initial.tas_kt", "initial.gamma_deg", "initial.h0_ft", "initial.x0_nm",
+            "initial.y0_m", "initial.flap_deg", "wind.sigma_u", "seed"}
+RECORD = {"airframe/state": ("phi", "theta", "psi", "q", "h", "x_e", "y_e", "x_e_dot",
+                             "y_e_dot", "z_e_dot", "p", "r"),
+          "airframe/air": ("alpha_ref_deg", "beta_ref_deg", "tas"),
+          "gear/loads": ("on_ground",),
+          "instruments/signals": ("gs_dots", "loc_dots", "n_z")}
+
+
+def parse_vary(items: list[str], n: int) -> dict[str, np.ndarray]:
+    out = {}
+    for item in items:
+        key, _, rng = item.partition("=")
+        if key not in VARIABLE:
+            raise ScenarioError(f"--vary {item}: KEY is one of {', '.join(sorted(VARIABLE))}")
+        try:
+            lo, hi = (float(x) for x in rng.split(":"))
+        except ValueError:
+            raise ScenarioError(f"--vary {item}: expected KEY=LO:HI") from None
+        out[key] = np.linspace(lo, hi, n)
+    return out
+
+
+def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
+    """The CoreLoop of n members and their (initial values, seeds)."""
+    from fspk_airframe.trim import InitialValues
+    from fspk_autopilot.laws import DcsModel, ScasModel
+    from fspk_autopilot.pilot import PilotModel
+
+    from fspk_core.data.aircraft import load_constants
+    from fspk_core.commands.assembly import section_models
+    vary = vary or {}
+    c = load_constants(scn.aircraft)
+    base = InitialValues(**scn.initial)
+    initials, seeds = [], []
+    for i in range(n):
+        iv = base
+        for key, values in vary.items():
+            if key.startswith("initial."):
+                iv = replace(iv, **{key.split(".", 1)[1]: float(values[i])})
+        initials.append(iv)
+        seed = int(vary["seed"][i]) if "seed" in vary else scn.seed + i
+        seeds.append(scn.seeds if seed == scn.seed and "seed" not in vary and i == 0
+                     else seeds_for(seed))
+    models = section_models(c, initials, n, seeds=np.array(seeds, dtype=np.uint64),
+                            flags=scn.flags)
+    by = {m.name: m for m in models}
+    by["airframe"].strict = False
+    by["instruments"].s.update(scn.instruments)
+    if scn.wind:
+        by["airframe"].apply_command("wind", scn.wind)
+    if "wind.sigma_u" in vary:
+        by["airframe"].wind.settings.sigma_u = vary["wind.sigma_u"]
+    extra = []
+    if scn.pilot is not None:
+        extra.append(PilotModel(c, n, **scn.pilot))
+    for p in scn.plugins:
+        cls = {"scas": ScasModel, "dcs": DcsModel}[p["kind"]]
+        extra.append(cls(n, **p["options"]))
+    loop = CoreLoop(models + extra, n=n, dt=scn.dt)
+    for ev in scn.events:
+        loop.schedule(ev.run_frame(scn.dt), ev.section, ev.kind, ev.args, run=True)
+    return loop, initials, seeds
+
+
+def fly(loop: CoreLoop, scn: Scenario, record: bool = True):
+    """The graph's frame schedule in-process; returns per-topic (frames, N[, ...]) series."""
+    series = {t: {f: [] for f in fields} for t, fields in RECORD.items()} if record else None
+    frames, modes = [], []
+    run_left = scn.run_frames
+    mode = MODE_INIT
+    while run_left > 0:
+        k = loop.k
+        if mode == MODE_INIT and k >= 2 and loop.history["airframe/trim"][k - 2][
+                "converged"].all():
+            mode = MODE_RUN
+        if mode == MODE_INIT and k >= scn.max_trim_frames:
+            raise ScenarioError(f"{scn.path}: trim did not converge in {scn.max_trim_frames} "
+                                f"INIT frames")
+        loop.frame(mode)
+        if mode == MODE_RUN:
+            run_left -= 1
+        if record:
+            frames.append(k)
+            modes.append(mode)
+            for t, fields in RECORD.items():
+                vals = loop.get(t, k)
+                for f in fields:
+                    series[t][f].append(vals[f])
+    if not record:
+        return None
+    out = {"frame": {"frame": np.array(frames), "mode": np.array(modes)}}
+    for t, fields in series.items():
+        out[t] = {"frame": np.array(frames), **{f: np.array(v) for f, v in fields.items()}}
+    return out
+
+
+def member(series, i):
+    return {t: {f: (v if f == "frame" or t == "frame" else v[:, i]) for f, v in cols.items()}
+            for t, cols in series.items()}
+
+
+def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
+    loop, initials, seeds = build(scn, n, vary)
+    t0 = time.perf_counter()
+    with np.errstate(all="ignore"):
+        series = fly(loop, scn)
+    wall = time.perf_counter() - t0
+    out.mkdir(parents=True, exist_ok=True)
+    rows = []
+    st = series["airframe/state"]
+    h = st["h"]
+    diverged = ~np.all(np.isfinite(h) & (h > -10.0) & (h < 32000.0), axis=0)
+    for i in range(n):
+        with np.errstate(all="ignore"):
+            m = metrics(member(series, i), scn.runway)
+        row = {"member": i, **{k: float(v[i]) for k, v in vary.items()},
+               "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bool(diverged[i])}
+        for ch in scn.checks:
+            row[f"check:{ch.name}"] = ch.judge(m.get(ch.metric)) and not diverged[i]
+        row.update({k: v for k, v in m.items()})
+        rows.append(row)
+    keys = list(dict.fromkeys(k for r in rows for k in r))
+    with open(out / "batch.csv", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    passed = sum(all(r[k] for k in r if k.startswith("check:")) for r in rows)
+    summary = {"scenario": scn.name, "n": n, "vary": {k: [float(v[0]), float(v[-1])]
+                                                      for k, v in vary.items()},
+               "frames": int(loop.k), "wall_s": wall,
+               "aircraft_frames_per_s": n * loop.k / wall, "members_passing": passed}
+    (out / "batch.json").write_text(json.dumps(summary, indent=2) + "\n")
+    return summary

@@ -1,0 +1,102 @@
+"""`fspk bench`: fspk's speeds side by side with JSBSim's, in one run (docs/performance.md).
+
+core_fps: one aircraft through every section model in-process (no ROS); batch_aircraft_fps:
+N aircraft at once; composed_fps / graph_fps: the full graph (the approach scenario) in one
+process / as separate processes, also with fixed-point emulation; jsbsim_steps_per_s:
+JSBSim's 737 trimmed in level flight at its 120 Hz (installed into the venv on first use).
+"""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+from fspk_core.paths import CONFIG
+
+SCENARIO = CONFIG / "scenarios" / "approach_engine_failure.yaml"
+DT = 0.02
+
+
+def _core(n: int, frames: int) -> float:
+    from fspk_core.commands.batch import build
+    from fspk_core.runtime.core import MODE_INIT, MODE_RUN
+    from fspk_core.commands.scenario import load_scenario
+    scn = load_scenario(SCENARIO)
+    loop, _, _ = build(scn, n)
+    with np.errstate(all="ignore"):
+        for _ in range(100):
+            loop.frame(MODE_INIT)
+            if loop.get("airframe/trim")["converged"].all():
+                break
+        t0 = time.perf_counter()
+        for _ in range(frames):
+            loop.frame(MODE_RUN)
+    return n * frames / (time.perf_counter() - t0)
+
+
+def _graph(composed: bool, fixed_point: bool, seconds: float) -> float:
+    from fspk_core.commands.run import execute
+    from fspk_core.commands.scenario import load_scenario
+    scn = load_scenario(SCENARIO, duration_s=seconds)
+    with tempfile.TemporaryDirectory() as tmp:
+        _, summary = execute(scn, Path(tmp) / "run", composed=composed, fixed_point=fixed_point,
+                             log=lambda *_: None)
+    return summary["frames"] / summary["graph_wall_s"]
+
+
+def _jsbsim(steps: int) -> float:
+    try:
+        import jsbsim
+    except ImportError:
+        subprocess.run([sys.executable, "-m", "pip", "install", "-q", "jsbsim"], check=True)
+        import jsbsim
+    fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
+    fdm.set_debug_level(0)
+    fdm.load_model("737")
+    fdm["ic/h-sl-ft"], fdm["ic/vc-kts"], fdm["ic/gamma-deg"] = 10000, 250, 0
+    fdm.run_ic()
+    fdm["propulsion/set-running"] = -1
+    fdm["simulation/do_simple_trim"] = 1
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        fdm.run()
+    return steps / (time.perf_counter() - t0)
+
+
+def run_bench(quick: bool = False, log=print) -> dict:
+    frames = 100 if quick else 400
+    out = {"dt_s": DT}
+    out["core_fps"] = _core(1, frames)
+    log(f"core_fps                       {out['core_fps']:10.0f}")
+    out["batch_aircraft_fps"] = {}
+    for n in ((1, 100) if quick else (1, 100, 1000, 10000)):
+        f = max(10, frames // max(1, n // 100))
+        out["batch_aircraft_fps"][str(n)] = _core(n, f)
+        log(f"batch_aircraft_fps N={n:<6d}      {out['batch_aircraft_fps'][str(n)]:10.0f}")
+    seconds = 4.0 if quick else 20.0
+    for fp in (False, True):
+        suffix = "_fixed_point" if fp else ""
+        for composed, key in ((True, "composed_fps"), (False, "graph_fps")):
+            out[key + suffix] = _graph(composed, fp, seconds)
+            log(f"{key + suffix:30s} {out[key + suffix]:10.0f}")
+    out["jsbsim_steps_per_s"] = _jsbsim(20000 if quick else 100000)
+    log(f"jsbsim_steps_per_s             {out['jsbsim_steps_per_s']:10.0f}")
+    rtf = {k: v * DT for k, v in out.items()
+           if k.endswith("_fps") and k != "batch_aircraft_fps"}
+    rtf.update({f"batch_N{n}": v * DT for n, v in out["batch_aircraft_fps"].items()})
+    rtf["jsbsim"] = out["jsbsim_steps_per_s"] / 120.0
+    out["real_time_factors"] = rtf
+    top = out["batch_aircraft_fps"][max(out["batch_aircraft_fps"], key=int)]
+    out["batch_over_jsbsim"] = top / out["jsbsim_steps_per_s"]
+    return out
+
+
+def main(quick: bool = False) -> int:
+    out = run_bench(quick)
+    print(json.dumps(out))
+    return 0

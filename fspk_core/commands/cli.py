@@ -1,0 +1,256 @@
+"""The `fspk` command. Exit status: 0 success, 1 a run or check that failed, 2 bad input."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+
+class InputError(Exception):
+    """Bad input from the user: printed as one line, exit status 2."""
+
+
+def _print_json(obj):
+    print(json.dumps(obj, indent=None, sort_keys=False))
+
+
+def cmd_atmosphere(args):
+    from fspk_airframe.atmosphere import AtmosphereError, atmosphere
+    try:
+        t, p, rho, a = atmosphere([args.alt_m])
+    except AtmosphereError as e:
+        raise InputError(str(e)) from None
+    _print_json({"alt_m": args.alt_m, "T_K": float(t[0]), "p_Pa": float(p[0]),
+                 "rho_kg_m3": float(rho[0]), "a_m_s": float(a[0])})
+    return 0
+
+
+def cmd_trim(args):
+    from fspk_airframe.trim import InitialValues
+    from fspk_core.contract.model import CommandError
+
+    from fspk_core.commands.offline_trim import solve_trim
+    try:
+        iv = InitialValues.from_request({"tas_kt": args.tas_kt, "gamma_deg": args.gamma_deg,
+                                         "h0_ft": args.h_ft, "flap_deg": args.flap_deg,
+                                         "spoiler_deg": args.spoiler_deg})
+    except CommandError as e:
+        raise InputError(str(e)) from None
+    result = solve_trim(args.aircraft, iv)
+    _print_json(result)
+    return 0 if result["converged"] else 1
+
+
+def cmd_check(args):
+    from fspk_core.commands.check import check_aircraft
+    ok, lines = check_aircraft(args.aircraft)
+    print("\n".join(lines))
+    return 0 if ok else 1
+
+
+def cmd_gyro(args):
+    import math
+
+    from fspk_instruments.gyro_horizon import A_DEFAULT, EPS_DEFAULT, turn_entry
+    if not (args.t >= 0 and math.isfinite(args.t)) or args.t > 600:
+        raise InputError(f"--t must be in [0, 600] s, got {args.t}")
+    eps = EPS_DEFAULT if args.eps is None else args.eps
+    x, y, changes = turn_entry(args.c, args.case, args.t, args.v_kmh, eps,
+                               A_DEFAULT if args.a_deg is None else math.radians(args.a_deg))
+    _print_json({"t": args.t, "x_rad": x, "y_rad": y, "error_rad": math.hypot(x, y),
+                 "regimes": [{"t": round(t, 6), "regime": r} for t, r in changes]})
+    return 0
+
+
+def cmd_run(args):
+    from fspk_core.data.aircraft import DataError
+    from fspk_core.commands.run import execute
+    from fspk_core.commands.scenario import ScenarioError, load_scenario
+    from fspk_core.numerics.units import RAD2DEG
+    try:
+        scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration)
+    except ScenarioError as e:
+        raise InputError(str(e)) from None
+    rate = 1.0 if args.realtime else (args.rate or 0.0)
+    out = Path(args.out) if args.out else Path("runs") / (
+        f"{scn.name}-{time.strftime('%Y%m%d-%H%M%S')}")
+    print(f"fspk: flying {scn.name} ({scn.aircraft}, {scn.duration_s:g} s at "
+          f"{1 / scn.dt:g} Hz, {'one process' if args.composed else 'separate processes'}"
+          f"{', fixed point' if args.fixed_point else ''}) -> {out}", flush=True)
+    try:
+        status, summary = execute(scn, out, composed=args.composed, rate=rate,
+                                  fixed_point=args.fixed_point, policy=args.policy,
+                                  deadline_s=args.deadline)
+    except (ScenarioError, DataError) as e:
+        raise InputError(str(e)) from None
+    tr = summary.get("trim", {})
+    if tr:
+        print(f"  trim: converged={tr['converged']} after {tr['init_frames']} INIT frames, "
+              f"throttle {tr['throttle_pct']:.1f} %, elevator "
+              f"{tr['elevator'] * RAD2DEG:.2f} deg, theta0 {tr['theta0'] * RAD2DEG:.2f} deg")
+    rtf = summary.get("real_time_factor")
+    print(f"  flew {summary['run_frames']} frames ({summary['simulated_s']:.1f} s) in "
+          f"{summary['graph_wall_s']:.1f} s: {rtf:.1f}x real time" if rtf else
+          f"  flew {summary['run_frames']} frames")
+    for ev in summary["events"]:
+        if ev["kind"] != "reject":
+            print(f"  event frame {ev['frame']}: {ev['source']} {ev['kind']} {ev['detail']}")
+    for ch in summary["checks"]:
+        v = ch["value"]
+        shown = f"{v:.3f}" if isinstance(v, float) else str(v)
+        print(f"  check {'PASS' if ch['passed'] else 'FAIL'}: {ch['name']} = {shown}")
+    print(f"  bag: {out / 'run.mcap'}\n  summary: {out / 'summary.json'}\n  plots: "
+          f"{out / 'plots'}/")
+    if status:
+        print(f"fspk: run failed: {summary['reason']}", file=sys.stderr)
+    return status
+
+
+def cmd_replay(args):
+    from fspk_core.data.aircraft import DataError
+    from fspk_core.commands.replay import ReplayError, replay
+    from fspk_core.commands.scenario import ScenarioError
+    if bool(args.inputs) == bool(args.as_sections):
+        raise InputError("replay: give --inputs or --as SECTION[,SECTION...]")
+    out = Path(args.out) if args.out else Path(args.bag).with_name(
+        Path(args.bag).name + "-replay")
+    try:
+        status, summary, result = replay(
+            Path(args.bag), out, inputs=args.inputs,
+            sections=[s for s in (args.as_sections or "").split(",") if s])
+    except (ReplayError, ScenarioError, DataError) as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: replayed {args.bag} -> {out}: {result['compared']} messages compared, "
+          + ("identical" if result["identical"] else "DIFFERENT"))
+    if not result["identical"]:
+        d = result.get("first_difference")
+        if d:
+            print(f"  first difference: frame {d['frame']} {d['topic']}.{d['field']}: "
+                  f"recorded {d['recorded']} replayed {d['replayed']}")
+        for topic, n in result["missing"].items():
+            print(f"  {topic}: {n} frames in only one of the two")
+    return 0 if result["identical"] else 1     # a reproduction, whatever the checks say
+
+
+def cmd_bag_recover(args):
+    from fspk_core.recording.recovery import RecoveryError, recover
+    try:
+        info = recover(Path(args.dir))
+    except RecoveryError as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: recovered {info['messages']} messages, {info['frames']} frames "
+          f"(last {info['last_frame']}) into {Path(args.dir) / 'run.mcap'}")
+    return 0
+
+
+def cmd_batch(args):
+    from fspk_core.data.aircraft import DataError
+    from fspk_core.commands.batch import parse_vary, run_batch
+    from fspk_core.commands.scenario import ScenarioError, load_scenario
+    if not 1 <= args.n <= 100000:
+        raise InputError(f"--n must be 1..100000, got {args.n}")
+    try:
+        scn = load_scenario(args.scenario, duration_s=args.duration)
+        vary = parse_vary(args.vary or [], args.n)
+        summary = run_batch(scn, args.n, vary, Path(args.out))
+    except (ScenarioError, DataError) as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: {summary['n']} aircraft x {summary['frames']} frames in "
+          f"{summary['wall_s']:.1f} s ({summary['aircraft_frames_per_s']:.0f} aircraft-frames/s)"
+          f"; {summary['members_passing']} pass every check -> {Path(args.out) / 'batch.csv'}")
+    return 0
+
+
+def cmd_bench(args):
+    from fspk_core.commands.bench import main as bench_main
+    return bench_main(quick=args.quick)
+
+
+def build_parser():
+    p = argparse.ArgumentParser(prog="fspk", description=(
+        "fspk: the FSPK-I flight simulation program (NAL TR-702) as a ROS 2 node graph."))
+    sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    r = sub.add_parser("run", help="fly a scenario through the graph; bag, summary, plots")
+    r.add_argument("scenario")
+    r.add_argument("--duration", type=float, help="simulated seconds (overrides the file)")
+    r.add_argument("--out", help="output folder (default runs/<scenario>-<timestamp>)")
+    r.add_argument("--composed", action="store_true", help="all nodes in one process")
+    pace = r.add_mutually_exclusive_group()
+    pace.add_argument("--realtime", action="store_true", help="pace at real time")
+    pace.add_argument("--rate", type=float, help="pace at this factor of real time")
+    r.add_argument("--fixed-point", action="store_true", help="emulate the M-70's pool")
+    r.add_argument("--seed", type=int, help="turbulence seed (overrides the file)")
+    r.add_argument("--policy", choices=("abort", "hold"), default="abort",
+                   help="what a late participant does to the run (default abort)")
+    r.add_argument("--deadline", type=float, default=5.0,
+                   help="wall-clock seconds a frame may take (default 5)")
+    r.set_defaults(func=cmd_run)
+    bt = sub.add_parser("batch", help="N aircraft at once through the models (no ROS)")
+    bt.add_argument("scenario")
+    bt.add_argument("--n", type=int, required=True)
+    bt.add_argument("--vary", action="append", metavar="KEY=LO:HI",
+                    help="spread a value over the members (initial.tas_kt, wind.sigma_u, seed...)")
+    bt.add_argument("--duration", type=float)
+    bt.add_argument("--out", required=True)
+    bt.set_defaults(func=cmd_batch)
+    bn = sub.add_parser("bench", help="speeds of fspk and of JSBSim, side by side")
+    bn.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
+    bn.set_defaults(func=cmd_bench)
+    a = sub.add_parser("atmosphere", help="the standard atmosphere at one altitude (JSON)")
+    a.add_argument("--alt-m", type=float, required=True)
+    a.set_defaults(func=cmd_atmosphere)
+    t = sub.add_parser("trim", help="trim an aircraft offline (JSON)")
+    t.add_argument("--aircraft", default="qstol")
+    t.add_argument("--tas-kt", type=float, required=True)
+    t.add_argument("--gamma-deg", type=float, required=True)
+    t.add_argument("--h-ft", type=float, required=True)
+    t.add_argument("--flap-deg", type=float, default=0.0)
+    t.add_argument("--spoiler-deg", type=float, default=0.0)
+    t.set_defaults(func=cmd_trim)
+    c = sub.add_parser("check", help="validate an aircraft data set")
+    c.add_argument("aircraft")
+    c.set_defaults(func=cmd_check)
+    g = sub.add_parser("gyro-horizon", help="the 1942 gyro horizon's turn-entry error (JSON)")
+    g.add_argument("--c", type=float, required=True, help="turn-rate growth [rad/s^2]")
+    g.add_argument("--case", choices=("constant-aoa", "constant-speed"), required=True)
+    g.add_argument("--t", type=float, required=True, help="time from the turn entry [s]")
+    g.add_argument("--v-kmh", type=float, default=300.0)
+    g.add_argument("--eps", type=float, help="erection constant [1/s] (default 1/12)")
+    g.add_argument("--a-deg", type=float, help="full-open angle of the air port (default 3)")
+    g.set_defaults(func=cmd_gyro)
+    rp = sub.add_parser("replay", help="re-fly a recorded run, or drive live sections from it")
+    rp.add_argument("bag", help="a run's folder (DIR of fspk run)")
+    rp.add_argument("--inputs", action="store_true",
+                    help="replay the recorded pilot inputs and commands through a fresh graph")
+    rp.add_argument("--as", dest="as_sections", metavar="SECTION[,SECTION...]",
+                    help="play these sections' recorded outputs in place of the live nodes")
+    rp.add_argument("--out", help="output folder (default BAG-replay)")
+    rp.set_defaults(func=cmd_replay)
+    b = sub.add_parser("bag", help="bag tools")
+    bsub = b.add_subparsers(dest="bag_command", metavar="BAGCOMMAND")
+    rc = bsub.add_parser("recover", help="a valid bag from a killed run's flushed chunks")
+    rc.add_argument("dir", help="the run's folder")
+    rc.set_defaults(func=cmd_bag_recover)
+    return p
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 2
+    try:
+        return args.func(args)
+    except InputError as e:
+        print(f"fspk: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("fspk: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

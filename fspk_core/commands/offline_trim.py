@@ -1,0 +1,101 @@
+"""The offline trim solver: Newton's method on the section models, no graph.
+
+The unknowns are those of TASK TRIM:SET (alpha, i.e. U0 and W0 for the given TAS; delta_th0;
+delta_e0 or delta_H0) and the residuals the wind-axis accelerations and the pitching moment,
+each evaluated by two INIT frames of the in-process loop (the same models the nodes run,
+with the INIT-frame feedback switched off). It must agree with the trim the live graph
+reaches through its INIT frames (tests/test_trim.py).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from fspk_core.numerics.units import DEG, G0, KT
+
+from fspk_core.commands.assembly import section_models
+from fspk_core.runtime.core import MODE_INIT, CoreLoop
+
+
+def _loop(aircraft, initial):
+    from fspk_airframe.trim import load_trim_gains
+    models = section_models(aircraft, initial, flags={"MASTER": 0})
+    loop = CoreLoop(models)
+    af = loop.by_name["airframe"]
+    gains = dict(load_trim_gains())
+    gains.update(K_wO=0.0, K_dT=0.0, K_cm=0.0)
+    af.trim.g = gains
+    return loop, af
+
+
+def _residual(loop, af, x):
+    tr = af.trim
+    tr.alpha[:] = x[0]
+    tr.throttle[:] = x[1]
+    if af.c["T:MODE"] == 1.0:
+        tr.stabilizer[:] = x[2]
+    else:
+        tr.elevator[:] = x[2]
+    loop.frame(MODE_INIT)
+    loop.frame(MODE_INIT)
+    f = loop.get("airframe/forces")
+    air = loop.get("airframe/air", loop.k - 2)
+    a = x[0]
+    a_xw = f["u_dot"][0] * np.cos(a) + f["w_dot"][0] * np.sin(a)
+    a_zw = -f["u_dot"][0] * np.sin(a) + f["w_dot"][0] * np.cos(a)
+    cm = f["q_dot"][0] * af.c["IY"] / max(air["qbar_s"][0] * af.c["MAC"], 1.0)
+    return np.array([a_xw / G0, a_zw / G0, cm]), f
+
+
+def solve_trim(aircraft: str, initial, max_iter: int = 30, tol: float = 2e-6) -> dict:
+    loop, af = _loop(aircraft, initial)
+    c = af.c
+    out = {"aircraft": aircraft, "method": "newton", "tas_kt": initial.tas_kt,
+           "gamma_deg": initial.gamma_deg, "h_ft": initial.h0_ft, "flap_deg": initial.flap_deg}
+    if initial.on_ground:
+        st = af.trim.state()
+        out.update(U0=float(st["u"][0]), W0=0.0, theta0=0.0, throttle=0.0, elevator=0.0,
+                   residuals={}, converged=True, status="ground start (TAS < 30 kt)")
+        return out
+    x = np.array([4.0 * DEG, 50.0, 0.0])
+    steps = np.array([0.05 * DEG, 0.5, 0.05 * DEG])
+    status = "did not converge"
+    r, forces = _residual(loop, af, x)
+    for it in range(max_iter):
+        if np.max(np.abs(r)) < tol:
+            status = "converged"
+            break
+        jac = np.empty((3, 3))
+        for j in range(3):
+            dx = np.zeros(3)
+            dx[j] = steps[j]
+            jac[:, j] = (_residual(loop, af, x + dx)[0] - r) / steps[j]
+        try:
+            delta = np.linalg.solve(jac, -r)
+        except np.linalg.LinAlgError:
+            status = "singular Jacobian: the controls have no effect here"
+            break
+        scale = min(1.0, 5.0 * DEG / max(abs(delta[0]), 1e-12), 20.0 / max(abs(delta[1]), 1e-12))
+        x = x + scale * delta
+        r, forces = _residual(loop, af, x)
+    alpha_max = float(loop.get("aero/coefficients")["alpha_max_deg"][0])
+    converged = status == "converged"
+    lever = "stabilizer" if c["T:MODE"] == 1.0 else "elevator"
+    lo, hi = (c["DH:MIN"], c["DH:MAX"]) if lever == "stabilizer" else (c["DE:MIN"], c["DE:MAX"])
+    if x[1] > c["DT:MAX"]:
+        converged, status = False, (f"beyond available thrust: needs {x[1]:.1f} % "
+                                    f"(max {c['DT:MAX']:.0f} %)")
+    elif x[1] < c["DT:MIN"]:
+        converged, status = False, f"too little drag: needs {x[1]:.1f} % throttle"
+    elif x[0] / DEG >= alpha_max:
+        converged, status = False, (f"below stall: alpha {x[0] / DEG:.1f} deg >= alpha_max "
+                                    f"{alpha_max:.1f} deg")
+    elif not lo <= x[2] <= hi:
+        converged, status = False, (f"{lever} out of travel: {x[2] / DEG:.2f} deg")
+    v = initial.tas_kt * KT
+    out.update(U0=float(v * np.cos(x[0])), W0=float(v * np.sin(x[0])),
+               theta0=float(initial.gamma_deg * DEG + x[0]), alpha_deg=float(x[0] / DEG),
+               throttle=float(x[1]), **{lever: float(x[2])},
+               residuals={"u_dot": float(forces["u_dot"][0]), "w_dot": float(forces["w_dot"][0]),
+                          "q_dot": float(forces["q_dot"][0])},
+               iterations=it + 1, converged=bool(converged), status=status)
+    return out

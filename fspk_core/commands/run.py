@@ -1,0 +1,217 @@
+"""`fspk run`: a scenario through the whole graph, recorded, summarised and plotted."""
+from __future__ import annotations
+
+import json
+import shutil
+import time
+from pathlib import Path
+
+import numpy as np
+
+from fspk_core.data.aircraft import load_constants
+from fspk_core.commands.analysis import load_series, metrics
+from fspk_core.runtime.clock import ClockConfig
+from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
+from fspk_core.contract.model import CommandError
+from fspk_core.recording.bag import BAG_NAME
+from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
+from fspk_core.runtime.registry import SECTIONS, available
+from fspk_core.commands.scenario import Scenario, ScenarioError
+
+
+def validate(scn: Scenario):
+    """Everything a run needs, checked before any node starts (DataError, ScenarioError)."""
+    from fspk_airframe.trim import InitialValues
+
+    from fspk_core.commands.assembly import section_models
+    c = load_constants(scn.aircraft)
+    models = {m.name: m for m in section_models(c, InitialValues(**scn.initial),
+                                                flags=scn.flags)}
+    for ev in scn.events:
+        try:
+            models[ev.section].check_command(ev.kind, ev.args)
+        except CommandError as e:
+            raise ScenarioError(f"{scn.path}: event at t={ev.t:g} s: {e}") from None
+    if scn.wind:
+        try:
+            models["airframe"].check_command("wind", scn.wind)
+        except CommandError as e:
+            raise ScenarioError(f"{scn.path}: wind: {e}") from None
+    if scn.pilot is not None:
+        from fspk_autopilot.pilot import PilotModel
+        try:
+            PilotModel(c, **scn.pilot)
+        except (TypeError, ValueError) as e:
+            raise ScenarioError(f"{scn.path}: pilot: {e}") from None
+    for p in scn.plugins:
+        if p["kind"] in ("scas", "dcs"):
+            from fspk_autopilot.laws import DcsModel, ScasModel
+            try:
+                (ScasModel if p["kind"] == "scas" else DcsModel)(**p["options"])
+            except TypeError as e:
+                raise ScenarioError(f"{scn.path}: plugins {p['name']}: {e}") from None
+    return c
+
+
+def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
+    """The nodes of the run: constants, the built sections, the scenario's plug-ins. With a
+    replay plan, the sections it plays are left out and the commands it replays replace the
+    scenario's events."""
+    events: dict[str, list] = {}
+    frame_events: dict[str, list] = {}
+    played = set(replay.played) if replay else set()
+    if replay is None:
+        for ev in scn.events:
+            events.setdefault(ev.section, []).append([ev.run_frame(scn.dt), ev.kind, ev.args])
+    else:
+        for ev in replay.events:
+            frame_events.setdefault(ev["source"], []).append([ev["frame"], ev["kind"],
+                                                              ev["args"]])
+    options = {
+        "airframe": {"initial": scn.initial, "seeds": list(scn.seeds), "wind": scn.wind},
+        "cockpit": {"flags": scn.flags},
+        "instruments": dict(scn.instruments),
+    }
+    nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft}, on_roster=False)]
+    for s in SECTIONS:
+        if available(s) and s not in played:
+            opts = dict(options.get(s, {}))
+            if s in events:
+                opts["events"] = events[s]
+            if s in frame_events:
+                opts["frame_events"] = frame_events[s]
+            nodes.append(NodeSpec(s, s, opts))
+    if scn.pilot is not None and "pilot" not in played:
+        nodes.append(NodeSpec("pilot", "pilot", dict(scn.pilot)))
+    for p in scn.plugins:
+        if p["name"] not in played:
+            nodes.append(NodeSpec(p["kind"], p["name"], dict(p["options"])))
+    return nodes
+
+
+def missing_sections() -> list[str]:
+    return [s for s in SECTIONS if not available(s)]
+
+
+def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
+            policy="abort", deadline_s=1.0, log=print, replay=None) -> tuple[int, dict]:
+    """Fly the scenario (or replay a recording of it: `replay` is a ReplayPlan); returns
+    (exit status, summary)."""
+    validate(scn)
+    nodes = plan(scn, replay)
+    out.mkdir(parents=True, exist_ok=True)
+    bag_dir = out / BAG_NAME
+    if bag_dir.exists():
+        shutil.rmtree(bag_dir)
+    launcher = Launcher(nodes, ClockConfig(), composed=composed, log_dir=str(out / "logs"),
+                        in_process=replay.players() if replay is not None else ())
+    specs = launcher.participant_specs()
+    gated, foreign = recorded_topics(specs)
+    box = {}
+
+    config = {"scenario_path": scn.path, "scenario_yaml": Path(scn.path).read_text(),
+              "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
+              "fixed_point": fixed_point, "rate": rate, "policy": policy,
+              "deadline_s": deadline_s}
+
+    def make_recorder(ns, ctx):
+        box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
+                                  flush_every=max(1, int(round(1.0 / scn.dt))),
+                                  extra=tuple(foreign))
+        box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
+        return box["rec"]
+    launcher.in_process.append(InProcess("recorder", recorder_spec(gated), make_recorder))
+    launcher.clock_cfg = ClockConfig(dt=scn.dt, trim_gate=True, init_frames=2,
+                                     max_init_frames=scn.max_trim_frames,
+                                     run_frames=scn.run_frames, rate=rate,
+                                     fixed_point=fixed_point, policy=policy,
+                                     deadline_s=deadline_s)
+    missing = missing_sections()
+    if missing:
+        log(f"fspk: sections not built yet, flying without them: {', '.join(missing)}")
+    t0 = time.monotonic()
+    try:
+        result = launcher.run()
+    finally:
+        if "rec" in box:
+            box["rec"].close()
+    wall = time.monotonic() - t0
+    _flatten_bag(bag_dir, out)
+    series, events = load_series(out)
+    summary = summarize(scn, result, series, events, wall, fixed_point, composed)
+    if result.first_run_frame is not None and "frame" in series:
+        from fspk_core.commands.plots import write_plots
+        paths = write_plots(series, events, out / "plots", scn.name, scn.dt,
+                            result.first_run_frame)
+        summary["plots"] = [str(p) for p in paths]
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
+    status = 0 if summary["ok"] else 1
+    return status, summary
+
+
+def _flatten_bag(bag_dir: Path, out: Path):
+    """DIR/run/{run.mcap, metadata.yaml} -> DIR/run.mcap, DIR/metadata.yaml: DIR is then
+    the rosbag2 bag (summary and plots beside it are ignored by bag readers)."""
+    for name in (f"{BAG_NAME}.mcap", "metadata.yaml"):
+        src = bag_dir / name
+        if src.exists():
+            shutil.move(str(src), str(out / name))
+    if bag_dir.exists() and not any(bag_dir.iterdir()):
+        bag_dir.rmdir()
+
+
+def _jitter(lateness):
+    """p50 / p99 / max of how late each paced frame started (real time or a rate only)."""
+    if not lateness:
+        return None
+    a = np.asarray(lateness)
+    return {"p50": float(np.percentile(a, 50)), "p99": float(np.percentile(a, 99)),
+            "max": float(a.max()), "frames": int(a.size)}
+
+
+def _json(v):
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    return str(v)
+
+
+def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
+    m = metrics(series, scn.runway) if result.first_run_frame is not None else {}
+    checks = []
+    for ch in scn.checks:
+        value = m.get(ch.metric)
+        checks.append({"name": ch.name, "metric": ch.metric, "value": value,
+                       "min": ch.min, "max": ch.max, "equals": ch.equals,
+                       "passed": ch.judge(value)})
+    trim = {}
+    if "airframe/trim" in series and result.first_run_frame is not None:
+        tr = series["airframe/trim"]
+        j = int(np.searchsorted(tr["frame"], result.first_run_frame - 1))
+        j = min(j, len(tr["frame"]) - 1)
+        trim = {k: float(np.asarray(tr[k][j])) for k in (
+            "u0", "w0", "theta0", "throttle_pct", "elevator", "stabilizer", "flap", "spoiler",
+            "residual_u_dot", "residual_w_dot", "residual_q_dot")}
+        trim["converged"] = bool(tr["converged"][j])
+        trim["init_frames"] = int(result.first_run_frame)
+    final = {}
+    if "airframe/state" in series:
+        st = series["airframe/state"]
+        final = {k: float(st[k][-1]) for k in ("x_e", "y_e", "z_e", "u", "v", "w", "phi",
+                                               "theta", "psi", "p", "q", "r")}
+    sim_s = result.run_frames * scn.dt
+    ok = result.ok and all(c["passed"] for c in checks)
+    reason = result.reason if not result.ok else (
+        "" if ok else "failed checks: " + ", ".join(c["name"] for c in checks if not c["passed"]))
+    return {"ok": ok, "reason": reason, "scenario": scn.name, "scenario_file": scn.path,
+            "aircraft": scn.aircraft, "seed": scn.seed, "seeds": list(scn.seeds), "dt": scn.dt,
+            "layout": "composed" if composed else "processes", "fixed_point": fixed_point,
+            "trim": trim, "frames": result.frames, "run_frames": result.run_frames,
+            "simulated_s": sim_s, "wall_s": wall, "graph_wall_s": result.wall_s,
+            "real_time_factor": sim_s / result.wall_s if result.wall_s > 0 else None,
+            "overruns": result.overruns, "restarts": result.restarts,
+            "fixed_point_overflows": result.overflows,
+            "frame_start_jitter_s": _jitter(result.lateness_s),
+            "events": events, "metrics": m, "checks": checks, "final_state": final,
+            "culprit": result.culprit}

@@ -1,0 +1,228 @@
+"""Scenario files (config/scenarios/*.yaml, docs/scenarios.md): what to fly and how to judge it.
+
+Every key is checked; a bad file raises ScenarioError naming the file and the key, before
+any node starts. Times are seconds from the first RUN frame (after the trim).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from fspk_core.data.files import read_document
+from fspk_core.contract.model import CommandError
+
+KNOWN = {"name", "description", "aircraft", "dt", "duration_s", "seed", "seeds", "initial",
+         "flags", "wind", "pilot", "plugins", "events", "checks", "runway", "instruments",
+         "max_trim_frames"}
+EVENT_KINDS = {  # key in the file -> (section, command kind)
+    "engine_failure": ("engine", "engine_failure"),
+    "flags": ("cockpit", "flags"),
+    "pulse": ("cockpit", "pulse"),
+    "engage": ("cockpit", "engage"),
+    "wind": ("airframe", "wind"),
+}
+PLUGIN_KINDS = ("scas", "dcs", "pilot")
+METRICS = ("touchdown_sink_m_s", "stopped_on_runway", "max_abs_bank_deg", "max_alpha_deg",
+           "min_height_m", "max_height_m", "lifted_off", "final_tas_kt", "max_gs_dots",
+           "max_loc_dots", "touchdown_x_m", "max_abs_y_m", "peak_n_z", "final_gamma_deg",
+           "max_abs_pitch_rate_deg_s", "max_abs_beta_deg")
+
+
+class ScenarioError(ValueError):
+    pass
+
+
+@dataclass
+class Event:
+    t: float
+    section: str
+    kind: str
+    args: dict
+
+    def run_frame(self, dt: float) -> int:
+        return int(round(self.t / dt))
+
+
+@dataclass
+class Check:
+    name: str
+    metric: str
+    min: float | None = None
+    max: float | None = None
+    equals: object = None
+
+    def judge(self, value) -> bool:
+        if value is None:
+            return False
+        if self.equals is not None:
+            return value == self.equals
+        ok = True
+        if self.min is not None:
+            ok &= value >= self.min
+        if self.max is not None:
+            ok &= value <= self.max
+        return bool(ok)
+
+
+@dataclass
+class Scenario:
+    path: str
+    name: str
+    description: str
+    aircraft: str
+    dt: float
+    duration_s: float
+    seeds: tuple[int, int, int, int]
+    seed: int
+    initial: dict
+    flags: dict
+    wind: dict | None
+    pilot: dict | None
+    plugins: list[dict]
+    events: list[Event]
+    checks: list[Check]
+    runway: dict = field(default_factory=lambda: {"length_m": 1500.0, "half_width_m": 22.5})
+    instruments: dict = field(default_factory=dict)
+    max_trim_frames: int = 3000
+
+    @property
+    def run_frames(self) -> int:
+        return int(round(self.duration_s / self.dt))
+
+
+def seeds_for(seed: int) -> tuple[int, int, int, int]:
+    """The report's starting values 7, 5, 3, 1 for seed 0; other seeds move all four."""
+    return tuple(int((s + 7919 * seed) % (2 ** 31)) for s in (7, 5, 3, 1))
+
+
+def load_scenario(path: str | Path, *, seed: int | None = None,
+                  duration_s: float | None = None) -> Scenario:
+    path = Path(path)
+    where = str(path)
+    doc = read_document(path, ScenarioError, "no such scenario file")
+    if not isinstance(doc, dict):
+        raise ScenarioError(f"{where}: must be a mapping")
+    unknown = sorted(set(doc) - KNOWN)
+    if unknown:
+        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)} "
+                            f"(known: {', '.join(sorted(KNOWN))})")
+
+    def need(key, kind, default=None, check=None):
+        v = doc.get(key, default)
+        if v is None:
+            raise ScenarioError(f"{where}: {key}: required")
+        if kind is float and isinstance(v, int) and not isinstance(v, bool):
+            v = float(v)
+        if not isinstance(v, kind) or isinstance(v, bool) and kind is not bool:
+            raise ScenarioError(f"{where}: {key}: expected {kind.__name__}, got {v!r}")
+        if check and not check(v):
+            raise ScenarioError(f"{where}: {key}: {v!r} out of range")
+        return v
+    name = need("name", str, path.stem)
+    aircraft = need("aircraft", str)
+    dt = need("dt", float, 0.02, lambda v: 0.001 <= v <= 0.1)
+    file_duration = need("duration_s", float, None, lambda v: 0 < v <= 3600)
+    duration = file_duration if duration_s is None else duration_s
+    if not (isinstance(duration, (int, float)) and 0 < duration <= 3600):
+        raise ScenarioError(f"{where}: duration {duration!r}: must be in (0, 3600] s")
+    s = seed if seed is not None else need("seed", int, 0, lambda v: v >= 0)
+    seeds = doc.get("seeds")
+    if seeds is not None:
+        if (not isinstance(seeds, list) or len(seeds) != 4
+                or not all(isinstance(x, int) and 0 < x < 2 ** 31 for x in seeds)):
+            raise ScenarioError(f"{where}: seeds: four integers 1..2^31-1 (u, v, w, p)")
+        seeds = tuple(seeds)
+    else:
+        seeds = seeds_for(s)
+    initial = need("initial", dict)
+    from fspk_airframe.trim import InitialValues
+    try:
+        InitialValues.from_request(initial, where=f"{where}: initial")
+    except CommandError as e:
+        raise ScenarioError(str(e)) from None
+    flags = doc.get("flags", {}) or {}
+    if not isinstance(flags, dict):
+        raise ScenarioError(f"{where}: flags: a mapping of flag: value")
+    from fspk_cockpit.switch import FlagSet
+    try:
+        FlagSet.load().check(list(flags), list(flags.values()))
+    except CommandError as e:
+        raise ScenarioError(f"{where}: flags: {e}") from None
+    wind = doc.get("wind")
+    if wind is not None:
+        wind = _command(where, "wind", wind)
+    pilot = doc.get("pilot")
+    if pilot is not None and not isinstance(pilot, dict):
+        raise ScenarioError(f"{where}: pilot: a mapping of the scripted pilot's options")
+    plugins = []
+    for i, p in enumerate(doc.get("plugins", []) or []):
+        if not isinstance(p, dict) or p.get("kind") not in PLUGIN_KINDS:
+            raise ScenarioError(f"{where}: plugins[{i}]: kind must be one of "
+                                f"{', '.join(PLUGIN_KINDS)}")
+        unknown = set(p) - {"kind", "name", "options"}
+        if unknown:
+            raise ScenarioError(f"{where}: plugins[{i}]: unknown key(s) {sorted(unknown)}")
+        plugins.append({"kind": p["kind"], "name": p.get("name", p["kind"]),
+                        "options": p.get("options", {}) or {}})
+    events = []
+    for i, e in enumerate(doc.get("events", []) or []):
+        loc = f"{where}: events[{i}]"
+        if not isinstance(e, dict) or "t" not in e:
+            raise ScenarioError(f"{loc}: needs t (s from the first RUN frame) and one command")
+        t = e["t"]
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 <= t <= file_duration:
+            raise ScenarioError(f"{loc}: t = {t!r} must be within [0, duration_s]")
+        cmds = [k for k in e if k != "t"]
+        if len(cmds) != 1 or cmds[0] not in EVENT_KINDS:
+            raise ScenarioError(f"{loc}: one command of {', '.join(EVENT_KINDS)}, got {cmds}")
+        section, kind = EVENT_KINDS[cmds[0]]
+        args = _command(loc, cmds[0], e[cmds[0]])
+        events.append(Event(float(t), section, kind, args))
+    checks = []
+    for i, c in enumerate(doc.get("checks", []) or []):
+        loc = f"{where}: checks[{i}]"
+        if not isinstance(c, dict) or c.get("metric") not in METRICS:
+            raise ScenarioError(f"{loc}: metric must be one of {', '.join(METRICS)}")
+        unknown = set(c) - {"name", "metric", "min", "max", "equals"}
+        if unknown:
+            raise ScenarioError(f"{loc}: unknown key(s) {sorted(unknown)}")
+        checks.append(Check(c.get("name", c["metric"]), c["metric"], c.get("min"),
+                            c.get("max"), c.get("equals")))
+    runway = doc.get("runway", {"length_m": 1500.0, "half_width_m": 22.5})
+    instruments = doc.get("instruments", {}) or {}
+    return Scenario(str(path), name, str(doc.get("description", "")), aircraft, dt,
+                    float(duration), seeds, s, dict(initial), dict(flags), wind, pilot,
+                    plugins, sorted((ev for ev in events if ev.t <= duration),
+                                    key=lambda ev: ev.t), checks, runway, instruments,
+                    int(doc.get("max_trim_frames", 3000)))
+
+
+def _command(where, kind, args):
+    if not isinstance(args, dict):
+        raise ScenarioError(f"{where}: {kind}: a mapping of the command's fields")
+    fields = {"engine_failure": {"engine": int, "fail": bool},
+              "flags": None, "pulse": {"kind": int, "amplitude": float, "width_s": float},
+              "engage": {"scas": bool, "dcs": bool},
+              "wind": {"north_kt": float, "west_kt": float, "down_kt": float, "gust_kt": float,
+                       "sigma_u": float}}[kind]
+    if fields is None:   # flags: name -> value
+        return {"names": list(args), "values": [int(v) for v in args.values()]}
+    out = {}
+    for key, v in args.items():
+        if key not in fields:
+            raise ScenarioError(f"{where}: {kind}: unknown field {key!r} "
+                                f"(known: {', '.join(fields)})")
+        typ = fields[key]
+        if typ is float and isinstance(v, int) and not isinstance(v, bool):
+            v = float(v)
+        if not isinstance(v, typ) or (typ is not bool and isinstance(v, bool)) or (
+                typ is float and not math.isfinite(v)):
+            raise ScenarioError(f"{where}: {kind}: {key} must be {typ.__name__}, got {v!r}")
+        out[key] = v
+    if kind == "engine_failure":
+        out.setdefault("fail", True)
+    if kind == "engage":
+        out.setdefault("scas", False)
+        out.setdefault("dcs", False)
+    return out

@@ -1,0 +1,110 @@
+"""The contract between a section's model (plain numpy) and the runtimes that drive it:
+the ROS node (`fspk_core.runtime.section`), the in-process core loop and the batch runner.
+"""
+from __future__ import annotations
+
+import abc
+import pickle
+from dataclasses import dataclass
+
+import numpy as np
+
+from fspk_core.contract.protocol import MODE_HOLD, MODE_INIT, MODE_RUN, InputSpec, ParticipantSpec
+
+
+@dataclass(frozen=True)
+class ServiceSpec:
+    """A service of a section: its name (relative to the namespace), type and command kind;
+    the request's fields (but `frame`) become the command's arguments."""
+    name: str
+    srv_type: str
+    kind: str
+
+
+@dataclass(frozen=True)
+class FrameInfo:
+    k: int
+    t: float
+    dt: float
+    mode: int = MODE_RUN
+    fixed_point: bool = False
+    run_frame: int = 0
+
+    @property
+    def drive(self) -> int:
+        """The report's DRIVE flag: 0 initial values / trim, 1 motion."""
+        return 1 if self.mode == MODE_RUN else 0
+
+    @property
+    def init(self) -> bool:
+        return self.mode == MODE_INIT
+
+    @property
+    def hold(self) -> bool:
+        return self.mode == MODE_HOLD
+
+
+class CommandError(ValueError):
+    """A command (service request, scenario event) the model refuses; says why."""
+
+
+class SectionModel(abc.ABC):
+    """One computation section of FSPK-I.
+
+    Subclasses set `name`, `inputs` (InputSpec, lag 0/1), `outputs` (topics stamped k) and
+    `lagged_outputs` (topics published during frame k stamped k-1), and implement `step`.
+    `step(frame, inputs)` gets each input's fields (batch convention of fspk_core.runtime.cdr;
+    None where a lag-1 input has no earlier frame) and returns {topic: {field: value}}; for a
+    lagged output it returns the fields of frame k-1 (or omits the topic at the first frame).
+    Commands (flags, pulses, engine failures, wind) arrive through `check_command`, which
+    raises CommandError with the reason, and `apply_command`, called at the start of the
+    frame the command is scheduled for. A model that clamps or refuses part of an input
+    appends (topic, field, value, reason) to `self.warnings`; the node names each in
+    /diagnostics and on `events`.
+    """
+    name = "section"
+    inputs: tuple[InputSpec, ...] = ()
+    outputs: tuple[str, ...] = ()
+    lagged_outputs: tuple[str, ...] = ()
+    commands: tuple[str, ...] = ()
+    services: tuple[ServiceSpec, ...] = ()
+    # Attributes built from the aircraft data that no frame changes: left out of `snapshot()`,
+    # since a restarted participant rebuilds them from the same constants.
+    static_attrs: tuple[str, ...] = ("c", "t")
+
+    def spec(self) -> ParticipantSpec:
+        return ParticipantSpec(self.name, tuple(self.inputs), tuple(self.outputs),
+                               tuple(self.lagged_outputs))
+
+    @abc.abstractmethod
+    def step(self, frame: FrameInfo, inputs: dict) -> dict:
+        """Compute frame k from its inputs; returns {topic: {field: value}}."""
+
+    def check_command(self, kind: str, args: dict) -> None:
+        if kind not in self.commands:
+            raise CommandError(f"{self.name}: unknown command {kind!r} "
+                               f"(known: {', '.join(self.commands) or 'none'})")
+
+    def apply_command(self, kind: str, args: dict) -> None:
+        raise CommandError(f"{self.name}: unknown command {kind!r}")
+
+    def snapshot(self) -> bytes:
+        """Everything a later frame depends on (integrators, filters, delay lines, latched
+        commands), pickled: with `restore` it makes a model built afresh from the same
+        data continue bit for bit (policy hold's restart, docs/reliability.md)."""
+        return pickle.dumps({k: v for k, v in vars(self).items()
+                             if k not in self.static_attrs}, protocol=pickle.HIGHEST_PROTOCOL)
+
+    def restore(self, snapshot: bytes) -> None:
+        vars(self).update(pickle.loads(snapshot))
+
+
+__all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpec", "flag_values",
+           "MODE_INIT", "MODE_RUN", "MODE_HOLD"]
+
+
+def flag_values(flags) -> dict[str, int]:
+    """The cockpit's flags (the fields of a cockpit/flags message) as {name: value}."""
+    if flags is None:
+        return {}
+    return dict(zip(flags["names"], np.ravel(flags["values"]).astype(int).tolist()))

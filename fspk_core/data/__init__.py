@@ -1,0 +1,1 @@
+"""Aircraft data and the file reader: what is read from config/ and checked, in SI."""

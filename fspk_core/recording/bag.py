@@ -1,0 +1,93 @@
+"""rosbag2 (MCAP) files with `rosbags`: the type store, writing, reading back, recovery.
+
+Verified facts behind this module: ../shared/notes/rosbags.md (version 9, MCAP, embedded
+message definitions, raw CDR bytes pass through unchanged, SIGKILL loses the open chunk).
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+from pathlib import Path
+
+from fspk_core.runtime.msgdefs import all_msg_names, msg_text
+from fspk_core.runtime.topics import GLOBAL_TOPICS, TOPICS, full
+
+BAG_VERSION = 9
+BAG_NAME = "run"  # a run folder holds run.mcap (and run/ while it records)
+
+
+@lru_cache(maxsize=1)
+def typestore():
+    from rosbags.typesys import Stores, get_types_from_msg, get_typestore
+    ts = get_typestore(Stores.ROS2_JAZZY)
+    types = {}
+    for name in all_msg_names():
+        types.update(get_types_from_msg(msg_text(name), f"fspk_msgs/msg/{name}"))
+    ts.register(types)
+    return ts
+
+
+def topic_types(namespace: str) -> dict[str, str]:
+    """Every recordable topic (absolute name) -> message type."""
+    out = {full(namespace, t): typ for t, typ in TOPICS.items()}
+    out.update(GLOBAL_TOPICS)
+    return out
+
+
+class BagWriter:
+    """A rosbag2 MCAP writer that flushes a complete chunk on request (bounding what a
+    SIGKILL can lose to the messages since the last flush)."""
+
+    def __init__(self, path: Path, namespace: str):
+        from rosbags.rosbag2 import StoragePlugin, Writer
+        self.path = Path(path)
+        self.writer = Writer(self.path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
+        self.writer.open()
+        self.types = topic_types(namespace)
+        self.connections = {}
+        self.count = 0
+
+    def connection(self, topic: str):
+        conn = self.connections.get(topic)
+        if conn is None:
+            conn = self.writer.add_connection(topic, self.types[topic], typestore=typestore())
+            self.connections[topic] = conn
+        return conn
+
+    def write(self, topic: str, t_ns: int, raw: bytes):
+        self.writer.write(self.connection(topic), int(t_ns), bytes(raw))
+        self.count += 1
+
+    def write_string(self, topic: str, t_ns: int, text: str):
+        ts = typestore()
+        msg = ts.types["std_msgs/msg/String"](data=text)
+        self.write(topic, t_ns, bytes(ts.serialize_cdr(msg, "std_msgs/msg/String")))
+
+    def flush(self):
+        storage = self.writer.storage
+        if storage is not None and storage.chunk.bio.tell():
+            storage.close_chunk()
+            storage.bio.flush()
+
+    def close(self):
+        self.writer.close()
+
+
+def read_messages(bag_dir: Path, topics: list[str] | None = None):
+    """Yield (topic, timestamp_ns, raw bytes) from a bag directory, in file order."""
+    from rosbags.rosbag2 import Reader
+    with Reader(Path(bag_dir)) as reader:
+        conns = [c for c in reader.connections if topics is None or c.topic in topics]
+        for conn, t_ns, raw in reader.messages(connections=conns):
+            yield conn.topic, t_ns, raw
+
+
+def deserialize(raw: bytes, msgtype: str):
+    return typestore().deserialize_cdr(raw, msgtype)
+
+
+def canonical(raw: bytes, msgtype: str) -> bytes:
+    """The message re-serialized by rosbags: the same bytes for the same content, whatever
+    trailing alignment padding the DDS layer that produced `raw` added (intra- and
+    inter-process serializers differ there)."""
+    ts = typestore()
+    return bytes(ts.serialize_cdr(ts.deserialize_cdr(raw, msgtype), msgtype))

@@ -1,0 +1,335 @@
+"""fspk messages <-> their CDR bytes, without rclpy's Python message objects.
+
+The section nodes subscribe raw and publish bytes: building and reading a rclpy message
+(property setters, a Header and a Time object each) cost more than a section's model at
+N = 1 (docs/performance.md). A `Codec` is compiled from the message class's field types
+(nested messages expanded): runs of fixed-size
+fields become one `struct` (little-endian CDR, each field aligned to its size from byte 4,
+zero padding), strings and sequences are read one by one. rclpy and rosbags read what it
+writes as the message rclpy would have written, and it reads what rclpy writes
+(tests/test_cdr_unit.py, every fspk message type). Only padding differs: Fast CDR leaves
+those bytes as it finds them where the codec writes zeros, and pads an empty sequence of
+8-byte numbers, which rosbags cannot read.
+
+Values follow the models' batch convention (fspk_core.contract.model): a scalar field is an array of
+shape (1,), a fixed or variable array (1, L); strings (and string arrays) stay as they are.
+"""
+from __future__ import annotations
+
+import re
+import struct
+from functools import lru_cache
+
+import numpy as np
+
+PRIMITIVES = {"double": "d", "float": "f", "int8": "b", "uint8": "B", "octet": "B",
+              "char": "B", "boolean": "?", "int16": "h", "uint16": "H", "int32": "i",
+              "uint32": "I", "int64": "q", "uint64": "Q"}
+ENCAPSULATION = b"\x00\x01\x00\x00"   # CDR, little-endian
+_ARRAY = re.compile(r"^(.+)\[(\d+)\]$")
+_SEQUENCE = re.compile(r"^sequence<([^,>]+)(?:, \d+)?>$")
+
+
+class CodecError(ValueError):
+    pass
+
+
+def _align(pos: int, size: int) -> int:
+    return pos + (-pos) % size
+
+
+class _Run:
+    """Consecutive fixed-size fields: one struct per start offset modulo 8."""
+
+    def __init__(self, items):
+        self.items = items                       # (name, code, count or None)
+        self.names = [name for name, _, _ in items]
+        self.scalar = all(count is None for _, _, count in items)
+        self._structs = {}
+
+    def layout(self, pos: int) -> struct.Struct:
+        key = pos % 8
+        st = self._structs.get(key)
+        if st is None:
+            fmt, p = "<", pos
+            for _, code, count in self.items:
+                size = struct.calcsize(code)
+                pad = (-p) % size
+                fmt += "x" * pad + (f"{count}{code}" if count else code)
+                p += pad + size * (count or 1)
+            st = self._structs[key] = struct.Struct(fmt)
+        return st
+
+
+def frame_of(raw: bytes) -> int:
+    """The `frame` field of a serialized fspk message (header, then uint64 frame), read
+    without decoding the rest."""
+    if raw[:2] != ENCAPSULATION[:2]:
+        raise CodecError("not little-endian CDR")
+    try:
+        (length,) = struct.unpack_from("<I", raw, 4 + 8)
+        (frame,) = struct.unpack_from("<Q", raw, 4 + _align(8 + 4 + length, 8))
+    except struct.error as e:
+        raise CodecError(f"unreadable message ({e})") from None
+    return frame
+
+
+def _flatten(type_name: str, prefix: str = ""):
+    """(dotted name, base type, None | array length | -1 for a sequence) of every leaf of a
+    message, nested messages expanded in order."""
+    from fspk_core.runtime import ros
+    cls = ros.msg_class(type_name)
+    for field, rostype in cls.get_fields_and_field_types().items():
+        m = _ARRAY.match(rostype) or _SEQUENCE.match(rostype)
+        base = m.group(1) if m else rostype
+        length = (int(m.group(2)) if m.lastindex == 2 else -1) if m else None
+        name = prefix + field
+        if base in PRIMITIVES or base == "string":
+            yield name, base, length
+        elif "/" in base and length is None:
+            pkg, sub = base.split("/")
+            yield from _flatten(f"{pkg}/msg/{sub}", name + ".")
+        else:
+            raise CodecError(f"{type_name}.{field}: type {rostype} has no codec")
+
+
+class Codec:
+    """Encode and decode one message type (`pkg/msg/Name`)."""
+
+    def __init__(self, type_name: str):
+        self.type_name = type_name
+        items = list(_flatten(type_name))
+        self.segments = []                       # _Run, or (kind, name, code)
+        run = []
+        for name, typ, length in items:
+            if typ != "string" and length != -1:
+                run.append((name, PRIMITIVES[typ], length))
+                continue
+            if run:
+                self.segments.append(_Run(run))
+                run = []
+            kind = ("string" if length is None else "strings") if typ == "string" else "seq"
+            self.segments.append((kind, name, PRIMITIVES.get(typ)))
+        if run:
+            self.segments.append(_Run(run))
+        # What a model sees: top-level fields but the header and the frame; a nested
+        # message (sensor_msgs' vectors) as one array of its fields.
+        self.kinds = {}                          # field -> (dtype or "string", array?, leaves)
+        for name, typ, length in items:
+            if name == "frame" or name.startswith("header."):
+                continue
+            top = name.split(".")[0]
+            dtype = "string" if typ == "string" else np.dtype("<" + PRIMITIVES[typ])
+            if top != name:
+                leaves = self.kinds.get(top, (dtype, True, []))[2]
+                self.kinds[top] = (dtype, True, leaves + [name])
+            else:
+                self.kinds[name] = (dtype, length is not None, None)
+        # immutable: `plain` copies this dict shallowly for every message
+        self.defaults = {n: ("" if t == "string" else () if length == -1 else
+                             (_zero(t),) * length if length else _zero(t))
+                         for n, t, length in items}
+
+    # ---- decoding -------------------------------------------------------------------
+    def values(self, raw: bytes) -> dict:
+        """Every field as a Python value (arrays as tuples or lists), header included."""
+        if raw[:2] != ENCAPSULATION[:2]:
+            raise CodecError(f"{self.type_name}: not little-endian CDR")
+        try:
+            return self._values(raw)
+        except (struct.error, UnicodeDecodeError) as e:
+            raise CodecError(f"{self.type_name}: unreadable message ({e})") from None
+
+    def _values(self, raw: bytes) -> dict:
+        out, pos = {}, 0
+        for seg in self.segments:
+            if seg.__class__ is _Run:
+                st = seg.layout(pos)
+                flat = st.unpack_from(raw, 4 + pos)
+                pos += st.size
+                if seg.scalar:
+                    out.update(zip(seg.names, flat))
+                    continue
+                i = 0
+                for name, _, count in seg.items:
+                    if count is None:
+                        out[name] = flat[i]
+                        i += 1
+                    else:
+                        out[name] = flat[i:i + count]
+                        i += count
+                continue
+            kind, name, code = seg
+            pos = _align(pos, 4)
+            (n,) = struct.unpack_from("<I", raw, 4 + pos)
+            pos += 4
+            if kind == "string":
+                out[name] = raw[4 + pos:4 + pos + n - 1].decode()
+                pos += n
+            elif kind == "strings":
+                texts = []
+                for _ in range(n):
+                    pos = _align(pos, 4)
+                    (m,) = struct.unpack_from("<I", raw, 4 + pos)
+                    texts.append(raw[4 + pos + 4:4 + pos + 3 + m].decode())
+                    pos += 4 + m
+                out[name] = texts
+            else:
+                size = struct.calcsize(code)
+                if n:
+                    pos = _align(pos, size)
+                out[name] = list(struct.unpack_from(f"<{n}{code}", raw, 4 + pos))
+                pos += n * size
+        return out
+
+    def fields(self, raw: bytes) -> "Fields":
+        """The model's view of a message (header and frame left out), converted lazily."""
+        return Fields(self.values(raw), self.kinds)
+
+    # ---- encoding -------------------------------------------------------------------
+    def plain(self, frame: int, stamp_ns: int, values: dict, frame_id: str = "") -> dict:
+        """A model's output (batch convention, element 0 taken) as plain Python values,
+        every field present; fields the model leaves out keep their zero value."""
+        out = dict(self.defaults)
+        sec, nanosec = divmod(int(stamp_ns), 1_000_000_000)
+        stamp = {"header.stamp.sec": sec, "header.stamp.nanosec": nanosec,
+                 "header.frame_id": frame_id, "frame": int(frame)}
+        out.update({k: v for k, v in stamp.items() if k in out})
+        kinds = self.kinds
+        for name, v in values.items():
+            if name not in kinds:
+                continue
+            dtype, array, leaves = kinds[name]
+            if leaves:
+                a = np.asarray(v, dtype=dtype)
+                for leaf, x in zip(leaves, (a[0] if a.ndim == 2 else a).tolist()):
+                    out[leaf] = x
+            elif dtype == "string":
+                if isinstance(v, np.ndarray) and v.ndim == (2 if array else 1):
+                    v = v[0]
+                out[name] = [str(x) for x in v] if array else str(v)
+            elif not array:
+                out[name] = _cast(dtype, v[0] if isinstance(v, np.ndarray) and v.ndim else v)
+            else:
+                a = np.asarray(v)
+                a = a[0] if a.ndim == 2 else a
+                out[name] = a.astype(dtype).tolist()
+        return out
+
+    def encode(self, plain: dict) -> bytes:
+        parts, pos = [ENCAPSULATION], 0
+        for seg in self.segments:
+            if seg.__class__ is _Run:
+                st = seg.layout(pos)
+                if seg.scalar:
+                    flat = [plain[n] for n in seg.names]
+                else:
+                    flat = []
+                    for name, _, count in seg.items:
+                        v = plain[name]
+                        if count is None:
+                            flat.append(v)
+                        elif len(v) != count:
+                            raise CodecError(f"{self.type_name}.{name}: needs {count} "
+                                             f"values, got {len(v)}")
+                        else:
+                            flat.extend(v)
+                try:
+                    parts.append(st.pack(*flat))
+                except struct.error as e:
+                    raise CodecError(f"{self.type_name}: {e} (fields "
+                                     f"{', '.join(seg.names)})") from None
+                pos += st.size
+                continue
+            kind, name, code = seg
+            v = plain[name]
+            pad = (-pos) % 4
+            if kind == "string":
+                data = v.encode() + b"\x00"
+                parts.append(b"\x00" * pad + struct.pack("<I", len(data)) + data)
+                pos += pad + 4 + len(data)
+            elif kind == "strings":
+                chunk = bytearray(b"\x00" * pad + struct.pack("<I", len(v)))
+                pos += pad + 4
+                for text in v:
+                    data = text.encode() + b"\x00"
+                    p = (-pos) % 4
+                    chunk += b"\x00" * p + struct.pack("<I", len(data)) + data
+                    pos += p + 4 + len(data)
+                parts.append(bytes(chunk))
+            else:
+                size = struct.calcsize(code)
+                head = b"\x00" * pad + struct.pack("<I", len(v))
+                pos += pad + 4
+                # no alignment for an empty one (Fast CDR pads it, rosbags cannot read that)
+                p = (-pos) % size if v else 0
+                parts.append(head + b"\x00" * p + struct.pack(f"<{len(v)}{code}", *v))
+                pos += p + size * len(v)
+        return b"".join(parts)
+
+
+class Fields(dict):
+    """A message's fields in the batch convention, converted on first access (a model
+    reads a few fields of each input; converting all of them would dominate a frame)."""
+
+    def __init__(self, values: dict, kinds: dict):
+        super().__init__()
+        self._values, self._kinds = values, kinds
+
+    def __missing__(self, name):
+        dtype, array, leaves = self._kinds[name]
+        v = [self._values[leaf] for leaf in leaves] if leaves else self._values[name]
+        if dtype == "string":
+            out = v
+        elif array:
+            out = np.array(v, dtype=dtype)[None]
+        else:
+            out = np.array([v], dtype=dtype if dtype.kind == "f" else None)
+        self[name] = out
+        return out
+
+    def get(self, name, default=None):
+        return self[name] if name in self._kinds else default
+
+    def __contains__(self, name):
+        return name in self._kinds
+
+    def keys(self):
+        return self._kinds.keys()
+
+    def items(self):
+        return ((n, self[n]) for n in self._kinds)
+
+    def values(self):
+        return (self[n] for n in self._kinds)
+
+    def __iter__(self):
+        return iter(self._kinds)
+
+    def __len__(self):
+        return len(self._kinds)
+
+
+@lru_cache(maxsize=None)
+def codec(type_name: str) -> Codec:
+    return Codec(type_name)
+
+
+def done(frame: int, participant: str, compute_s: float = 0.0, overflows: int = 0,
+         error: str = "") -> bytes:
+    """A participant's Done of a frame (DESIGN §2), encoded."""
+    c = codec("fspk_msgs/msg/Done")
+    return c.encode(c.plain(frame, 0, {"participant": participant, "compute_s": compute_s,
+                                       "overflows": overflows, "error": error}))
+
+
+def _zero(typ: str):
+    return False if typ == "boolean" else 0.0 if typ in ("double", "float") else 0
+
+
+def _cast(dtype: np.dtype, v):
+    if dtype.kind == "f":
+        return float(v)
+    if dtype.kind == "b":
+        return bool(v)
+    return int(v)

@@ -1,0 +1,422 @@
+"""The lockstep clock node (DESIGN §2): owns simulated time, ticks frames, collects Done.
+
+Frame k is published once every roster participant has reported Done for k - window
+(window 1 = strict lockstep; 2 lets the next frame's head overlap this frame's tail —
+each node still computes from exactly the stamped inputs, so results do not change).
+The mode of each frame is INIT (trim; the report's DRIVE = 0), RUN or HOLD. With
+`trim_gate`, INIT ends at the first frame k whose airframe trim stamped k - MODE_LOOKBACK
+has converged — a rule that reads stamped data only, so it is the same in every layout.
+The runner drives `poll()`; whoever spins the executor calls it between spins.
+"""
+from __future__ import annotations
+
+import array
+import time
+from dataclasses import dataclass, field
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.node import Node
+from rosgraph_msgs.msg import Clock
+
+from fspk_core.runtime import ros
+from fspk_core.runtime.cdr import codec
+from fspk_core.contract.protocol import (MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
+                       READY, ProtocolError)
+from fspk_core.runtime.topics import full
+
+
+@dataclass
+class ClockConfig:
+    dt: float = 0.02
+    roster: dict[str, list[str]] = field(default_factory=dict)  # participant -> provides
+    depends: dict[str, set[str]] = field(default_factory=dict)  # same-frame producers
+    init_frames: int = 1          # INIT frames at least
+    trim_gate: bool = False       # stay in INIT until the airframe's trim has converged
+    max_init_frames: int = 3000   # with trim_gate: give up (the run fails) after these
+    run_frames: int | None = None  # RUN frames to fly, None = until STOP
+    window: int = 2
+    rate: float = 0.0             # 0 as fast as possible, 1 real time, F a factor
+    deadline_s: float = 1.0       # wall-clock time a frame may take before it is late
+    policy: str = "abort"         # "abort" ends the run when a participant is late; "hold"
+    fixed_point: bool = False
+    start_timeout_s: float = 60.0
+
+    def check(self):
+        if not (self.dt > 0 and self.dt <= 1.0):
+            raise ProtocolError(f"clock: dt must be in (0, 1] s, got {self.dt}")
+        if not 1 <= self.window <= MAX_WINDOW:
+            raise ProtocolError(f"clock: window must be 1..{MAX_WINDOW}, got {self.window}")
+        if self.policy not in ("abort", "hold"):
+            raise ProtocolError(f"clock: policy must be 'abort' or 'hold', got {self.policy!r}")
+        if self.rate < 0:
+            raise ProtocolError(f"clock: rate must be >= 0, got {self.rate}")
+        if not self.roster:
+            raise ProtocolError("clock: the roster is empty")
+
+
+@dataclass
+class RunResult:
+    ok: bool = False
+    reason: str = ""
+    culprit: str = ""
+    frames: int = 0               # frames completed (every participant done)
+    run_frames: int = 0
+    first_run_frame: int | None = None
+    overflows: dict[str, int] = field(default_factory=dict)
+    overruns: int = 0
+    restarts: dict[str, int] = field(default_factory=dict)   # policy hold: died and back
+    lateness_s: list[float] = field(default_factory=list)
+    wall_s: float = 0.0
+
+
+class ClockNode(Node):
+    def __init__(self, config: ClockConfig, *, namespace: str = "/fspk", context=None):
+        config.check()
+        super().__init__("clock", context=context)
+        from fspk_msgs.msg import Checkpoint, Done, Frame, Roster, TrimValues
+        from fspk_msgs.srv import ClockControl, JoinRoster
+        self.cfg = config
+        self.ns = namespace
+        self.dt_ns = int(round(config.dt * 1e9))
+        self.roster = {name: list(p) for name, p in config.roster.items()}
+        self.joined_at = {name: 0 for name in self.roster}
+        self.done_upto = {name: -1 for name in self.roster}
+        self._done_sets: dict[str, set[int]] = {name: set() for name in self.roster}
+        # policy hold: each participant's latest states, to restart it from (by frame)
+        self.checkpoints: dict[str, dict[int, bytes]] = {name: {} for name in self.roster}
+        self.ready: set[str] = set()
+        self.next_k = 0
+        self.mode = MODE_INIT
+        self.run_frame = 0
+        self.hold = False
+        self.step_left: int | None = None
+        self.force_run = False
+        self.stop_requested = False
+        self.published_at: dict[int, float] = {}
+        self.result = RunResult()
+        self.finished = False
+        self.trim: dict[int, bool] = {}
+        self._wall0 = None
+        self._pace0 = None          # (frame, wall time) pacing is measured from
+        self._last_late_report = 0.0
+        self._t_start = time.monotonic()
+        self._roster_cls = Roster
+        self.frame_pub = self.create_publisher(Frame, full(namespace, "frame"), ros.PROTOCOL_QOS)
+        self.roster_pub = self.create_publisher(Roster, full(namespace, "roster"),
+                                                ros.LATCHED_QOS)
+        self.clock_pub = self.create_publisher(Clock, "/clock", ros.VOLATILE_QOS)
+        self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
+        self._done_codec, self._frame_codec = codec("fspk_msgs/msg/Done"), codec(
+            "fspk_msgs/msg/Frame")
+        self.create_subscription(Done, full(namespace, "done"), self._on_done, ros.PROTOCOL_QOS,
+                                 raw=True)
+        if config.policy == "hold":
+            self.create_subscription(Checkpoint, full(namespace, "checkpoint"),
+                                     self._on_checkpoint, ros.PROTOCOL_QOS)
+        if config.trim_gate:
+            self.create_subscription(TrimValues, full(namespace, "airframe/trim"),
+                                     self._on_trim, ros.DATA_QOS)
+        self.create_service(ClockControl, full(namespace, "clock/control"), self._on_control)
+        self.create_service(JoinRoster, full(namespace, "clock/join"), self._on_join)
+        from rclpy.task import Future
+        self.finished_future = Future()
+        self._timer = None
+        self._set_timer()
+        self._publish_roster(0)
+
+    def _set_timer(self):
+        """Pacing needs a fine tick; free-running only deadline checks."""
+        if self._timer is not None:
+            self.destroy_timer(self._timer)
+        self._timer = self.create_timer(0.001 if self.cfg.rate > 0 else 0.02, self.poll)
+
+    # ---- inputs ---------------------------------------------------------------------
+    def _on_done(self, raw):
+        msg = self._done_codec.values(raw)
+        name = msg["participant"]
+        if name not in self.roster:
+            return
+        if msg["error"]:
+            self._finish(False, msg["error"], name)
+            return
+        k = msg["frame"]
+        if k == READY:
+            self.ready.add(name)
+        elif k > self.done_upto[name]:          # (a restarted participant redoes frames)
+            done = self._done_sets[name]
+            done.add(k)
+            while self.done_upto[name] + 1 in done:
+                done.discard(self.done_upto[name] + 1)
+                self.done_upto[name] += 1
+            if msg["overflows"]:
+                self.result.overflows[name] = (self.result.overflows.get(name, 0)
+                                               + msg["overflows"])
+            self._prune_checkpoints(name)
+        self.poll()
+
+    def _on_checkpoint(self, msg):
+        name = msg.participant
+        if name in self.checkpoints:
+            self.checkpoints[name][int(msg.frame)] = bytes(msg.state)
+            self._prune_checkpoints(name)
+
+    def _base_checkpoint(self, name: str):
+        """The frame of the newest checkpoint of a completed frame of `name`, or None."""
+        upto = self.done_upto[name]
+        return max((f for f in self.checkpoints[name] if f <= upto), default=None)
+
+    def _prune_checkpoints(self, name: str):
+        base = self._base_checkpoint(name)
+        if base is not None:
+            for f in [f for f in self.checkpoints[name] if f < base]:
+                del self.checkpoints[name][f]
+
+    def _on_trim(self, msg):
+        self.trim[int(msg.frame)] = bool(msg.converged)
+        self.poll()
+
+    def _on_control(self, req, resp):
+        c = type(req)
+        resp.ok, resp.message, resp.frame = True, "", self.next_k
+        if req.command == c.START:
+            self.force_run, self.hold = True, False
+        elif req.command == c.HOLD:
+            self.hold = True
+        elif req.command == c.RESUME:
+            self.hold, self.step_left = False, None
+        elif req.command == c.STEP:
+            self.hold, self.step_left = False, int(req.steps)
+        elif req.command == c.RESET:
+            self.mode, self.force_run, self.hold = MODE_INIT, False, False
+            self._init_from = self.next_k
+        elif req.command == c.PACING:
+            if req.rate < 0:
+                resp.ok, resp.message = False, f"rate must be >= 0, got {req.rate}"
+            else:
+                self.cfg.rate = float(req.rate)
+                self._pace0 = None
+                self._set_timer()
+        elif req.command == c.STOP:
+            self.stop_requested = True
+        else:
+            resp.ok, resp.message = False, f"unknown command {req.command}"
+        resp.message = resp.message or f"ok at frame {self.next_k}"
+        self.poll()
+        return resp
+
+    def _on_join(self, req, resp):
+        name = req.participant
+        if req.rejoin:
+            self._rejoin(name, resp)
+        elif req.join:
+            if name in self.roster:
+                resp.ok, resp.message = False, f"{name!r} is already on the roster"
+                return resp
+            first = self.next_k
+            self.roster[name] = list(req.provides)
+            self.joined_at[name] = first
+            self.done_upto[name] = first - 1
+            self._done_sets[name] = set()
+            self.checkpoints[name] = {}
+            self.ready.add(name)
+            self._publish_roster(first)
+            resp.ok, resp.message, resp.frame = True, f"{name} joins at frame {first}", first
+        else:
+            if name not in self.roster:
+                resp.ok, resp.message = False, f"{name!r} is not on the roster"
+                return resp
+            for table in (self.roster, self.joined_at, self.done_upto, self._done_sets,
+                          self.checkpoints):
+                table.pop(name, None)
+            self.ready.discard(name)
+            self._publish_roster(self.next_k)
+            resp.ok, resp.message, resp.frame = True, f"{name} left at frame {self.next_k}", \
+                self.next_k
+        self.poll()
+        return resp
+
+    def _rejoin(self, name: str, resp):
+        """A restarted participant comes back: it resumes after its newest checkpoint of a
+        completed frame (redoing, identically, any frame after it), or at its first frame."""
+        if self.cfg.policy != "hold":
+            resp.ok, resp.message = False, "rejoin needs policy hold"
+        elif name not in self.roster:
+            resp.ok, resp.message = False, f"{name!r} is not on the roster"
+        else:
+            base = self._base_checkpoint(name)
+            if base is None and self.done_upto[name] >= self.joined_at[name]:
+                resp.ok, resp.message = False, f"no checkpoint of {name!r} to resume from"
+            else:
+                first = self.joined_at[name] if base is None else base + 1
+                resp.ok, resp.frame = True, first
+                resp.message = f"{name} rejoins at frame {first}"
+                if base is not None:
+                    resp.checkpoint = array.array("B", self.checkpoints[name][base])
+                self._diagnose(DiagnosticStatus.OK, resp.message, [name])
+        if not resp.ok:
+            self.get_logger().error(f"rejoin of {name!r} refused: {resp.message}")
+        return resp
+
+    # ---- the frame loop -------------------------------------------------------------
+    def poll(self):
+        """Publish every frame that may go now; check deadlines. Returns seconds until
+        the next pacing instant (or a short idle interval)."""
+        wait = 0.05
+        while not self.finished:
+            if self.ready != set(self.roster):
+                if time.monotonic() - self._t_start > self.cfg.start_timeout_s:
+                    missing = sorted(set(self.roster) - self.ready)
+                    self._finish(False, f"not ready after {self.cfg.start_timeout_s:.0f} s: "
+                                        f"{', '.join(missing)}", missing[0])
+                break
+            if self._wall0 is None:
+                self._wall0 = time.monotonic()
+            completed = min(self.done_upto.values())
+            self.result.frames = completed + 1
+            if self._end_reached(completed):
+                self._finish(True, "completed")
+                break
+            if self.next_k - completed > self.cfg.window:
+                break
+            due = self._due(self.next_k)
+            now = time.monotonic()
+            if due is not None and now < due:
+                wait = due - now
+                break
+            mode = self._mode_for(self.next_k)
+            if mode is None:
+                break
+            if due is not None:
+                late = now - due
+                self.result.lateness_s.append(late)
+                if late > self.cfg.dt:
+                    self.result.overruns += 1
+            self._publish_frame(self.next_k, mode)
+            self.next_k += 1
+        self._check_deadline()
+        return wait
+
+    def _end_reached(self, completed: int) -> bool:
+        if self.stop_requested and completed == self.next_k - 1:
+            return True
+        return (self.cfg.run_frames is not None and self.result.first_run_frame is not None
+                and completed >= self.result.first_run_frame + self.cfg.run_frames - 1)
+
+    def _due(self, k: int):
+        rate = self.cfg.rate if not self.hold else max(self.cfg.rate, 1.0)
+        if rate <= 0:
+            self._pace0 = None
+            return None
+        if self._pace0 is None:
+            self._pace0 = (k, time.monotonic())
+        k0, w0 = self._pace0
+        return w0 + (k - k0) * self.cfg.dt / rate
+
+    def _mode_for(self, k: int):
+        """The mode of frame k, or None if it cannot be decided yet."""
+        cfg = self.cfg
+        if self.cfg.run_frames is not None and self.result.first_run_frame is not None \
+                and k >= self.result.first_run_frame + cfg.run_frames:
+            return None
+        if self.stop_requested:
+            return None
+        if self.mode == MODE_INIT:
+            start = getattr(self, "_init_from", 0)
+            if self.force_run:
+                self.mode = MODE_RUN
+            elif k - start < cfg.init_frames:
+                return MODE_INIT
+            elif not cfg.trim_gate:
+                self.mode = MODE_RUN
+            else:
+                j = k - MODE_LOOKBACK
+                if j not in self.trim:
+                    return None
+                if self.trim[j]:
+                    self.mode = MODE_RUN
+                elif k - start >= cfg.max_init_frames:
+                    self._finish(False, f"trim did not converge in {cfg.max_init_frames} "
+                                        f"INIT frames", "airframe")
+                    return None
+                else:
+                    return MODE_INIT
+            if self.mode == MODE_RUN and self.result.first_run_frame is None:
+                self.result.first_run_frame = k
+        if self.hold:
+            return MODE_HOLD
+        if self.step_left is not None:
+            if self.step_left <= 0:
+                self.hold, self.step_left = True, None
+                return MODE_HOLD
+            self.step_left -= 1
+        return MODE_RUN
+
+    def _publish_frame(self, k: int, mode: int):
+        t_ns = k * self.dt_ns
+        c = self._frame_codec
+        raw = c.encode(c.plain(k, t_ns, {"t": t_ns * 1e-9, "dt": self.cfg.dt, "mode": mode,
+                                         "fixed_point": self.cfg.fixed_point,
+                                         "run_frame": self.run_frame if mode == MODE_RUN else 0}))
+        if mode == MODE_RUN:
+            self.run_frame += 1
+            self.result.run_frames = self.run_frame
+        self.published_at[k] = time.monotonic()
+        self.published_at.pop(k - 64, None)
+        self.frame_pub.publish(raw)
+        clock = Clock()
+        clock.clock.sec, clock.clock.nanosec = divmod(t_ns, 1_000_000_000)
+        self.clock_pub.publish(clock)
+
+    def _publish_roster(self, first_frame: int):
+        msg = self._roster_cls()
+        msg.frame = first_frame
+        msg.participants = list(self.roster)
+        msg.provides = [",".join(p) for p in self.roster.values()]
+        msg.checkpoint = self.cfg.policy == "hold"
+        self.roster_pub.publish(msg)
+
+    def _check_deadline(self):
+        if self.finished or not self.roster or self.ready != set(self.roster):
+            return
+        oldest = min(self.done_upto.values()) + 1
+        sent = self.published_at.get(oldest)
+        if sent is None:
+            return
+        now = time.monotonic()
+        if now - sent <= self.cfg.deadline_s:
+            return
+        late = sorted(n for n, d in self.done_upto.items() if d < oldest)
+        # The culprits are the late ones not themselves waiting for a late producer.
+        culprits = [n for n in late if not (self.cfg.depends.get(n, set()) & set(late))]
+        waiting = [n for n in late if n not in culprits]
+        text = (f"frame {oldest}: no Done from {', '.join(culprits or late)} within "
+                f"{self.cfg.deadline_s:g} s"
+                + (f" (waiting on it: {', '.join(waiting)})" if waiting else ""))
+        late = culprits or late
+        if now - self._last_late_report >= min(1.0, self.cfg.deadline_s):
+            self._last_late_report = now
+            self._diagnose(DiagnosticStatus.ERROR, text, late)
+            self.get_logger().warning(text)
+        if self.cfg.policy == "abort":
+            self._finish(False, f"{text} (policy abort)", late[0])
+
+    def _diagnose(self, level, text, names=()):
+        arr = DiagnosticArray()
+        arr.header.stamp = self.get_clock().now().to_msg()
+        st = DiagnosticStatus(level=level, name="fspk/clock", message=text,
+                              hardware_id="fspk")
+        st.values = [KeyValue(key="late", value=",".join(names)),
+                     KeyValue(key="frame", value=str(self.next_k)),
+                     KeyValue(key="mode", value=MODE_NAMES.get(self.mode, "?"))]
+        arr.status = [st]
+        self.diag_pub.publish(arr)
+
+    def _finish(self, ok: bool, reason: str, culprit: str = ""):
+        if self.finished:
+            return
+        self.finished = True
+        self.result.ok, self.result.reason, self.result.culprit = ok, reason, culprit
+        self.result.wall_s = time.monotonic() - (self._wall0 or self._t_start)
+        if not ok:
+            self._diagnose(DiagnosticStatus.ERROR, reason, [culprit] if culprit else [])
+        self.finished_future.set_result(self.result)

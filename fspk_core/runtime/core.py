@@ -1,0 +1,117 @@
+"""The section models in one loop, without ROS: the same frame protocol (stamped inputs,
+lags, the lag-0 order of work) run in-process — for batches of aircraft, the offline trim,
+benchmarks and the check that the graph computes what the models compute.
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from fspk_core.contract.model import FrameInfo, SectionModel
+from fspk_core.runtime.msgdefs import fields
+from fspk_core.contract.protocol import MODE_HOLD, MODE_INIT, MODE_RUN, check_acyclic
+from fspk_core.runtime.topics import TOPICS
+
+
+@lru_cache(maxsize=None)
+def _plan(topic: str):
+    """(field, kind, dtype, fixed length) of a topic's message, header and frame left out."""
+    name = TOPICS[topic].split("/")[-1]
+    plan = []
+    for field, typ, length in fields(name):
+        if field in ("header", "frame"):
+            continue
+        if typ == "string":
+            plan.append((field, "string", None, length))
+        elif length == -1:
+            plan.append((field, "sequence", None, length))
+        else:
+            dtype = bool if typ == "bool" else (float if typ.startswith("float") else np.int64)
+            plan.append((field, "number", np.dtype(dtype), length))
+    return tuple(plan)
+
+
+def normalize(topic: str, values: dict, n: int) -> dict:
+    """A model's output as its message would carry it: every field present, numeric
+    fields as float64 / bool / int arrays with the batch axis first."""
+    if not TOPICS[topic].startswith("fspk_msgs/"):
+        return values
+    out = {}
+    for field, kind, dtype, length in _plan(topic):
+        v = values.get(field)
+        if kind == "string":
+            out[field] = "" if v is None else v
+        elif kind == "sequence":
+            out[field] = np.asarray([] if v is None else v)[None]
+        else:
+            shape = (n,) if length is None else (n, length)
+            if v is None:
+                out[field] = np.zeros(shape, dtype=dtype)
+            elif isinstance(v, np.ndarray) and v.shape == shape and v.dtype == dtype:
+                out[field] = v.copy()
+            else:
+                out[field] = np.broadcast_to(np.asarray(v).astype(dtype), shape).copy()
+    return out
+
+
+class CoreLoop:
+    def __init__(self, models: list[SectionModel], n: int = 1, dt: float = 0.02):
+        self.by_name = {m.name: m for m in models}
+        order = check_acyclic([m.spec() for m in models])
+        self.models = [self.by_name[name] for name in order]
+        self.n, self.dt = n, dt
+        self.produced = {t for m in models for t in (*m.outputs, *m.lagged_outputs)}
+        self.history: dict[str, dict[int, dict]] = {}
+        self.last: dict[str, dict] = {}
+        self.k = 0
+        self.run_frame = 0
+        self.scheduled: dict[int, list[tuple[str, str, dict]]] = {}
+        self.run_scheduled: dict[int, list[tuple[str, str, dict]]] = {}
+
+    def schedule(self, frame: int, section: str, kind: str, args: dict, run: bool = False):
+        """A command for `section` at frame `frame` (run=True: at that RUN frame)."""
+        self.by_name[section].check_command(kind, args)
+        table = self.run_scheduled if run else self.scheduled
+        table.setdefault(frame, []).append((section, kind, args))
+
+    def frame(self, mode: int = MODE_RUN) -> int:
+        """Compute frame k for every model; returns k."""
+        k = self.k
+        info = FrameInfo(k=k, t=k * self.dt, dt=self.dt, mode=mode,
+                         run_frame=self.run_frame if mode == MODE_RUN else 0)
+        due = list(self.scheduled.pop(k, ()))
+        if mode == MODE_RUN:
+            due += self.run_scheduled.pop(self.run_frame, [])
+        for section, kind, args in due:
+            self.by_name[section].apply_command(kind, args)
+        for m in self.models:
+            if mode == MODE_HOLD and m.name in self.last:
+                outputs = self.last[m.name]
+            else:
+                inputs = {}
+                for inp in m.inputs:
+                    stamp = k - inp.lag
+                    if inp.topic not in self.produced or stamp < 0:
+                        inputs[inp.name] = None
+                    else:
+                        inputs[inp.name] = self.history[inp.topic][stamp]
+                outputs = m.step(info, inputs)
+                self.last[m.name] = outputs
+            for topic, values in outputs.items():
+                stamp = k - 1 if topic in m.lagged_outputs else k
+                self.history.setdefault(topic, {})[stamp] = normalize(topic, values, self.n)
+        for hist in self.history.values():
+            for s in [s for s in hist if s < k - 1]:
+                del hist[s]
+        if mode == MODE_RUN:
+            self.run_frame += 1
+        self.k += 1
+        return k
+
+    def get(self, topic: str, stamp: int | None = None) -> dict:
+        hist = self.history[topic]
+        return hist[max(hist) if stamp is None else stamp]
+
+
+__all__ = ["CoreLoop", "normalize", "MODE_INIT", "MODE_RUN", "MODE_HOLD"]

@@ -1,0 +1,168 @@
+"""Start the clock and a set of nodes, as separate processes (default) or all in one
+process (composed), fly until the clock finishes, and shut everything down with no orphan.
+"""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+
+from fspk_core.runtime import ros
+from fspk_core.runtime.clock import ClockConfig, ClockNode, RunResult
+from fspk_core.contract.protocol import ParticipantSpec, check_acyclic, same_frame_producers
+from fspk_core.runtime.registry import factory, participant_spec
+
+
+@dataclass
+class NodeSpec:
+    kind: str
+    participant: str
+    options: dict = field(default_factory=dict)
+    on_roster: bool = True     # the constants node publishes once and is not a participant
+
+    def spec(self) -> ParticipantSpec:
+        return participant_spec(self.kind, self.participant, self.options)
+
+
+@dataclass
+class InProcess:
+    """A participant that lives in the launcher's own process (the recorder)."""
+    participant: str
+    spec: ParticipantSpec
+    make: object               # make(namespace, context) -> Node
+
+
+class Launcher:
+    def __init__(self, nodes: list[NodeSpec], clock: ClockConfig, *, namespace: str = "/fspk",
+                 composed: bool = False, in_process: list[InProcess] = (),
+                 watchers=(), log_dir: str | None = None, on_start=None, restarts: int = 3):
+        self.nodes = list(nodes)
+        self.clock_cfg = clock
+        self.ns = namespace
+        self.composed = composed
+        self.in_process = list(in_process)
+        self.watchers = list(watchers)   # make(namespace, context) -> Node, not on the roster
+        self.log_dir = log_dir
+        self.on_start = on_start       # called with the launcher once the clock exists
+        self.procs: dict[str, subprocess.Popen] = {}
+        self.restarts = restarts       # policy hold: restarts of a died process, each
+        self._stop = False
+        self.clock: ClockNode | None = None
+        self.context = None
+        self.executor = None
+        self._local_nodes = []
+
+    def participant_specs(self) -> list[ParticipantSpec]:
+        return [n.spec() for n in self.nodes if n.on_roster] + [p.spec for p in self.in_process]
+
+    def check(self) -> list[str]:
+        """The order of work in a frame; raises ProtocolError on a lag-0 cycle."""
+        return check_acyclic(self.participant_specs())
+
+    def run(self) -> RunResult:
+        self.check()
+        specs = self.participant_specs()
+        self.clock_cfg.roster = {s.name: list(s.outputs) + list(s.lagged_outputs) for s in specs}
+        self.clock_cfg.depends = same_frame_producers(specs)
+        ros.isolate_environment()
+        import rclpy
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context,
+                   signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+        old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+        try:
+            self.executor = ros.make_executor(self.context)
+            if self.composed:
+                for n in self.nodes:
+                    self._add(factory(n.kind)(self.ns, n.participant, n.options, self.context))
+            else:
+                for n in self.nodes:
+                    self._spawn(n)
+            for p in self.in_process:
+                self._add(p.make(self.ns, self.context))
+            for make in self.watchers:
+                self._add(make(self.ns, self.context))
+            self.clock = ClockNode(self.clock_cfg, namespace=self.ns, context=self.context)
+            self._add(self.clock)
+            if self.on_start:
+                self.on_start(self)
+            return self._loop()
+        finally:
+            self._teardown()
+            for s, h in old.items():
+                signal.signal(s, h)
+
+    def _add(self, node):
+        self._local_nodes.append(node)
+        self.executor.add_node(node)
+
+    def _spawn(self, n: NodeSpec, rejoin: bool = False):
+        cmd = [sys.executable, "-m", "fspk_core.runtime.node_main", n.kind, n.participant, self.ns,
+               json.dumps(n.options)] + (["--rejoin"] if rejoin else [])
+        out = None
+        if self.log_dir:
+            os.makedirs(self.log_dir, exist_ok=True)
+            out = open(os.path.join(self.log_dir, f"{n.participant}.log"), "a" if rejoin else "w")
+        self.procs[n.participant] = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT
+                                                     if out else None, env=os.environ.copy())
+
+    def _on_signal(self, signum, _frame):
+        self._stop = True
+
+    def _loop(self) -> RunResult:
+        clock = self.clock
+        clock.poll()
+        while not clock.finished:
+            if self._stop:
+                clock._finish(False, "interrupted (signal)", "")
+                break
+            self.executor.spin_until_future_complete(clock.finished_future, timeout_sec=0.2)
+            self._check_children()
+        # Let what is already on its way (last diagnostics, events) reach local nodes.
+        from rclpy.task import Future
+        self.executor.spin_until_future_complete(Future(), timeout_sec=0.3)
+        return clock.result
+
+    def _check_children(self):
+        """A died node ends the run (policy abort), or is started again and rejoins the
+        running frame from its last checkpoint (policy hold, up to `restarts` times)."""
+        for name, proc in list(self.procs.items()):
+            code = proc.poll()
+            if code is None or self.clock.finished:
+                continue
+            text = f"{name}: process exited with status {code}"
+            count = self.clock.result.restarts.get(name, 0)
+            if self.clock_cfg.policy == "abort" or count >= self.restarts:
+                self.clock._diagnose(2, text, [name])
+                again = f" (restarted {count} times)" if count else ""
+                self.clock._finish(False, text + again, name)
+                return
+            self.clock.result.restarts[name] = count + 1
+            self.clock._diagnose(1, f"{text}; restarting it (policy hold, restart {count + 1} "
+                                    f"of {self.restarts})", [name])
+            self.clock.get_logger().warning(f"{text}; restarting it")
+            node = next(n for n in self.nodes if n.participant == name)
+            self._spawn(node, rejoin=node.on_roster)
+
+    def _teardown(self):
+        for proc in self.procs.values():
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGTERM)
+        deadline = time.monotonic() + 5.0
+        for proc in self.procs.values():
+            try:
+                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.wait()
+        if self.executor is not None:
+            for node in self._local_nodes:
+                self.executor.remove_node(node)
+                node.destroy_node()
+        if self.context is not None:
+            import rclpy
+            rclpy.try_shutdown(context=self.context)

@@ -1,0 +1,407 @@
+"""The section runtime: a thin rclpy node around a SectionModel (DESIGN §1, §2).
+
+It subscribes to the frame tick and the model's inputs, fires for frame k only when it holds
+every input at its required stamp (`InputGate`), publishes the outputs stamped k (quantized
+when the frame asks for fixed point), then reports Done k. Services turn requests into
+commands scheduled for a frame; an applied command is published on `events` so that a run
+can be replayed. No physics here.
+"""
+from __future__ import annotations
+
+import array
+import gc
+import json
+import pickle
+import time
+import traceback
+
+import numpy as np
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from rclpy.node import Node
+
+from fspk_core.runtime import ros
+from fspk_core.runtime.cdr import CodecError, codec, done, frame_of
+from fspk_core.numerics.fixed_point import FieldQuantizer
+from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.contract.protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, InputSpec
+from fspk_core.runtime.topics import TOPICS, full
+
+FRAME_INPUT = InputSpec("frame", "frame", 0)
+
+
+class SectionNode(Node):
+    """Runs `model` in the lockstep frame. `build(constants)` makes the model once the
+    aircraft constants have arrived (None: `model` is given and needs no constants)."""
+
+    def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
+                 build=None, model: SectionModel | None = None, participant: str | None = None,
+                 context=None, run_events=(), join: bool = False):
+        self.participant = participant or model_cls.name
+        super().__init__(self.participant.replace("/", "_"), context=context)
+        self.ns = namespace
+        self.model_cls = model_cls
+        self.model = model
+        self._build = build
+        self.inputs = (FRAME_INPUT,) + tuple(model_cls.inputs)
+        self.gate = InputGate(self.inputs)
+        self.lagged = set(model_cls.lagged_outputs)
+        self.next_k = 0
+        self.ready_sent = False
+        self.roster_seen = False      # READY waits for it: it says whether to checkpoint
+        self.checkpointing = False
+        self.rejected = 0
+        self.error: str | None = None
+        self._scheduled: dict[int, list[tuple[str, dict]]] = {}
+        self._run_scheduled: dict[int, list[tuple[str, dict]]] = {}
+        for run_frame, kind, args in run_events:      # scenario events, by RUN frame
+            self._run_scheduled.setdefault(int(run_frame), []).append((kind, args))
+        self._last_outputs: dict | None = None
+        self._last_valid: dict[str, dict] = {}
+        # policy hold: the encoded outputs of the last frames, in the checkpoint, sent again
+        # after a restart for a consumer whose producer died before it read them
+        self._recent: dict[int, list[tuple[str, bytes]]] = {}
+        # Raw in and out: fspk_core.runtime.cdr reads and writes the bytes (rclpy's message objects
+        # cost more than a model at N = 1).
+        self._codec = {}
+        for inp in self.inputs:
+            self._codec[inp.topic] = codec(TOPICS[inp.topic])
+            self.create_subscription(ros.msg_class(TOPICS[inp.topic]), full(namespace, inp.topic),
+                                     lambda raw, t=inp.topic: self._on_input(t, raw),
+                                     ros.DATA_QOS if inp.topic != "frame" else ros.PROTOCOL_QOS,
+                                     raw=True)
+        self._pub, self._quant = {}, {}
+        for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
+            cls = ros.msg_class(TOPICS[topic])
+            self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
+            self._codec[topic] = codec(TOPICS[topic])
+            self._quant[topic] = FieldQuantizer(topic)
+        from fspk_msgs.msg import AircraftConstants, Checkpoint, Done, Event, Roster
+        self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
+        self._ckpt_pub = self.create_publisher(Checkpoint, full(namespace, "checkpoint"),
+                                               ros.PROTOCOL_QOS)
+        self._ckpt_cls = Checkpoint
+        self._event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
+        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
+        self._event_cls = Event
+        self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
+                                 ros.LATCHED_QOS)
+        if self.model is None:
+            self.create_subscription(AircraftConstants, full(namespace, "constants"),
+                                     self._on_constants, ros.LATCHED_QOS)
+        for svc in getattr(model_cls, "services", ()):
+            self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
+                                lambda req, resp, s=svc: self._on_service(s, req, resp))
+        self.joining = join
+        self.rejoining = False
+        self.computed: list[int] = []
+        from fspk_msgs.srv import JoinRoster
+        self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
+        self._join_cls = JoinRoster
+        self._ready_timer = self.create_timer(0.02, self._announce)
+        self._last_progress = time.monotonic()
+        self.create_timer(0.5, self._report_waiting)
+
+    # ---- start-up -------------------------------------------------------------------
+    def _on_constants(self, msg):
+        if self.model is not None:
+            return
+        try:
+            self.model = self._build(msg)
+        except Exception as e:  # a bad data set: say so on Done, the clock ends the run
+            self.error = f"{self.participant}: cannot build the model: {e}"
+            self.get_logger().error(self.error)
+            self._send_done(READY)
+
+    def _on_roster(self, msg):
+        self.roster_seen = True
+        self.checkpointing = bool(msg.checkpoint)
+        live = {}
+        for provides in msg.provides:
+            for topic in filter(None, provides.split(",")):
+                live[topic] = int(msg.frame)
+        for inp in self.inputs:
+            if inp.optional:
+                if inp.topic in live:
+                    self.gate.live_from.setdefault(inp.topic, live[inp.topic])
+                else:
+                    self.gate.live_from.pop(inp.topic, None)
+        self._pump()
+
+    def _announce(self):
+        if self.ready_sent or self.model is None or not self.roster_seen:
+            return
+        if self.joining or self.rejoining:    # ask the clock for the frame to start at
+            if not self._join_client.service_is_ready():
+                return
+            self._ready_timer.cancel()
+            req = self._join_cls.Request(participant=self.participant, join=self.joining,
+                                         rejoin=self.rejoining,
+                                         provides=list(self.model_cls.outputs)
+                                         + list(self.model_cls.lagged_outputs))
+            self._join_client.call_async(req).add_done_callback(self._joined)
+            return
+        self.ready_sent = True
+        self._ready_timer.cancel()
+        # What start-up built (modules, tables, the model) leaves the garbage collector's
+        # sight: a full collection then scans only what frames allocate, and pauses a
+        # frame for a few ms instead of tens (docs/performance.md).
+        gc.freeze()
+        self._send_done(READY)
+        self._pump()
+
+    def _joined(self, future):
+        resp = future.result()
+        if not resp.ok:
+            self.error = f"{self.participant}: join refused: {resp.message}"
+            self.get_logger().error(self.error)
+            return
+        self.next_k = int(resp.frame)
+        if self.rejoining:
+            # Back in the running frame: lag-1 inputs of the first frame are real (the
+            # producers' transient-local history holds them), so first_frame stays 0.
+            if len(resp.checkpoint):
+                self._restore(bytes(resp.checkpoint))
+                for k in sorted(self._recent):
+                    for topic, raw in self._recent[k]:
+                        self._pub[topic].publish(raw)
+            self.get_logger().info(f"{self.participant}: rejoined at frame {self.next_k}")
+        else:
+            self.gate.first_frame = self.next_k
+        self.ready_sent = True
+        self._pump()
+
+    def rejoin(self):
+        """This process replaces one of the same participant that died (policy hold): it
+        resumes from the clock's last checkpoint of it instead of starting at frame 0."""
+        self.rejoining = True
+
+    def _checkpoint(self, k: int):
+        msg = self._ckpt_cls()
+        msg.frame, msg.participant = k, self.participant
+        state = {"model": self.model.snapshot(), "scheduled": self._scheduled,
+                 "run_scheduled": self._run_scheduled, "last_outputs": self._last_outputs,
+                 "last_valid": self._last_valid, "recent": self._recent}
+        msg.state = array.array("B", pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+        self._ckpt_pub.publish(msg)
+
+    def _restore(self, blob: bytes):
+        state = pickle.loads(blob)
+        self.model.restore(state["model"])
+        self._scheduled, self._run_scheduled = state["scheduled"], state["run_scheduled"]
+        self._last_outputs, self._last_valid = state["last_outputs"], state["last_valid"]
+        self._recent = state["recent"]
+
+    def leave(self):
+        """Leave the roster (a participant that joined at run time)."""
+        req = self._join_cls.Request(participant=self.participant, join=False)
+        return self._join_client.call_async(req)
+
+    # ---- frames ---------------------------------------------------------------------
+    def _on_input(self, topic: str, raw: bytes):
+        try:
+            stamp = frame_of(raw)
+        except CodecError as e:                    # not CDR a user's node could send
+            self._reject(topic, "frame", f"unreadable message: {e}")
+            return
+        if (topic in self.gate.untrusted and stamp >= self.next_k + MAX_WINDOW
+                and not (self.rejoining and not self.ready_sent)):
+            # Until this node is done with next_k the clock ticks at most next_k - 1 + window,
+            # so no producer can be further ahead (a restarted node learns its frame from the
+            # clock; until then it only buffers).
+            self._reject(topic, "frame", f"stamped {stamp}, ahead of frame {self.next_k} by "
+                                         f"more than the clock's window")
+            return
+        if self.gate.held(topic, stamp) == raw or (topic not in self.gate.untrusted
+                                                   and self.gate.stale(stamp)):
+            return              # a restarted producer redoing or resending a frame (hold)
+        reason = self.gate.put(topic, stamp, raw)
+        if reason:
+            self._reject(topic, "frame", reason)
+        self._pump()
+
+    def _report_waiting(self):
+        """Say what a participant that holds frame k's tick still waits for (an input that
+        never comes stamped right is named here, not only the late participant)."""
+        if (not self.ready_sent or self.error or self.model is None
+                or time.monotonic() - self._last_progress < 1.0):
+            return
+        k = self.next_k
+        missing = self.gate.missing(k)
+        if missing and not missing[0].startswith("frame@"):   # the tick is here, an input not
+            self._diagnose(DiagnosticStatus.WARN, f"{self.participant} at frame {k} waits for "
+                           f"{', '.join(missing)}", missing)
+
+    def _pump(self):
+        while (self.ready_sent and self.error is None and self.model is not None
+               and self.gate.ready(self.next_k)):
+            self._compute(self.next_k)
+            self.computed.append(self.next_k)
+            self.next_k += 1
+            self._last_progress = time.monotonic()
+
+    def _compute(self, k: int):
+        start = time.perf_counter()
+        got = self.gate.take(k)
+        f = self._codec["frame"].values(got.pop("frame"))
+        dt_ns = int(round(f["dt"] * 1e9))
+        frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
+                          fixed_point=f["fixed_point"], run_frame=f["run_frame"])
+        t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
+        overflows, encoded = 0, []
+        try:
+            due = list(self._scheduled.pop(k, ()))
+            if frame.mode == MODE_RUN:
+                due += self._run_scheduled.pop(frame.run_frame, [])
+            for kind, args in due:
+                self.model.apply_command(kind, args)
+                self._event(k, kind, args)
+            if frame.hold and self._last_outputs is not None:
+                outputs = self._last_outputs
+            else:
+                inputs = {inp.name: self._input_values(inp, got[inp.name], k)
+                          for inp in self.model_cls.inputs}
+                outputs = self.model.step(frame, inputs)
+                self._last_outputs = outputs
+            for topic, field, value, reason in _drain(self.model):
+                self._reject(topic, field, f"{value!r}: {reason}", k)
+            for topic, values in outputs.items():
+                stamp = k - 1 if topic in self.lagged else k
+                plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * dt_ns,
+                                                 values)
+                if frame.fixed_point:
+                    overflows += self._quant[topic].apply(plain)
+                encoded.append((topic, self._codec[topic].encode(plain)))
+        except Exception as e:
+            self.error = f"{self.participant} at frame {k}: {type(e).__name__}: {e}"
+            self.get_logger().error(self.error + "\n" + traceback.format_exc())
+            self._send_done(k)
+            return
+        for topic, raw in encoded:
+            self._pub[topic].publish(raw)
+        if self.checkpointing:
+            self._recent[k] = encoded
+            self._recent.pop(k - MAX_WINDOW - 1, None)
+            self._checkpoint(k)
+        self._send_done(k, time.perf_counter() - start, overflows)
+
+    def _input_values(self, inp: InputSpec, raw, k: int):
+        if raw is None:
+            return None
+        try:
+            values = self._codec[inp.topic].fields(raw)
+        except CodecError as e:
+            if not inp.untrusted:
+                raise
+            self._reject(inp.topic, "", str(e), k)
+            return self._last_valid.get(inp.topic)
+        if inp.untrusted:
+            bad = _non_finite(values)
+            if bad:
+                field, value = bad
+                self._reject(inp.topic, field, f"non-finite value {value}", k)
+                values = self._last_valid.get(inp.topic)
+            else:
+                self._last_valid[inp.topic] = values
+        return values
+
+    def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0):
+        self._done_pub.publish(done(k, self.participant, compute_s, overflows,
+                                    self.error or ""))
+
+    # ---- commands -------------------------------------------------------------------
+    def _on_service(self, svc: ServiceSpec, req, resp):
+        args = {name: _plain(getattr(req, name))
+                for name in req.get_fields_and_field_types() if name != "frame"}
+        frame = int(getattr(req, "frame", 0)) or self.next_k
+        resp.frame = frame
+        try:
+            if self.model is None:
+                raise CommandError(f"{self.participant} is not ready (no aircraft constants)")
+            if frame < self.next_k:
+                raise CommandError(f"frame {frame} is already computed (next: {self.next_k})")
+            self.model.check_command(svc.kind, args)
+        except CommandError as e:
+            resp.ok, resp.message = False, str(e)
+            for key, value in getattr(e, "fields", {}).items():
+                setattr(resp, key, value)
+            return resp
+        self.schedule(frame, svc.kind, args)
+        resp.ok, resp.message = True, f"{svc.kind} at frame {frame}"
+        return resp
+
+    def schedule(self, frame: int, kind: str, args: dict):
+        self._scheduled.setdefault(frame, []).append((kind, args))
+
+    def _event(self, k: int, kind: str, args: dict):
+        ev = self._event_cls()
+        ev.frame, ev.source, ev.kind = k, self.participant, kind
+        ev.detail = json.dumps(args, sort_keys=True)
+        self._event_pub.publish(ev)
+
+    def _reject(self, topic: str, field: str, reason: str, k: int | None = None):
+        self.rejected += 1
+        text = f"{full(self.ns, topic)}: field {field}: {reason}; rejected"
+        if k is not None:
+            self._event(k, "reject", {"topic": topic, "field": field, "reason": reason})
+        self._diagnose(DiagnosticStatus.WARN, text, [topic], field=field)
+        self.get_logger().warning(text)
+
+    def _diagnose(self, level, text: str, topics, field: str = ""):
+        arr = DiagnosticArray()
+        st = DiagnosticStatus(level=level, name=f"fspk/{self.participant}", message=text,
+                              hardware_id="fspk")
+        st.values = [KeyValue(key="topic", value=",".join(topics)),
+                     KeyValue(key="field", value=field),
+                     KeyValue(key="rejected_total", value=str(self.rejected))]
+        arr.status = [st]
+        self._diag_pub.publish(arr)
+
+
+def _drain(model):
+    """What the model clamped or refused in this frame: (topic, field, value, reason)."""
+    warnings = getattr(model, "warnings", None)
+    if not warnings:
+        return []
+    out = list(warnings)
+    warnings.clear()
+    return out
+
+
+def _non_finite(values: dict):
+    for field, v in values.items():
+        if isinstance(v, np.ndarray) and v.dtype.kind == "f":
+            bad = ~np.isfinite(v)
+            if bad.any():
+                return field, float(v[bad][0])
+    return None
+
+
+def _plain(v):
+    if hasattr(v, "tolist"):
+        return v.tolist()
+    if isinstance(v, (list, tuple)):
+        return list(v)
+    return v
+
+
+def section_kind(model_cls: type[SectionModel], builder):
+    """(make_node, participant_spec) of a section whose model is built from the aircraft
+    constants: builder(constants, options) -> model."""
+    from fspk_core.data.aircraft import Constants
+    from fspk_core.contract.protocol import ParticipantSpec
+
+    def make_node(namespace, participant, options, context):
+        def build(msg):
+            c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
+            return builder(c, options)
+        node = SectionNode(model_cls, namespace=namespace, build=build,
+                           participant=participant, context=context,
+                           run_events=options.get("events", ()))
+        for frame, kind, args in options.get("frame_events", ()):   # replayed commands
+            node.schedule(int(frame), kind, args)
+        return node
+
+    def participant_spec(participant, options):
+        return ParticipantSpec(participant, tuple(model_cls.inputs), tuple(model_cls.outputs),
+                               tuple(model_cls.lagged_outputs))
+    return make_node, participant_spec
