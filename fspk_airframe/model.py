@@ -44,7 +44,10 @@ class AirframeModel(SectionModel):
         if wind is not None:
             self.wind.settings = wind
         self.ab_motion, self.ab_euler, self.ab_earth = AB2(), AB2(), AB2()
+        self.ab_attitude = AB2()
         self.state = self.trim.state()
+        self.quat = tasks.quaternion_of(self.state["phi"], self.state["theta"], self.state["psi"])
+        self.principal = False     # DCOSINE's principal values: the fixed-point frame only
         self.prev_air = None
         self.prev_alpha = self.prev_beta = None
         self.was_run = False
@@ -77,6 +80,7 @@ class AirframeModel(SectionModel):
     # ---- the frame ------------------------------------------------------------------
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         aero, gear, engine = inputs["aero"], inputs["gear"], inputs["engine"]
+        self.principal = frame.fixed_point
         if inputs["flags"] is not None:      # TASK WIND's switches (Table 3.4)
             flags = flag_values(inputs["flags"])
             ws = self.wind.settings
@@ -100,7 +104,7 @@ class AirframeModel(SectionModel):
                 self._reset_integrators()
             self._integrate(deriv, frame.dt)
             self.was_run = True
-        dcm = tasks.direction_cosines(self.state["phi"], self.state["theta"], self.state["psi"])
+        dcm = self._cosines()
         s = {**self.state, **dcm}
         h = -s["z_e"]
         wind = self.wind.step(frame.dt, self._tas_guess(), h, self.c["SPAN"],
@@ -137,8 +141,7 @@ class AirframeModel(SectionModel):
                 aero["c_n"])
         fa = tasks.air_forces(coef, air["qbar_s"], air["cos_alpha"], air["sin_alpha"], self.c)
         ft = tasks.total_forces(fa, gear, engine)
-        s = {**self.state, **tasks.direction_cosines(self.state["phi"], self.state["theta"],
-                                                     self.state["psi"])}
+        s = {**self.state, **self._cosines()}
         deriv = tasks.motion_derivatives(s, ft, self.c)
         self._rates = (s, deriv)
         return {**fa, **ft}, deriv
@@ -153,12 +156,37 @@ class AirframeModel(SectionModel):
         p = np.stack([st[k] for k in ("x_e", "y_e", "z_e")])
         fp = np.stack(tasks.earth_rates(s))
         x = self.ab_motion.step(x, f, dt)                 # MOTION, AB2J
-        e = self.ab_euler.step(e, fe, dt)                 # EULER, AB2J
+        if self.principal:
+            e = self.ab_euler.step(e, fe, dt)             # EULER, AB2J
+        else:                                             # the same step on the quaternion
+            fq = tasks.quaternion_rates(self.quat, s["p"], s["q"], s["r"])
+            quat = self.ab_attitude.step(self.quat, fq, dt)
+            self.quat = quat / np.sqrt(np.sum(quat * quat, axis=0))
+            _, (phi, theta, psi) = tasks.quaternion_cosines(self.quat)
+            # heading stays continuous (unlimited, as EULER's): the turn since the last frame
+            psi = e[2] + np.angle(np.exp(1j * (psi - e[2])))
+            e = np.stack([phi, theta, psi])
         p = self.ab_earth.step(p, fp, dt)                 # EARTH, AB2K
         self.state = {**dict(zip(("u", "v", "w", "p", "q", "r"), x)),
                       **dict(zip(("phi", "theta", "psi"), e)),
                       **dict(zip(("x_e", "y_e", "z_e"), p))}
 
+    def set_state(self, state: dict):
+        """Start from this state (STATE_KEYS, arrays of n) instead of the trim point: the
+        attitude quaternion and the integrators start anew from it."""
+        self.state = {k: np.asarray(state[k], dtype=float).copy() for k in STATE_KEYS}
+        self._reset_integrators()
+
+    def _cosines(self) -> dict:
+        """DCOSINE: from the Euler angles in the fixed-point frame, else the quaternion."""
+        st = self.state
+        if self.principal:
+            return tasks.direction_cosines(st["phi"], st["theta"], st["psi"], principal=True)
+        d, _ = tasks.quaternion_cosines(self.quat)
+        return d
+
     def _reset_integrators(self):
-        for ab in (self.ab_motion, self.ab_euler, self.ab_earth):
+        for ab in (self.ab_motion, self.ab_euler, self.ab_earth, self.ab_attitude):
             ab.reset()
+        st = self.state
+        self.quat = tasks.quaternion_of(st["phi"], st["theta"], st["psi"])

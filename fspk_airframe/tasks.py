@@ -41,17 +41,20 @@ def motion_derivatives(s, f, c):
 def euler_rates(s):
     """TASK EULER (4.2.1)-(4.2.3)."""
     cphi, sphi, cthe, sthe = s["cphi"], s["sphi"], s["cthe"], s["sthe"]
+    # at theta = +-90 deg the rates are infinite: held finite (they are outputs; the attitude
+    # itself goes on through the quaternion outside the fixed-point frame)
     psid = (s["r"] * cphi + s["q"] * sphi) / np.maximum(cthe, 1e-6)     # (4.2.1)
     phid = s["p"] + psid * sthe                                        # (4.2.2)
     thed = s["q"] * cphi - s["r"] * sphi                               # (4.2.3)
     return phid, thed, psid
 
 
-def direction_cosines(phi, theta, psi):
-    """TASK DCOSINE (4.3.1)-(4.3.9). Pitch and bank enter the trigonometry within
-    +-pi/2 (the report's SINO/COSO serve principal values only); heading is unlimited."""
-    ph = np.clip(phi, -HALF_PI, HALF_PI)
-    th = np.clip(theta, -HALF_PI, HALF_PI)
+def direction_cosines(phi, theta, psi, principal: bool = True):
+    """TASK DCOSINE (4.3.1)-(4.3.9). With `principal` (the fixed-point frame), pitch and bank
+    enter the trigonometry within +-pi/2, as the report's SINO/COSO serve principal values
+    only; in floating point every attitude. Heading is unlimited."""
+    ph = np.clip(phi, -HALF_PI, HALF_PI) if principal else phi
+    th = np.clip(theta, -HALF_PI, HALF_PI) if principal else theta
     cphi, sphi, cthe, sthe = np.cos(ph), np.sin(ph), np.cos(th), np.sin(th)
     cpsi, spsi = np.cos(psi), np.sin(psi)
     return dict(
@@ -65,6 +68,42 @@ def direction_cosines(phi, theta, psi):
         n2=cthe * sphi,                                                # (4.3.8)
         n3=cthe * cphi,                                                # (4.3.9)
         cphi=cphi, sphi=sphi, cthe=cthe, sthe=sthe, cpsi=cpsi, spsi=spsi)
+
+
+# ---- attitude as a quaternion (floating point; the report integrates Euler angles) -------
+# EULER (4.2.1)-(4.2.3) is singular at theta = +-90 deg, and DCOSINE's principal values
+# cannot represent an inverted aircraft; outside the fixed-point frame the attitude is
+# propagated as the quaternion q = (q0, q1, q2, q3) of the same 3-2-1 (psi, theta, phi)
+# rotation, and the report's angles and direction cosines are read from it.
+def quaternion_of(phi, theta, psi):
+    c1, s1 = np.cos(psi / 2), np.sin(psi / 2)
+    c2, s2 = np.cos(theta / 2), np.sin(theta / 2)
+    c3, s3 = np.cos(phi / 2), np.sin(phi / 2)
+    return np.stack([c1 * c2 * c3 + s1 * s2 * s3, c1 * c2 * s3 - s1 * s2 * c3,
+                     c1 * s2 * c3 + s1 * c2 * s3, s1 * c2 * c3 - c1 * s2 * s3])
+
+
+def quaternion_rates(quat, p, q, r):
+    """dq/dt = q (x) (0, p, q, r) / 2: the body rates of MOTION turn the attitude."""
+    q0, q1, q2, q3 = quat
+    return 0.5 * np.stack([-q1 * p - q2 * q - q3 * r, q0 * p + q2 * r - q3 * q,
+                           q0 * q + q3 * p - q1 * r, q0 * r + q1 * q - q2 * p])
+
+
+def quaternion_cosines(quat):
+    """(4.3.1)-(4.3.9)'s direction cosines from the quaternion, and the Euler angles."""
+    q0, q1, q2, q3 = quat / np.sqrt(np.sum(quat * quat, axis=0))
+    d = dict(l1=q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, l2=2 * (q1 * q2 - q0 * q3),
+             l3=2 * (q1 * q3 + q0 * q2), m1=2 * (q1 * q2 + q0 * q3),
+             m2=q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3, m3=2 * (q2 * q3 - q0 * q1),
+             n1=2 * (q1 * q3 - q0 * q2), n2=2 * (q2 * q3 + q0 * q1),
+             n3=q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3)
+    phi = np.arctan2(d["n2"], d["n3"])
+    theta = np.arcsin(np.clip(-d["n1"], -1.0, 1.0))
+    psi = np.arctan2(d["m1"], d["l1"])
+    d.update(cphi=np.cos(phi), sphi=np.sin(phi), cthe=np.cos(theta), sthe=np.sin(theta),
+             cpsi=np.cos(psi), spsi=np.sin(psi))
+    return d, (phi, theta, psi)
 
 
 def earth_rates(s):

@@ -20,6 +20,7 @@ from fspk_core.numerics.units import G0
 
 SUBSTEPS = 8
 LEGS = ("N", "L", "R")
+ULTIMATE_FACTOR = 1.5      # FAR 25.303: ultimate load = 1.5 x limit load; past it a leg fails
 
 
 class GearModel(SectionModel):
@@ -28,16 +29,16 @@ class GearModel(SectionModel):
               InputSpec("cockpit", "cockpit/controls", 0))
     outputs = ("gear/loads",)
 
-    def __init__(self, constants: Constants, n: int = 1, tables=None):
+    def __init__(self, constants: Constants, n: int = 1, tables=None, runway: dict | None = None):
         c = self.c = constants
         self.n = n
+        self.events = []                # (kind, args) of crashes and limits, for the node
         t = tables or load_tables(constants.directory, "gear.json")
         t.require({"TIRE_NOSE": ("tire",), "TIRE_MAIN": ("tire",), "OLEO_NOSE": ("oleo",),
                    "OLEO_MAIN": ("oleo",), "MU1_NOSE": ("oleo",), "MU1_MAIN": ("oleo",),
                    "MU2_NOSE": ("oleo",), "MU2_MAIN": ("oleo",), "MU_SIDE": ("cornering",)})
         self.t = t
         self.mu0 = t.scalar("MU0")
-        self.roll_speed = t.scalar("ROLL_SPEED")
         # The report ignores tire damping (§5, 5)); at a 50 Hz frame the airframe's AB2 then
         # meets an undamped tire spring it cannot integrate stably, so a damping ratio
         # TIRE_DAMPING of the static leg load's critical value is added (0 = the report).
@@ -47,7 +48,6 @@ class GearModel(SectionModel):
         k_static = np.array([self._slope(t["TIRE_NOSE"], 0.04), self._slope(t["TIRE_MAIN"], 0.05),
                              self._slope(t["TIRE_MAIN"], 0.05)])
         self.c_tire = 2.0 * self.zeta_tire * np.sqrt(k_static * share * w / G0)
-        self.dx_prev = None
         self.lx = np.array([c["LXGN"], c["LXGL"], c["LXGR"]])
         self.ly = np.array([0.0, c["LYGL"], c["LYGR"]])
         self.lz = np.array([c["LZGN"], c["LZGL"], c["LZGR"]])
@@ -55,9 +55,40 @@ class GearModel(SectionModel):
         self.tire_max = np.array([c["T:NOSE"], c["T:MAIN"], c["T:MAIN"]])
         self.x = np.zeros((n, 3))                    # oleo strokes
         self.xdot = np.zeros((n, 3))
-        self._kbottom = np.array([self._slope(t["TIRE_NOSE"], c["T:NOSE"]),
-                                  self._slope(t["TIRE_MAIN"], c["T:MAIN"]),
-                                  self._slope(t["TIRE_MAIN"], c["T:MAIN"])]) * 10.0
+        # Past T:MAX the tire goes on with the slope it has at T:MAX, and the structure's
+        # bottoming stop (rim, axle) adds a damper only: it can take energy, never give any
+        # back (docs/gear.md, docs/report-gaps.md). Its coefficient is half of what arrests
+        # the leg's share of the mass in one frame (lambda dt = -0.5 for the frame's AB2).
+        self._k_past_max = np.array([self._slope(t["TIRE_NOSE"], c["T:NOSE"]),
+                                     self._slope(t["TIRE_MAIN"], c["T:MAIN"]),
+                                     self._slope(t["TIRE_MAIN"], c["T:MAIN"])])
+        self.leg_mass = share * w / G0
+        # The tire's grip on the runway (GEAR, docs/gear.md): a horizontal spring-damper
+        # anchored at the contact patch that slides once its force reaches the friction limit
+        # (elasto-plastic). Stiffness TIRE_GRIP_STIFFNESS of the vertical one at the static
+        # deflection, damping TIRE_GRIP_DAMPING of the leg's critical value.
+        self.k_grip = t.scalar("TIRE_GRIP_STIFFNESS") * k_static
+        self.c_grip = 2.0 * t.scalar("TIRE_GRIP_DAMPING") * np.sqrt(self.k_grip * share * w / G0)
+        self.mu_side_max = float(np.max(np.abs(t["MU_SIDE"](np.array([np.pi / 2])))))
+        self.cornering_speed = t.scalar("CORNERING_SPEED")
+        # the strut's friction (not in the report's law): OLEO_FRICTION of the static leg load
+        self.oleo_friction = t.scalar("OLEO_FRICTION") * share * w
+        self.grip = np.zeros((n, 2, 3))              # contact-patch deflections (x, y) per leg
+        # What the ground must not touch (gear.json points, moved to the CG as the legs are
+        # by AIRPLANE) and the runway the wheels must stay on (x from the threshold, |y|)
+        self.point_names = tuple(t.points)
+        self.points = (np.array([t.points[k] for k in self.point_names]).reshape(-1, 3)
+                       + np.array([c["XCG"], 0.0, c["ZCG"]]))
+        self.runway = runway
+        self.limit_sink = t.scalar("LIMIT_SINK")
+        self.limit_load = np.array([t.scalar("LIMIT_LOAD_NOSE"), t.scalar("LIMIT_LOAD_MAIN"),
+                                    t.scalar("LIMIT_LOAD_MAIN")])
+        self.ultimate_load = ULTIMATE_FACTOR * self.limit_load
+        self.struck = np.zeros((n, len(self.point_names)), dtype=bool)
+        self.over_load = np.zeros((n, 3), dtype=bool)        # a leg above its limit load now
+        self.collapsed = np.zeros((n, 3), dtype=bool)
+        self.touched = np.ones((n, 3), dtype=bool)           # since the aircraft was airborne
+        self.off_runway = np.zeros(n, dtype=bool)
 
     @staticmethod
     def _slope(f, y, d=1e-3):
@@ -69,33 +100,51 @@ class GearModel(SectionModel):
         return out
 
     def tire_force(self, y):
-        """(5.2.4)-(5.2.6); zero off the ground; stiff past T:MAX (the tire bottoms)."""
+        """(5.2.4)-(5.2.6); zero off the ground; past T:MAX on the slope at T:MAX (the
+        bottoming stop's damping is added in step, where the deflection rate is known)."""
         yc = np.clip(y, 0.0, self.tire_max)
         f = self._per_leg(self.t["TIRE_NOSE"], self.t["TIRE_MAIN"], yc)
-        f = f + self._kbottom * np.maximum(y - self.tire_max, 0.0)
+        f = f + self._k_past_max * np.maximum(y - self.tire_max, 0.0)
         return np.where(y > 0.0, f, 0.0)
 
     def oleo_force(self, x):
         """(5.2.7)-(5.2.9)."""
         return self._per_leg(self.t["OLEO_NOSE"], self.t["OLEO_MAIN"], x)
 
-    def _oleo_step(self, dx, h):
-        """One backward-Euler step of (5.2.16)-(5.2.21)."""
+    def _damping(self, y, dt):
+        """The damper in series with the oleo where the tire touches: the tire's own
+        (TIRE_DAMPING) and, past T:MAX, the bottoming stop's."""
+        c_stop = 0.5 * self.leg_mass / dt
+        return np.where(y > 0.0, self.c_tire + np.where(y > self.tire_max, c_stop, 0.0), 0.0)
+
+    def _oleo_step(self, dx, dx_rate, h, dt):
+        """One backward-Euler step of (5.2.16)-(5.2.21), the tire's damper in series: the
+        force through the tire F_V(dx - x) + c (dx_rate - v) meets F_S(x) + mu v|v|, so
+        mu v|v| + (K h + c) v = F_V - F_S + c dx_rate. A tire that would pull unloads: the
+        oleo then extends on its air spring alone."""
         x = self.x
         d = 1e-4
-        fv = self.tire_force(dx - x)
+        y = dx - x
+        fv = self.tire_force(y)
         fs = self.oleo_force(x)
-        k = (fv - self.tire_force(dx - x - d)) / d + (self.oleo_force(x + d) - fs) / d
-        k = np.maximum(k, 0.0)
-        e = fv - fs
+        k_tire = (fv - self.tire_force(y - d)) / d
+        k_oleo = np.maximum((self.oleo_force(x + d) - fs) / d, 0.0)
+        c = self._damping(y, dt)
+        v = self._oleo_rate(fv - fs + c * dx_rate, np.maximum(k_tire + k_oleo, 0.0) * h + c, x)
+        unloads = (y > 0.0) & (fv + c * (dx_rate - v) < 0.0)
+        v = np.where(unloads, self._oleo_rate(-fs, k_oleo * h, x), v)
+        self.x = np.clip(x + v * h, 0.0, self.oleo_max)     # O:NOSE / O:MAX: a rigid stop
+        self.xdot = (self.x - x) / h
+
+    def _oleo_rate(self, e, linear, x):
+        """The root v of mu v|v| + linear v + F_f sign(v) = e, mu by the sign of e; the
+        strut's seal and bearing friction F_f holds it while |e| <= F_f."""
         comp = e >= 0.0
+        e = np.maximum(np.abs(e) - self.oleo_friction, 0.0)
         mu = np.where(comp, self._per_leg(self.t["MU1_NOSE"], self.t["MU1_MAIN"], x),   # (5.2.10)-(5.2.12)
                       self._per_leg(self.t["MU2_NOSE"], self.t["MU2_MAIN"], x))       # (5.2.13)-(5.2.15)
-        kh = k * h
-        speed = (-kh + np.sqrt(kh * kh + 4.0 * mu * np.abs(e))) / (2.0 * mu)
-        v = np.where(comp, speed, -speed)                   # (5.2.16)-(5.2.21)
-        self.x = np.clip(x + v * h, 0.0, self.oleo_max)     # O:NOSE / O:MAIN
-        self.xdot = (self.x - x) / h
+        speed = (-linear + np.sqrt(linear * linear + 4.0 * mu * e)) / (2.0 * mu)
+        return np.where(comp, speed, -speed)                                        # (5.2.16)-(5.2.21)
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         s, ck = inputs["state"], inputs["cockpit"]
@@ -114,32 +163,45 @@ class GearModel(SectionModel):
                              (u - ly * r + lz * q)[:, 1:]], axis=1)     # (5.1.8)-(5.1.9)
         vg = np.concatenate([vg_ - ug_ * gs,                            # (5.1.10)
                              (v + lx * r - lz * p)[:, 1:]], axis=1)     # (5.1.11)-(5.1.12)
-        # (5.1.15)-(5.1.17): phi_C = V_G / U_G, taken as atan2(V_G, |U_G|) so it stays finite
-        # at rest and equals V/U for the small angles the report means
+        # (5.1.15)-(5.1.17): phi_C = V_G / U_G, taken as atan2(V_G, |U_G|) so it is finite at
+        # rest and V/U for the small angles the report means
         phi_c = np.arctan2(vg, np.abs(ug))
+        # the legs' deflection rates from the wheels' earth-vertical velocities (5.1.4)-(5.1.6)
+        wheel_down = (n1 * (u + lz * q - ly * r) + n2 * (v + lx * r - lz * p)
+                      + n3 * (s["w"][:, None] + ly * p - lx * q))
+        dx_rate = np.where(hg < 0.0, wheel_down / n3, 0.0)
         # OLEOTIRE
         if frame.drive == 0 and frame.init:
             self._settle(dx)
         elif frame.drive and (np.any(dx > 0.0) or np.any(self.x > 0.0)):
+            # The deflection moves at its rate through the sub-steps and reaches this
+            # frame's value at the last one, so the oleo and the tire's damper see one history
             h = frame.dt / SUBSTEPS        # (airborne and extended: nothing moves)
-            for _ in range(SUBSTEPS):
-                self._oleo_step(dx, h)
+            for j in range(1, SUBSTEPS + 1):
+                dx_j = np.where(dx > 0.0, dx - dx_rate * (frame.dt - j * h), 0.0)
+                self._oleo_step(dx_j, dx_rate, h, frame.dt)
         y = dx - self.x                                                 # (5.2.1)-(5.2.3)
         fv = self.tire_force(y)                                         # (5.2.4)-(5.2.6)
-        if self.dx_prev is not None and frame.drive:                    # tire damping
-            ydot = (dx - self.dx_prev) / frame.dt - self.xdot
-            fv = np.where(fv > 0.0, np.maximum(fv + self.c_tire * ydot, 0.0), 0.0)
-        self.dx_prev = dx
+        if frame.drive:                                 # with the damper in series (above)
+            fv = np.maximum(fv + self._damping(y, frame.dt) * (dx_rate - self.xdot), 0.0)
         loaded = fv > 0.0
         fs = np.where(loaded | (self.x > 0), self.oleo_force(self.x), 0.0)   # (5.2.7)-(5.2.9)
         # GEAR
-        direction = np.tanh(ug / self.roll_speed)                       # friction opposes rolling
         brakes = np.stack([np.zeros_like(ck["brake_left"]), ck["brake_left"],
                            ck["brake_right"]], axis=1)
         rz = -fv * n3                                                   # (5.3.3), (5.3.6), (5.3.9)
-        rx = -fv * n1 + (self.mu0 + brakes) * direction * rz            # (5.3.1), (5.3.4), (5.3.7)
+        load = -rz
+        fx, fy = self._grip(ug, vg, load, (self.mu0 + brakes) * load,
+                            self.mu_side_max * load, frame)
+        # Rolling and braking friction (mu_0 + C_B) R_z against U_G is the grip's limit. The
+        # side force is the report's MU_SIDE(phi_C) R_z from CORNERING_SPEED V_C up; below,
+        # it blends into the grip with the weight |U_G| / V_C, which also bounds the report's
+        # law: its slip damping MU_SIDE'(0) R_z / |U_G| grows without limit as the wheel stops
+        # and turns the side friction on/off at 50 Hz (docs/gear.md)
+        w = np.minimum(np.abs(ug) / self.cornering_speed, 1.0)
         mu_side = self.t["MU_SIDE"](phi_c)                              # (5.3.10)-(5.3.12)
-        ry = -fv * n2 + mu_side * rz                                    # (5.3.2), (5.3.5), (5.3.8)
+        rx = -fv * n1 + fx                                              # (5.3.1), (5.3.4), (5.3.7)
+        ry = -fv * n2 + w * mu_side * rz + (1.0 - w) * fy               # (5.3.2), (5.3.5), (5.3.8)
         theta, phi = s["theta"][:, None], s["phi"][:, None]
         ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
         xg = rx * ct + ry * st * sp + rz * st * cp                      # (5.3.13), (5.3.16), (5.3.19)
@@ -148,12 +210,78 @@ class GearModel(SectionModel):
         lg = ly * zg - lz * yg                                          # (5.3.22), (5.3.25), (5.3.28)
         mg = lz * xg - lx * zg                                          # (5.3.23), (5.3.26), (5.3.29)
         ng = lx * yg - ly * xg                                          # (5.3.24), (5.3.27), (5.3.30)
+        if frame.drive:
+            self._watch(s, h_a[:, 0], loaded, load)
         return {"gear/loads": dict(
             x_g=xg.sum(1), y_g=yg.sum(1), z_g=zg.sum(1),                # (5.3.31)-(5.3.33)
             l_g=lg.sum(1), m_g=mg.sum(1), n_g=ng.sum(1),                # (5.3.34)-(5.3.36)
             hga=h_a[:, 0], wheel_height=hg, deflection=dx, cornering=phi_c, oleo=self.x.copy(),
             oleo_rate=self.xdot.copy(), tire=np.maximum(y, 0.0), tire_force=fv, oleo_force=fs,
             rx=rx, ry=ry, rz=rz, on_ground=loaded)}
+
+    def _watch(self, s, h, loaded, load):
+        """Crashes and limits of this frame as events: a structure point below the ground,
+        a wheel on the ground off the runway, a leg past its ultimate load (crash: the run
+        ends); a touchdown above the limit sink rate, the nose wheel down before both mains,
+        a leg past its limit load (limit). Each is named once, when it begins."""
+        n1, n2, n3 = s["n1"][:, None], s["n2"][:, None], s["n3"][:, None]
+        px, py, pz = self.points[:, 0], self.points[:, 1], self.points[:, 2]
+        depth = h[:, None] - px * n1 - py * n2 - pz * n3        # (5.1.1)'s height of a point
+        where = {"x_m": s["x_e"], "y_m": s["y_e"], "h_m": h, "sink_m_s": s["z_e_dot"]}
+
+        def report(kind, what, members, **values):
+            for i in np.flatnonzero(members):
+                args = {"what": what, "member": int(i),
+                        **{k: round(float(v[i]), 4) for k, v in {**where, **values}.items()}}
+                self.events.append((kind, args))
+
+        for j, name in enumerate(self.point_names):
+            hit = (depth[:, j] < 0.0) & ~self.struck[:, j]
+            report("crash", f"{name} strike", hit)
+            self.struck[:, j] |= depth[:, j] < 0.0
+        collapse = (load > self.ultimate_load) & ~self.collapsed
+        for j, leg in enumerate(LEGS):
+            report("crash", f"gear {leg} collapse (load above 1.5 x limit)", collapse[:, j],
+                   load_n=load[:, j])
+        self.collapsed |= collapse
+        over = load > self.limit_load
+        for j, leg in enumerate(LEGS):
+            report("limit", f"gear {leg} load above its limit", over[:, j] & ~self.over_load[:, j],
+                   load_n=load[:, j])
+        self.over_load = over
+        if self.runway is not None:
+            wx = s["x_e"][:, None] + s["l1"][:, None] * self.lx + s["l2"][:, None] * self.ly \
+                + s["l3"][:, None] * self.lz
+            wy = s["y_e"][:, None] + s["m1"][:, None] * self.lx + s["m2"][:, None] * self.ly \
+                + s["m3"][:, None] * self.lz
+            off = loaded & ((wx < 0.0) | (wx > self.runway["length_m"])
+                            | (np.abs(wy) > self.runway["half_width_m"]))
+            excursion = off.any(axis=1)
+            report("crash", "runway excursion", excursion & ~self.off_runway)
+            self.off_runway |= excursion
+        down = loaded.any(axis=1)
+        touchdown = down & ~self.touched.any(axis=1)      # first contact after being airborne
+        report("limit", "touchdown sink above the limit sink rate",
+               touchdown & (s["z_e_dot"] > self.limit_sink), limit_m_s=np.full(self.n, self.limit_sink))
+        now = self.touched | loaded
+        report("limit", "nose wheel down before both mains",
+               loaded[:, 0] & ~self.touched[:, 0] & ~(now[:, 1] & now[:, 2]))
+        self.touched = np.where(down[:, None], self.touched | loaded, False)
+
+    def _grip(self, ug, vg, load, fx_max, fy_max, frame: FrameInfo):
+        """The contact patch's horizontal forces (x along the wheel, y across): a spring on
+        the patch's deflection and a damper on the slip velocity, each limited to its
+        friction; past the limit the patch slides (its deflection held at the limit), so a
+        stopped aircraft is held, a rolling one feels the friction. Unloaded: no deflection."""
+        d = self.grip
+        if frame.drive:
+            d = d + np.stack([ug, vg], axis=1) * frame.dt
+        limit = np.stack([fx_max, fy_max], axis=1)
+        d = np.clip(d, -limit / self.k_grip, limit / self.k_grip)
+        d = np.where((load > 0.0)[:, None, :], d, 0.0)
+        self.grip = d
+        f = np.clip(-(self.k_grip * d + self.c_grip * np.stack([ug, vg], axis=1)), -limit, limit)
+        return f[:, 0], f[:, 1]
 
     def _settle(self, dx):
         """INIT (DRIVE = 0): the oleo at its static stroke for the current deflection

@@ -294,10 +294,13 @@ def gear_tables():
                           "(5.2.10) compression, metering pin closing near the end"),
         "MU1_MAIN": table([("oleo", "m", x_m)], "kgf*s^2/m^2",
                           [3000.0 * (1.0 + 1.5 * (x / 0.40) ** 4) for x in x_m], "(5.2.11-12)"),
-        "MU2_NOSE": table([("oleo", "m", x_n)], "kgf*s^2/m^2", [5000.0] * len(x_n),
-                          "(5.2.13) extension: 5x compression, against bounce"),
-        "MU2_MAIN": table([("oleo", "m", x_m)], "kgf*s^2/m^2", [15000.0] * len(x_m),
-                          "(5.2.14-15)"),
+        "MU2_NOSE": table([("oleo", "m", x_n)], "kgf*s^2/m^2", [50000.0] * len(x_n),
+                          "(5.2.13) extension (recoil): 50x compression, a recoil orifice of "
+                          "0.14 the compression orifice's area, so the strut extends at most "
+                          "0.46 m/s under its full-stroke air spring and the aircraft does "
+                          "not bounce off it (docs/gear.md: drop tests)"),
+        "MU2_MAIN": table([("oleo", "m", x_m)], "kgf*s^2/m^2", [150000.0] * len(x_m),
+                          "(5.2.14-15) recoil, as the nose"),
         "MU_SIDE": table([("cornering", "deg", phi)], "-",
                          [0.7 * math.tanh(p / 3.0) for p in phi],
                          "(5.3.10-5.3.12) side friction vs cornering angle (Fig. 5.5 not in "
@@ -306,7 +309,58 @@ def gear_tables():
 
 
 def gear_scalars():
-    return {"MU0": 0.02, "ROLL_SPEED": 0.5, "TIRE_DAMPING": 0.3}
+    return {"MU0": 0.02, "TIRE_DAMPING": 0.3,
+            # the tire's grip (docs/gear.md): horizontal stiffness 0.4 of the vertical at the
+            # static deflection (aircraft tires: lateral 0.3-0.5 of vertical), 0.7 of critical
+            # damping for the leg's share of the mass; its frequency (1.7 Hz for the mains)
+            # is well inside what the 50 Hz frame integrates
+            "TIRE_GRIP_STIFFNESS": 0.4, "TIRE_GRIP_DAMPING": 0.7,
+            # the oleo's seal and bearing friction, of the static leg load: the report's law
+            # (5.2.16)-(5.2.21) has none, and without it nothing damps the strut at rest
+            # (its velocity-squared damping vanishes there); struts show a few percent
+            "OLEO_FRICTION": 0.05,
+            # below this wheel speed the report's side friction blends into the grip: its
+            # slip damping MU_SIDE'(0) R_z / U_G, 10.2 /rad, gives lambda dt = -10.2 g dt / U_G
+            # for the aircraft sliding sideways, -0.4 at 5 m/s (AB2 is stable to -1)
+            "CORNERING_SPEED": 5.0,
+            # FAR 25.473 designs a transport's gear for 10 ft/s at the landing weight; a STOL
+            # transport landing on a 6 deg path with a short flare is designed for more:
+            # 12 ft/s (3.66 m/s)
+            "LIMIT_SINK": 3.66,
+            # limit loads per leg: the largest vertical reaction of `fspk drop-test` at
+            # LIMIT_SINK and the landing weight, level (three wheels) and at 6 deg (mains
+            # first), rounded up to 1000 kgf (docs/gear.md)
+            "LIMIT_LOAD_NOSE": LIMIT_LOAD_NOSE_KGF, "LIMIT_LOAD_MAIN": LIMIT_LOAD_MAIN_KGF}
+
+
+GEAR_SCALAR_UNITS = {"MU0": "-", "TIRE_DAMPING": "-", "TIRE_GRIP_STIFFNESS": "-",
+                     "TIRE_GRIP_DAMPING": "-", "OLEO_FRICTION": "-",
+                     "CORNERING_SPEED": "m/s", "LIMIT_SINK": "m/s", "LIMIT_LOAD_NOSE": "kgf",
+                     "LIMIT_LOAD_MAIN": "kgf"}
+LIMIT_LOAD_NOSE_KGF = 10000.0   # drop at 3.66 m/s, level: 9413 kgf
+LIMIT_LOAD_MAIN_KGF = 29000.0   # drop at 3.66 m/s, 6 deg: 28113 kgf
+
+
+# Points the ground must not touch (GEAR's crash check, docs/gear.md), from the reference
+# point in body axes (x forward, y right, z down), m. The wing (ZWING 1.6 m above the FRL at
+# the MAC) has no dihedral, as high-wing STOL transports of the class (C-1, Asuka); its lower
+# surface is 0.2 m below the MAC line. The USB nacelles sit on the wing, inlets ahead of the
+# leading edge, engines 1-4 from left to right at 0.15 and 0.25 of the semi-span. The tail
+# bumper gives an 11 deg tail-strike attitude on the static gear; the fuselage underside is
+# 1.3-1.5 m below the FRL (a belly landing only if the gear is gone).
+DIHEDRAL_DEG = 0.0
+Y_ENG_IN = 0.15 * B / 2
+
+
+def structure_points():
+    tip_z = -(1.6 - 0.2) - (B / 2) * math.tan(math.radians(DIHEDRAL_DEG))
+    return {"unit": "m", "values": {
+        "wing_tip_left": [-1.5, -B / 2, round(tip_z, 3)],
+        "wing_tip_right": [-1.5, B / 2, round(tip_z, 3)],
+        "nacelle_1": [3.5, -Y_ENG_OUT, -1.5], "nacelle_2": [3.5, -Y_ENG_IN, -1.5],
+        "nacelle_3": [3.5, Y_ENG_IN, -1.5], "nacelle_4": [3.5, Y_ENG_OUT, -1.5],
+        "tail": [-13.0, 0.0, 0.9],
+        "nose_underside": [12.5, 0.0, 1.3], "fuselage_underside": [0.0, 0.0, 1.5]}}
 
 
 def cockpit_tables():
@@ -340,8 +394,8 @@ def main():
     write("aero.json", aero_tables())
     write("engine.json", engine_tables())
     write("gear.json", gear_tables(), {"scalars": gear_scalars(),
-                                       "scalar_units": {"MU0": "-", "ROLL_SPEED": "m/s",
-                                                        "TIRE_DAMPING": "-"}})
+                                       "scalar_units": GEAR_SCALAR_UNITS,
+                                       "points": structure_points()})
     write("cockpit.json", cockpit_tables(), {
         "scalars": {"NOISE_TAU": 0.03, "TRIM_RATE": 0.5, "BRAKE_MAX": 0.35, "STEER_MAX": 60.0,
                     "FPC_GAIN": 1.0},

@@ -7,7 +7,7 @@ dt: 0.02
 duration_s: 40.0
 initial:                       # TAS < 30 kt: a ground start at H:MIN (§4.9)
   tas_kt: 0.0
-  x0_nm: 0.0
+  x0_nm: 0.011                # CG 20 m past the threshold: every wheel on the runway
   y0_m: 0.0
   h0_ft: 0.0
   flap_deg: 20.0

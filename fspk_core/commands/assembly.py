@@ -7,7 +7,7 @@ from fspk_core.data.aircraft import Constants, load_constants
 
 
 def section_models(constants: Constants | str, initial, n: int = 1, *, seeds=None,
-                   flags: dict | None = None, wind=None, sections=None):
+                   flags: dict | None = None, wind=None, sections=None, runway=None):
     from fspk_aero.model import AeroModel
     from fspk_airframe.model import AirframeModel
     from fspk_airframe.wind import SEEDS
@@ -23,7 +23,7 @@ def section_models(constants: Constants | str, initial, n: int = 1, *, seeds=Non
                                           wind=wind),
         "cockpit": lambda: CockpitModel(c, n, flags=FlagSet.load(overrides=flags)),
         "engine": lambda: EngineModel(c, n),
-        "gear": lambda: GearModel(c, n),
+        "gear": lambda: GearModel(c, n, runway=runway),
         "aero": lambda: AeroModel(c, n),
     }
     models["instruments"] = lambda: InstrumentsModel(c, n)

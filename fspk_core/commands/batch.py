@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from fspk_core.commands.analysis import metrics
+from fspk_core.contract.protocol import DEFAULT_WINDOW
 from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
 from fspk_core.commands.scenario import Scenario, ScenarioError, seeds_for
 
@@ -64,7 +65,7 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
         seeds.append(scn.seeds if seed == scn.seed and "seed" not in vary and i == 0
                      else seeds_for(seed))
     models = section_models(c, initials, n, seeds=np.array(seeds, dtype=np.uint64),
-                            flags=scn.flags)
+                            flags=scn.flags, runway=scn.runway)
     by = {m.name: m for m in models}
     by["airframe"].strict = False
     by["instruments"].s.update(scn.instruments)
@@ -116,9 +117,25 @@ def fly(loop: CoreLoop, scn: Scenario, record: bool = True):
     return out
 
 
-def member(series, i):
-    return {t: {f: (v if f == "frame" or t == "frame" else v[:, i]) for f, v in cols.items()}
-            for t, cols in series.items()}
+def member(series, i, end: int | None = None):
+    """Member i's series, up to and including frame `end`."""
+    out = {}
+    for t, cols in series.items():
+        keep = slice(None) if end is None else cols["frame"] <= end
+        out[t] = {f: (v[keep] if f == "frame" or t == "frame" else v[keep, i])
+                  for f, v in cols.items()}
+    return out
+
+
+def member_events(loop: CoreLoop):
+    """Per member: its first crash (frame, what) and its limits [(frame, what)]."""
+    crashes, limits = {}, {}
+    for k, _, kind, args in loop.events:
+        if kind == "crash":
+            crashes.setdefault(args["member"], (k, args["what"]))
+        elif kind == "limit":
+            limits.setdefault(args["member"], []).append((k, args["what"]))
+    return crashes, limits
 
 
 def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
@@ -129,16 +146,22 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
     wall = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
     rows = []
-    st = series["airframe/state"]
-    h = st["h"]
-    diverged = ~np.all(np.isfinite(h) & (h > -10.0) & (h < 32000.0), axis=0)
+    crashes, limits = member_events(loop)
     for i in range(n):
+        bad = loop.non_finite.get(i)
+        crash = crashes.get(i)
+        # a member's flight ends where the graph's would: its crash frame and the frames in
+        # flight then, or the frame before its first non-finite output
+        end = min(crash[0] + DEFAULT_WINDOW if crash else loop.k, bad[0] - 1 if bad else loop.k)
         with np.errstate(all="ignore"):
-            m = metrics(member(series, i), scn.runway)
+            m = metrics(member(series, i, end), scn.runway)
         row = {"member": i, **{k: float(v[i]) for k, v in vary.items()},
-               "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bool(diverged[i])}
+               "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bad is not None,
+               "diverged_frame": bad[0] if bad else "", "diverged_field": bad[1] if bad else "",
+               "crash": crash[1] if crash else "", "crash_frame": crash[0] if crash else "",
+               "limits": "; ".join(f"{what} (frame {k})" for k, what in limits.get(i, []))}
         for ch in scn.checks:
-            row[f"check:{ch.name}"] = ch.judge(m.get(ch.metric)) and not diverged[i]
+            row[f"check:{ch.name}"] = ch.judge(m.get(ch.metric)) and bad is None and not crash
         row.update({k: v for k, v in m.items()})
         rows.append(row)
     keys = list(dict.fromkeys(k for r in rows for k in r))
@@ -147,9 +170,12 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
         w.writeheader()
         w.writerows(rows)
     passed = sum(all(r[k] for k in r if k.startswith("check:")) for r in rows)
+    crashed = sum(bool(r["crash"]) for r in rows)
+    diverged = sum(r["diverged"] for r in rows)
     summary = {"scenario": scn.name, "n": n, "vary": {k: [float(v[0]), float(v[-1])]
                                                       for k, v in vary.items()},
                "frames": int(loop.k), "wall_s": wall,
-               "aircraft_frames_per_s": n * loop.k / wall, "members_passing": passed}
+               "aircraft_frames_per_s": n * loop.k / wall, "members_passing": passed,
+               "members_crashed": crashed, "members_diverged": diverged}
     (out / "batch.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

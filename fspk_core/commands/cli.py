@@ -50,6 +50,20 @@ def cmd_check(args):
     return 0 if ok else 1
 
 
+def cmd_drop_test(args):
+    from fspk_core.commands.drop_test import drop_test, plot, sink_rates
+    from fspk_core.data.aircraft import DataError
+    try:
+        result = drop_test(args.aircraft, sink_rates(args.sink_m_s), args.mass_kg,
+                           args.pitch_deg)
+    except (ValueError, DataError) as e:
+        raise InputError(str(e)) from None
+    if args.plot:
+        result["plot"] = str(plot(result, args.plot))
+    _print_json(result)
+    return 0
+
+
 def cmd_gyro(args):
     import math
 
@@ -212,6 +226,14 @@ def build_parser():
     c = sub.add_parser("check", help="validate an aircraft data set")
     c.add_argument("aircraft")
     c.set_defaults(func=cmd_check)
+    d = sub.add_parser("drop-test", help="free drops onto the gear, lift = weight (JSON)")
+    d.add_argument("--aircraft", default="qstol")
+    d.add_argument("--sink-m-s", default="0.5:6:0.5", metavar="LO:HI:STEP",
+                   help="sink rates [m/s] (default 0.5:6:0.5)")
+    d.add_argument("--mass-kg", type=float, help="drop mass (default the aircraft's)")
+    d.add_argument("--pitch-deg", type=float, default=0.0, help="attitude (default 0)")
+    d.add_argument("--plot", metavar="DIR", help="write DIR/drop_test.png")
+    d.set_defaults(func=cmd_drop_test)
     g = sub.add_parser("gyro-horizon", help="the 1942 gyro horizon's turn-entry error (JSON)")
     g.add_argument("--c", type=float, required=True, help="turn-rate growth [rad/s^2]")
     g.add_argument("--case", choices=("constant-aoa", "constant-speed"), required=True)

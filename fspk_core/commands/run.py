@@ -70,6 +70,7 @@ def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
     options = {
         "airframe": {"initial": scn.initial, "seeds": list(scn.seeds), "wind": scn.wind},
         "cockpit": {"flags": scn.flags},
+        "gear": {"runway": scn.runway},
         "instruments": dict(scn.instruments),
     }
     nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft}, on_roster=False)]
@@ -214,4 +215,5 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
             "fixed_point_overflows": result.overflows,
             "frame_start_jitter_s": _jitter(result.lateness_s),
             "events": events, "metrics": m, "checks": checks, "final_state": final,
-            "culprit": result.culprit}
+            "culprit": result.culprit, "crash": result.crash,
+            "limits": [e for e in events if e["kind"] == "limit"]}

@@ -60,7 +60,11 @@ class SectionModel(abc.ABC):
     raises CommandError with the reason, and `apply_command`, called at the start of the
     frame the command is scheduled for. A model that clamps or refuses part of an input
     appends (topic, field, value, reason) to `self.warnings`; the node names each in
-    /diagnostics and on `events`.
+    /diagnostics and on `events`. A model that detects a crash or a limit of the airframe
+    appends (kind, args) to `self.events`, kind one of EVENT_KINDS, args a JSON-able dict with
+    at least "what" and "member" (the batch index); the node publishes it on `events` and a
+    crash ends the flight (docs/frame-protocol.md). Every output must be finite: a non-finite
+    value is an error of the section, named with its field and frame.
     """
     name = "section"
     inputs: tuple[InputSpec, ...] = ()
@@ -101,6 +105,31 @@ class SectionModel(abc.ABC):
 
 __all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpec", "flag_values",
            "MODE_INIT", "MODE_RUN", "MODE_HOLD"]
+
+
+# What a model may report on `events` by itself: "crash" ends the flight, "limit" is named
+EVENT_KINDS = ("crash", "limit")
+
+
+def drain(model, attr: str) -> list:
+    """What a model appended to its `warnings` or `events` list since the last call."""
+    items = getattr(model, attr, None)
+    if not items:
+        return []
+    out = list(items)
+    items.clear()
+    return out
+
+
+def non_finite(values: dict):
+    """(field, value) of the first non-finite float field of a model's values, or None."""
+    for name, v in values.items():
+        a = np.asarray(v) if not isinstance(v, str) else None
+        if a is not None and a.dtype.kind == "f":
+            bad = ~np.isfinite(a)
+            if bad.any():
+                return name, float(a[bad].ravel()[0])
+    return None
 
 
 def flag_values(flags) -> dict[str, int]:

@@ -16,6 +16,7 @@ MODE_NAMES = {MODE_INIT: "INIT", MODE_RUN: "RUN", MODE_HOLD: "HOLD"}
 # with k - window. Mode decisions that read stamped data (trim convergence) look back
 # MODE_LOOKBACK frames, which must be >= window, so that the result does not depend on it.
 MAX_WINDOW = 2
+DEFAULT_WINDOW = 2   # frames the clock runs ahead of the slowest participant by default
 MODE_LOOKBACK = 2
 READY = 2**64 - 1  # Done.frame value that announces "all my inputs are matched"
 

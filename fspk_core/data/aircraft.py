@@ -175,6 +175,8 @@ class TableSet:
     path: Path
     tables: dict[str, "UnitTable"] = field(default_factory=dict)
     scalars: dict[str, float] = field(default_factory=dict)
+    # named points of the airframe (x, y, z in m from the reference point, body axes)
+    points: dict[str, np.ndarray] = field(default_factory=dict)
 
     def scalar(self, name: str) -> float:
         try:
@@ -249,4 +251,26 @@ def load_tables(folder: Path, filename: str) -> TableSet:
                 or not math.isfinite(value):
             raise DataError(f"{path}: scalar {name}: must be a finite number, got {value!r}")
         out.scalars[name] = units.to_si(float(value), unit)
+    out.points = _points(path, doc.get("points"))
+    return out
+
+
+def _points(path: Path, spec) -> dict[str, np.ndarray]:
+    """The optional `points` object: {"unit": U, "values": {name: [x, y, z]}} in body axes
+    (x forward, y right, z down) from the reference point, as the report gives the gear."""
+    if spec is None:
+        return {}
+    where = f"{path}: points"
+    if not isinstance(spec, dict) or not isinstance(spec.get("values"), dict):
+        raise DataError(f"{where}: needs {{'unit': ..., 'values': {{name: [x, y, z]}}}}")
+    unit = spec.get("unit")
+    if not isinstance(unit, str) or not units.known(unit):
+        raise DataError(f"{where}: unit {unit!r} missing or unknown")
+    out = {}
+    for name, xyz in spec["values"].items():
+        if (not isinstance(xyz, list) or len(xyz) != 3
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                           and math.isfinite(v) for v in xyz)):
+            raise DataError(f"{where}.{name}: must be [x, y, z], three finite numbers")
+        out[name] = np.array([units.to_si(float(v), unit) for v in xyz])
     return out

@@ -316,11 +316,11 @@ def codec(type_name: str) -> Codec:
 
 
 def done(frame: int, participant: str, compute_s: float = 0.0, overflows: int = 0,
-         error: str = "") -> bytes:
+         error: str = "", end: str = "") -> bytes:
     """A participant's Done of a frame (DESIGN §2), encoded."""
     c = codec("fspk_msgs/msg/Done")
     return c.encode(c.plain(frame, 0, {"participant": participant, "compute_s": compute_s,
-                                       "overflows": overflows, "error": error}))
+                                       "overflows": overflows, "error": error, "end": end}))
 
 
 def _zero(typ: str):

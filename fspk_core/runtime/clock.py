@@ -20,7 +20,7 @@ from rosgraph_msgs.msg import Clock
 
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
-from fspk_core.contract.protocol import (MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
+from fspk_core.contract.protocol import (DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
                        READY, ProtocolError)
 from fspk_core.runtime.topics import full
 
@@ -34,7 +34,7 @@ class ClockConfig:
     trim_gate: bool = False       # stay in INIT until the airframe's trim has converged
     max_init_frames: int = 3000   # with trim_gate: give up (the run fails) after these
     run_frames: int | None = None  # RUN frames to fly, None = until STOP
-    window: int = 2
+    window: int = DEFAULT_WINDOW
     rate: float = 0.0             # 0 as fast as possible, 1 real time, F a factor
     deadline_s: float = 1.0       # wall-clock time a frame may take before it is late
     policy: str = "abort"         # "abort" ends the run when a participant is late; "hold"
@@ -65,6 +65,7 @@ class RunResult:
     overflows: dict[str, int] = field(default_factory=dict)
     overruns: int = 0
     restarts: dict[str, int] = field(default_factory=dict)   # policy hold: died and back
+    crash: str = ""               # the crash that ended the flight (Done.end), if any
     lateness_s: list[float] = field(default_factory=list)
     wall_s: float = 0.0
 
@@ -92,6 +93,8 @@ class ClockNode(Node):
         self.step_left: int | None = None
         self.force_run = False
         self.stop_requested = False
+        self.end_frame: int | None = None      # a participant ended the flight (a crash)
+        self._end_culprit = ""
         self.published_at: dict[int, float] = {}
         self.result = RunResult()
         self.finished = False
@@ -140,6 +143,12 @@ class ClockNode(Node):
             self._finish(False, msg["error"], name)
             return
         k = msg["frame"]
+        if msg["end"] and self.end_frame is None:
+            # The flight ends with frame k. Frames up to k + window may be in flight already
+            # (none later), so the run always completes exactly those: the same frames in
+            # every layout and on every machine.
+            self.end_frame = k + self.cfg.window
+            self.result.crash, self._end_culprit = msg["end"], name
         if k == READY:
             self.ready.add(name)
         elif k > self.done_upto[name]:          # (a restarted participant redoes frames)
@@ -273,6 +282,9 @@ class ClockNode(Node):
                 self._wall0 = time.monotonic()
             completed = min(self.done_upto.values())
             self.result.frames = completed + 1
+            if self.end_frame is not None and completed >= self.end_frame:
+                self._finish(False, self.result.crash, self._end_culprit)
+                break
             if self._end_reached(completed):
                 self._finish(True, "completed")
                 break
@@ -318,7 +330,7 @@ class ClockNode(Node):
         if self.cfg.run_frames is not None and self.result.first_run_frame is not None \
                 and k >= self.result.first_run_frame + cfg.run_frames:
             return None
-        if self.stop_requested:
+        if self.stop_requested or (self.end_frame is not None and k > self.end_frame):
             return None
         if self.mode == MODE_INIT:
             start = getattr(self, "_init_from", 0)

@@ -8,7 +8,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from fspk_core.contract.model import FrameInfo, SectionModel
+from fspk_core.contract.model import FrameInfo, SectionModel, drain
 from fspk_core.runtime.msgdefs import fields
 from fspk_core.contract.protocol import MODE_HOLD, MODE_INIT, MODE_RUN, check_acyclic
 from fspk_core.runtime.topics import TOPICS
@@ -68,6 +68,9 @@ class CoreLoop:
         self.run_frame = 0
         self.scheduled: dict[int, list[tuple[str, str, dict]]] = {}
         self.run_scheduled: dict[int, list[tuple[str, str, dict]]] = {}
+        self.events: list[tuple[int, str, str, dict]] = []   # (frame, section, kind, args)
+        # member -> (frame, "section topic.field") of its first non-finite output
+        self.non_finite: dict[int, tuple[int, str]] = {}
 
     def schedule(self, frame: int, section: str, kind: str, args: dict, run: bool = False):
         """A command for `section` at frame `frame` (run=True: at that RUN frame)."""
@@ -98,9 +101,12 @@ class CoreLoop:
                         inputs[inp.name] = self.history[inp.topic][stamp]
                 outputs = m.step(info, inputs)
                 self.last[m.name] = outputs
+                self.events += [(k, m.name, kind, args) for kind, args in drain(m, "events")]
             for topic, values in outputs.items():
                 stamp = k - 1 if topic in m.lagged_outputs else k
-                self.history.setdefault(topic, {})[stamp] = normalize(topic, values, self.n)
+                values = normalize(topic, values, self.n)
+                self._check_finite(k, m.name, topic, values)
+                self.history.setdefault(topic, {})[stamp] = values
         for hist in self.history.values():
             for s in [s for s in hist if s < k - 1]:
                 del hist[s]
@@ -108,6 +114,15 @@ class CoreLoop:
             self.run_frame += 1
         self.k += 1
         return k
+
+    def _check_finite(self, k: int, section: str, topic: str, values: dict):
+        """Name each member's first non-finite output (the node's error, per member)."""
+        for name, v in values.items():
+            if isinstance(v, np.ndarray) and v.dtype.kind == "f" and v.ndim \
+                    and v.shape[0] == self.n and not np.isfinite(v).all():
+                rows = ~np.isfinite(v.reshape(self.n, -1)).all(axis=1)
+                for i in np.flatnonzero(rows):
+                    self.non_finite.setdefault(int(i), (k, f"{section} {topic}.{name}"))
 
     def get(self, topic: str, stamp: int | None = None) -> dict:
         hist = self.history[topic]

@@ -22,7 +22,8 @@ from rclpy.node import Node
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import CodecError, codec, done, frame_of
 from fspk_core.numerics.fixed_point import FieldQuantizer
-from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, drain,
+                                      non_finite)
 from fspk_core.contract.protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, InputSpec
 from fspk_core.runtime.topics import TOPICS, full
 
@@ -247,7 +248,7 @@ class SectionNode(Node):
         frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
                           fixed_point=f["fixed_point"], run_frame=f["run_frame"])
         t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
-        overflows, encoded = 0, []
+        overflows, encoded, end = 0, [], ""
         try:
             due = list(self._scheduled.pop(k, ()))
             if frame.mode == MODE_RUN:
@@ -262,9 +263,16 @@ class SectionNode(Node):
                           for inp in self.model_cls.inputs}
                 outputs = self.model.step(frame, inputs)
                 self._last_outputs = outputs
-            for topic, field, value, reason in _drain(self.model):
+            for topic, field, value, reason in drain(self.model, "warnings"):
                 self._reject(topic, field, f"{value!r}: {reason}", k)
+            for kind, args in drain(self.model, "events"):
+                self._event(k, kind, args)
+                if kind == "crash" and not end:
+                    end = f"crash: {args['what']} (frame {k}, {self.participant})"
             for topic, values in outputs.items():
+                bad = non_finite(values)
+                if bad:
+                    raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
                 stamp = k - 1 if topic in self.lagged else k
                 plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * dt_ns,
                                                  values)
@@ -282,7 +290,7 @@ class SectionNode(Node):
             self._recent[k] = encoded
             self._recent.pop(k - MAX_WINDOW - 1, None)
             self._checkpoint(k)
-        self._send_done(k, time.perf_counter() - start, overflows)
+        self._send_done(k, time.perf_counter() - start, overflows, end)
 
     def _input_values(self, inp: InputSpec, raw, k: int):
         if raw is None:
@@ -295,7 +303,7 @@ class SectionNode(Node):
             self._reject(inp.topic, "", str(e), k)
             return self._last_valid.get(inp.topic)
         if inp.untrusted:
-            bad = _non_finite(values)
+            bad = non_finite(values)
             if bad:
                 field, value = bad
                 self._reject(inp.topic, field, f"non-finite value {value}", k)
@@ -304,9 +312,9 @@ class SectionNode(Node):
                 self._last_valid[inp.topic] = values
         return values
 
-    def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0):
+    def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0, end: str = ""):
         self._done_pub.publish(done(k, self.participant, compute_s, overflows,
-                                    self.error or ""))
+                                    self.error or "", end))
 
     # ---- commands -------------------------------------------------------------------
     def _on_service(self, svc: ServiceSpec, req, resp):
@@ -355,25 +363,6 @@ class SectionNode(Node):
                      KeyValue(key="rejected_total", value=str(self.rejected))]
         arr.status = [st]
         self._diag_pub.publish(arr)
-
-
-def _drain(model):
-    """What the model clamped or refused in this frame: (topic, field, value, reason)."""
-    warnings = getattr(model, "warnings", None)
-    if not warnings:
-        return []
-    out = list(warnings)
-    warnings.clear()
-    return out
-
-
-def _non_finite(values: dict):
-    for field, v in values.items():
-        if isinstance(v, np.ndarray) and v.dtype.kind == "f":
-            bad = ~np.isfinite(v)
-            if bad.any():
-                return field, float(v[bad][0])
-    return None
 
 
 def _plain(v):

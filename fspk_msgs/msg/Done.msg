@@ -5,3 +5,5 @@ string participant        # roster name
 float64 compute_s         # wall-clock time spent computing this frame [s]
 uint32 overflows          # fixed-point overflows counted in this frame's outputs
 string error              # non-empty: the participant cannot go on (names the reason)
+string end                # non-empty: the flight ends with this frame (a crash, named);
+                          # the clock completes the frames in flight and stops
