@@ -89,6 +89,9 @@ def _second_order_output(x1, x2, lam, sigma, length, v):
     return k * ((1.0 - np.sqrt(3.0)) * x1 + np.sqrt(3.0) / lam * x2)
 
 
+FROZEN_TAS = 1.0      # m/s: below it the aircraft no longer moves through the gust field
+
+
 @dataclass
 class WindSettings:
     north: float = 0.0     # G:NRTH, earth x [m/s]
@@ -126,6 +129,12 @@ class Wind:
         su, sv, sw = intensities(s.sigma_u, lu, lv, lw)
         turb = s.gust_z and s.sigma_u > 0
         if advance and turb:
+            # Taylor's frozen turbulence: the aircraft sees the field change as it moves
+            # through it; one that stands still in the air sees it hold (the filters' time
+            # constants L/V grow without bound), so its state holds below FROZEN_TAS
+            moving = tas > FROZEN_TAS
+            before = (self.u, self.v1, self.v2, self.w1, self.w2, self.p, self.lag_q,
+                      self.lag_r, self.out)
             n = self.noise.normal()
             n2 = self.noise.normal()          # second draw feeds the second filter states
             lam_u, lam_v, lam_w = v / lu, v / lv, v / lw
@@ -147,6 +156,13 @@ class Wind:
             qg = (wg - self.lag_q) / (v * tq)
             rg = (vg - self.lag_r) / (v * tr)
             self.out = {"ug": ug, "vg": vg, "wg": wg, "pg": self.p, "qg": qg, "rg": rg}
+            if not moving.all():
+                (self.u, self.v1, self.v2, self.w1, self.w2, self.p, self.lag_q,
+                 self.lag_r) = (np.where(moving, new, old) for new, old in zip(
+                    (self.u, self.v1, self.v2, self.w1, self.w2, self.p, self.lag_q,
+                     self.lag_r), before[:8]))
+                self.out = {k: np.where(moving, v_, before[8][k]) for k, v_ in self.out.items()}
+                ug = self.out["ug"]
             self.sum_u2 = self.sum_u2 + ug * ug
             self.count += 1
         elif not turb:

@@ -10,7 +10,7 @@ import numpy as np
 
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.units import DEG, KT
+from fspk_core.numerics.units import DEG, G0, KT, NM
 
 ZERO = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator", "aileron",
         "rudder")
@@ -43,37 +43,51 @@ class ScasModel(SectionModel):
 
 
 class DcsModel(SectionModel):
-    """Glide-slope and localizer couplers, speed hold, flare, decrab, rollout.
+    """Glide-slope and track couplers, speed hold, flare, decrab, rollout (docs/autopilot.md).
 
-    STOL 'backside' technique: the throttle holds the flight path (powered lift answers it
-    directly), the elevator holds the speed through the pitch attitude. Engine-out is caught
-    by integrators on bank (aileron) and sideslip (rudder).
+    STOL 'backside' technique on the approach: the throttle holds the flight path (powered
+    lift answers it directly), the elevator holds the speed through the pitch attitude. The
+    track coupler banks toward the centre line as a damped second-order loop on the lateral
+    offset (bank from offset and track rate); the rudder holds zero sideslip, which is what
+    catches an engine failure's yaw. The flare rotates to a touchdown attitude with the
+    elevator while the throttle brings the sink down, so the mains touch first.
     """
     name = "dcs"
     inputs = (InputSpec("state", "airframe/state", 0),
               InputSpec("air", "airframe/air", 0),
               InputSpec("trim", "airframe/trim", 0),
               InputSpec("instruments", "instruments/signals", 0),
-              InputSpec("gear", "gear/loads", 0))
+              InputSpec("gear", "gear/loads", 0),
+              InputSpec("engine", "engine/outputs", 0))
     outputs = ("autopilot/dcs",)
 
-    def __init__(self, n=1, glide_slope_deg=6.0, flare_height_m=9.0, flare_sink_m_s=1.2,
-                 main_gear_height_m=3.0, k_gamma=12.0, ki_gamma=4.0, k_speed=0.6,
-                 k_theta=1.5, ki_theta=0.4, k_y=0.04, k_ydot=0.8, k_head=0.8, k_phi=3.0,
-                 ki_phi=1.0, k_beta=2.0, ki_beta=1.0, k_psi=1.0):
+    def __init__(self, n=1, glide_slope_deg=6.0, flare_height_m=8.0, flare_sink_m_s=0.9,
+                 flare_tau_s=2.2, flare_entry_s=3.0, beam_tau_s=6.0, aim_past_antenna_m=30.0, touchdown_pitch_deg=3.0, main_gear_height_m=3.0,
+                 k_gamma=12.0, ki_gamma=4.0, k_speed=0.6, k_theta=1.5, ki_theta=0.4,
+                 k_theta_flare=4.0, k_path=1.0, k_sink=1.0,
+                 track_omega=0.2, track_zeta=1.0, ki_y=0.004, bank_max_deg=12.0,
+                 k_phi=15.0, ki_phi=0.5, k_beta=0.5, ki_beta=0.3, k_psi=1.0):
         self.n = n
         self.gs = glide_slope_deg * DEG
-        self.flare_h, self.flare_sink, self.wheel = flare_height_m, flare_sink_m_s, \
-            main_gear_height_m
+        self.flare_h, self.flare_sink, self.flare_tau = flare_height_m, flare_sink_m_s, \
+            flare_tau_s
+        self.flare_entry_s = flare_entry_s
+        self.beam_tau = beam_tau_s
+        self.aim_past_antenna = aim_past_antenna_m
+        self.theta_td = touchdown_pitch_deg * DEG
+        self.wheel = main_gear_height_m
         self.k = dict(k_gamma=k_gamma, ki_gamma=ki_gamma, k_speed=k_speed, k_theta=k_theta,
-                      ki_theta=ki_theta, k_y=k_y, k_ydot=k_ydot, k_head=k_head, k_phi=k_phi,
-                      ki_phi=ki_phi,
+                      ki_theta=ki_theta, k_theta_flare=k_theta_flare, k_path=k_path,
+                      k_sink=k_sink, k_y=track_omega ** 2, k_ydot=2 * track_zeta * track_omega,
+                      ki_y=ki_y, bank_max=bank_max_deg * DEG, k_phi=k_phi, ki_phi=ki_phi,
                       k_beta=k_beta, ki_beta=ki_beta, k_psi=k_psi)
         z = np.zeros(n)
-        self.i_gamma, self.i_theta, self.i_phi, self.i_beta = z.copy(), z.copy(), z.copy(), \
-            z.copy()
+        self.i_gamma, self.i_theta, self.i_phi, self.i_beta, self.i_y = (z.copy() for _ in range(5))
         self.v_ref = None
         self.theta_ref = None
+        self.theta_flare0 = None        # pitch attitude where the flare began
+        self.h_flare0 = None            # and its wheel height
+        self.flaring = np.zeros(n, dtype=bool)
         self.touched = np.zeros(n, dtype=bool)
 
     def step(self, frame: FrameInfo, inputs):
@@ -84,48 +98,97 @@ class DcsModel(SectionModel):
         if frame.init or self.v_ref is None:
             self.v_ref = air["tas"].copy()
             self.theta_ref = trim["theta0"].copy()
+            self.theta_flare0 = trim["theta0"].copy()
+            self.h_flare0 = np.full(self.n, self.flare_h)
             return {"autopilot/dcs": out}
         on_ground = np.asarray(gear["on_ground"])[:, 1:].any(axis=1)
         self.touched |= on_ground
         h_wheel = s["h"] - self.wheel
+        sink = s["z_e_dot"]
         v = air["tas"]
         gamma = ins["gamma"]
-        # glide slope: flight-path command from the beam error, then the flare
-        gamma_cmd = -self.gs - np.clip(1.5 * ins["gs_error_deg"] * DEG, -3 * DEG, 3 * DEG)
-        flaring = h_wheel < self.flare_h
-        sink_cmd = np.maximum(self.flare_sink, h_wheel / 2.5)
+        # the flare begins at a height of flare_tau seconds of the sink rate (at least
+        # flare_height_m), and once begun it goes on
+        entry = ~self.flaring & (h_wheel < np.clip(self.flare_entry_s * sink + 2.0,
+                                                   self.flare_h, 20.0))
+        self.h_flare0 = np.where(entry, h_wheel, self.h_flare0)
+        self.theta_flare0 = np.where(entry, s["theta"], self.theta_flare0)
+        self.flaring |= entry
+        flaring = self.flaring
+        # fades from 1 at 30 m of wheel height to 0 at the flare: near the antenna the beam
+        # grows too sensitive to follow, and the path is held instead
+        fade = np.clip((h_wheel - self.flare_h) / (30.0 - self.flare_h), 0.0, 1.0)
+        # -- flight path through the throttle: the beam, then an exponential flare of the sink
+        # the beam error as a height (the DME range times the angle), corrected in
+        # beam_tau_s: the same response at 500 ft and at 100 ft
+        e_h = ins["distance_nm"] * NM * np.tan(ins["gs_error_deg"] * DEG)
+        gamma_cmd = -self.gs - fade * np.clip(e_h / (np.maximum(v, 20.0) * self.beam_tau),
+                                              -3 * DEG, 3 * DEG)
+        # below the beam: the wheels' path to an aim point past the antenna (where the DME
+        # range (9.2.2) says the antenna is), between 4 deg and the beam's angle + 0.5 deg
+        range_m = ins["distance_nm"] * NM
+        antenna_x = s["x_e"] + np.sqrt(np.maximum(range_m ** 2 - s["y_e"] ** 2
+                                                  - s["h"] ** 2, 0.0))
+        to_aim = np.maximum(antenna_x + self.aim_past_antenna - s["x_e"], 1.0)
+        gamma_aim = -np.clip(np.arctan2(np.maximum(h_wheel, 0.0), to_aim), 4 * DEG,
+                             self.gs + 0.5 * DEG)
+        gamma_cmd = fade * gamma_cmd + (1.0 - fade) * gamma_aim
+        sink_cmd = np.maximum(self.flare_sink, np.maximum(h_wheel, 0.0) / self.flare_tau)
         gamma_cmd = np.where(flaring, np.maximum(gamma_cmd, -np.arcsin(
             np.clip(sink_cmd / np.maximum(v, 1.0), 0, 1))), gamma_cmd)
         e_gamma = (gamma_cmd - gamma) / DEG
         self.i_gamma = np.clip(self.i_gamma + k["ki_gamma"] * e_gamma * dt, -40, 40)
-        throttle = np.clip(k["k_gamma"] * e_gamma + self.i_gamma, -60, 40)
-        # speed hold through pitch attitude (faster -> nose up); with the throttle at its
-        # stop the path comes first: the speed target gives way by up to 8 kt
+        # autothrottle feed-forward: an engine that stops hands its share of the trim
+        # thrust to the running ones at once (the path error would find it seconds later)
+        eng = inputs["engine"]
+        n_eng = np.maximum(np.asarray(eng["n_engines"], dtype=float), 1.0)
+        running = np.maximum(np.sum(np.asarray(eng["running"])[:, :4], axis=1), 1.0)
+        ff = trim["throttle_pct"] * (n_eng / np.minimum(running, n_eng) - 1.0)
+        throttle = np.clip(ff + k["k_gamma"] * e_gamma + self.i_gamma, -60, 40)
+        # -- pitch: the speed through the attitude on the approach (faster -> nose up; with
+        # the throttle at its stop the speed gives way by up to 8 kt), within -2..+4 deg of
+        # the trim attitude; from 30 m down the path through the attitude takes over (the
+        # throttle may be at its stop, one engine out); in the flare the attitude rises from
+        # where the flare began to the touchdown pitch at 1 m, and more while the sink is
+        # above its schedule
         saturated = throttle >= 39.0
-        self.v_ref_eff = np.where(saturated, np.maximum(self.v_ref - 8 * KT, v), self.v_ref)
-        theta_cmd = self.theta_ref + k["k_speed"] * DEG * (v - self.v_ref_eff) / KT
+        v_ref = np.where(saturated, np.maximum(self.v_ref - 8 * KT, v), self.v_ref)
+        speed_term = np.clip(k["k_speed"] * DEG * (v - v_ref) / KT, -2 * DEG, 4 * DEG)
+        path_term = np.clip(k["k_path"] * (gamma_cmd - gamma), -2 * DEG, 3 * DEG)
+        theta_approach = self.theta_ref + fade * speed_term + path_term
+        progress = np.clip((self.h_flare0 - h_wheel) / np.maximum(self.h_flare0 - 1.0, 1.0),
+                           0.0, 1.0)
+        theta_flare = self.theta_flare0 + progress * (
+            np.maximum(self.theta_td, self.theta_flare0) - self.theta_flare0) + np.clip(
+            k["k_sink"] * DEG * (sink - sink_cmd), 0.0, 4 * DEG)
+        theta_cmd = np.where(flaring, theta_flare, theta_approach)
         e_theta = (s["theta"] - theta_cmd) / DEG
         self.i_theta = np.clip(self.i_theta + k["ki_theta"] * e_theta * dt, -10, 10)
-        elevator = np.clip(k["k_theta"] * e_theta + self.i_theta, -15, 15) * DEG
-        # localizer: a heading command from the lateral offset and its rate, a bank command
-        # from the heading error; wings level and decrab in the flare
-        psi_cmd = np.clip(-(k["k_y"] * s["y_e"] + k["k_ydot"] * s["y_e_dot"]), -20, 20) * DEG
-        phi_cmd = np.clip(k["k_head"] * (psi_cmd - s["psi"]), -15 * DEG, 15 * DEG)
-        phi_cmd = np.where(flaring, 0.0, phi_cmd)
+        k_theta = np.where(flaring, k["k_theta_flare"], k["k_theta"])   # the flare is short
+        elevator = np.clip(k_theta * e_theta + self.i_theta, -25, 15) * DEG   # DE:MIN -25
+        # -- track: bank toward the centre line, a damped second-order loop on the offset
+        # (y'' = g tan phi): phi = -(w^2 y + 2 zeta w y' + ki int y) / g, less bank near the
+        # ground, wings nearly level in the flare
+        self.i_y = np.clip(self.i_y + s["y_e"] * dt, -200.0, 200.0)
+        bank_max = np.where(flaring, 3 * DEG, np.clip(k["bank_max"] * (h_wheel + 10.0) / 60.0,
+                                                     5 * DEG, k["bank_max"]))
+        phi_cmd = np.clip(-(k["k_y"] * s["y_e"] + k["k_ydot"] * s["y_e_dot"]
+                            + k["ki_y"] * self.i_y) / G0, -bank_max, bank_max)
         e_phi = (phi_cmd - s["phi"]) / DEG
         self.i_phi = np.clip(self.i_phi + k["ki_phi"] * e_phi * dt, -60, 60)
         # roll through the wheel channel, so that the roll spoilers join the ailerons
         wheel = np.clip(k["k_phi"] * e_phi + self.i_phi, -90, 90)
         beta = air["beta_body"] / DEG
         self.i_beta = np.clip(self.i_beta + k["ki_beta"] * beta * dt, -20, 20)
-        # sideslip to the right (beta > 0) is removed by yawing right: delta_r < 0
+        # sideslip to the right (beta > 0) is removed by yawing right: delta_r < 0; in the
+        # flare the nose is brought to the runway heading (decrab)
         rudder = np.clip(-(k["k_beta"] * beta + self.i_beta)
                          + np.where(flaring, k["k_psi"] * s["psi"] / DEG, 0.0), -25, 25) * DEG
-        # after touchdown: idle, nose down gently, wings level, keep straight
+        # -- after touchdown: idle, the nose lowered gently, wings level, keep straight
         after = self.touched
         out["throttle_pct"] = np.where(after, -trim["throttle_pct"], throttle)
         out["elevator"] = np.where(after, 3.0 * DEG, elevator)
         out["wheel_deg"] = np.where(after, -4.0 * s["phi"] / DEG, wheel)
-        out["rudder"] = np.where(after, np.clip(3.0 * s["psi"] / DEG + 0.2 * s["y_e"], -25,
-                                                25) * DEG, rudder)
+        out["rudder"] = np.where(after, np.clip(3.0 * s["psi"] / DEG + 0.2 * s["y_e"]
+                                                + 1.0 * s["y_e_dot"], -25, 25) * DEG, rudder)
         return {"autopilot/dcs": out}

@@ -25,6 +25,11 @@ AR = B * B / S                         # 7.77
 Y_ENG_OUT = 0.25 * B / 2               # outboard engine spanwise station [m] (USB: near the root)
 Y_SPOILER = 0.35 * B / 2               # spoiler centre of pressure [m]
 
+# Elevator effectiveness d(alpha_h)/d(delta_e): 0.6 for a 40 % chord elevator (DATCOM's
+# flap-effectiveness chart); USB transports carry a large tail against the jet's nose-down
+# moment (QSRA, Asuka), and the flare and the rotation at V_R need its power
+TAU_E = 0.6
+
 FLAP = [0.0, 20.0, 40.0, 60.0, 80.0]
 CJ = [0.0, 0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0]
 ALPHA = [-10.0, -5.0, 0.0, 4.0, 8.0, 12.0, 16.0, 20.0, 24.0, 30.0, 40.0]
@@ -188,8 +193,8 @@ def aero_tables():
         lambda f, c, a: 0.95 - 0.3 * max(0.0, min(a, 30.0) - 20.0) / 10.0, FLAP, CJ, ALPHA),
         "(6.5.14) T-tail out of the jet; blanketed past 20 deg")
     t["CLT"] = table([("elevator", "deg", elev), ("alpha_h", "deg", alpha_h)], "-", grid(
-        lambda de, ah: 1.1 * math.tanh(0.07 * (ah + 0.45 * de) / 1.1), elev, alpha_h),
-        "(6.5.6) tail lift, slope 0.07/deg, elevator effectiveness 0.45")
+        lambda de, ah: 1.1 * math.tanh(0.07 * (ah + TAU_E * de) / 1.1), elev, alpha_h),
+        f"(6.5.6) tail lift, slope 0.07/deg, elevator effectiveness {TAU_E}")
     t["CD0_T"] = table([("elevator", "deg", elev)], "-",
                        [0.008 + 0.0002 * de * de for de in elev], "(6.5.8)")
     t["KIND_T"] = table([("elevator", "deg", elev)], "-",

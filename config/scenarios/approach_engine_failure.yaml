@@ -5,7 +5,7 @@ name: approach_engine_failure
 description: Steep STOL approach, engine 4 failure, autopilot-coupled landing and rollout
 aircraft: qstol
 dt: 0.02
-duration_s: 55.0
+duration_s: 65.0
 seed: 0                        # turbulence from the report's starting values 7, 5, 3, 1
 initial:                       # TRIM:SET (§4.9): on the beam, 500 ft, 78 kt
   tas_kt: 78.0
@@ -21,7 +21,7 @@ flags:
   SCAS: 1
   DCS: 1
 wind:
-  sigma_u: 1.2                 # m/s: moderate turbulence at low altitude (MIL-F-8785C)
+  sigma_u: 1.9                 # m/s: MIL-F-8785C moderate at 500 ft (W20 = 30 kt, sigma_w 1.5 m/s)
 instruments:
   glide_slope_x_m: 150.0
 pilot:
@@ -33,9 +33,17 @@ plugins:
 events:
   - {t: 12.0, engine_failure: {engine: 4, fail: true}}
 runway: {length_m: 1500.0, half_width_m: 22.5}
-checks:
-  - {name: touchdown sink rate below 3 m/s, metric: touchdown_sink_m_s, max: 3.0}
+checks:                        # docs/scenarios.md defines every metric; a crash fails the run
+  - {name: first contact below 2.5 m/s of sink, metric: first_contact_sink_m_s, max: 2.5}
+  - {name: mains first, metric: mains_first, equals: true}
+  - {name: "nose up at first contact, below the tail strike", metric: first_contact_pitch_deg,
+     min: 0.0, max: 10.0}
+  - {name: wings within 5 deg at first contact, metric: first_contact_abs_bank_deg, max: 5.0}
+  - {name: in the touchdown zone (0-300 m past the antenna), metric: first_contact_past_gs_m,
+     min: 0.0, max: 300.0}
+  - {name: within 5 m of the centre line at first contact, metric: first_contact_abs_y_m,
+     max: 5.0}
   - {name: stops on the runway, metric: stopped_on_runway, equals: true}
-  - {name: max bank below 30 deg, metric: max_abs_bank_deg, max: 30.0}
-  - {name: glide slope held within 2 dots, metric: max_gs_dots, max: 2.0}
-  - {name: localizer held within 2 dots, metric: max_loc_dots, max: 2.0}
+  - {name: stops within 10 m of the centre line, metric: stop_abs_y_m, max: 10.0}
+  - {name: glide slope within 1 dot from 500 to 100 ft, metric: max_gs_dots, max: 1.0}
+  - {name: localizer within 1 dot from 500 to 100 ft, metric: max_loc_dots, max: 1.0}

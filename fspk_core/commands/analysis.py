@@ -8,7 +8,7 @@ import numpy as np
 
 from fspk_core.recording.bag import deserialize, read_messages
 from fspk_core.runtime.topics import TOPICS, full
-from fspk_core.numerics.units import KT, RAD2DEG
+from fspk_core.numerics.units import FT, KT, RAD2DEG
 
 SERIES_TOPICS = ("frame", "airframe/state", "airframe/air", "airframe/trim", "cockpit/controls",
                  "engine/outputs", "gear/loads", "aero/coefficients", "instruments/signals",
@@ -60,7 +60,13 @@ def _at(series, topic, frames):
     return np.array([index[f] for f in frames if f in index], dtype=int)
 
 
-def metrics(series, runway: dict) -> dict:
+LEG_CODES = ("N", "L", "R")
+AIRSPEED_VALID_KT = 40.0          # air-data extremes only above this (flow angles at taxi are noise)
+APPROACH_WINDOW_FT = (100.0, 500.0)   # beam deviations judged from 500 ft down to the decision height
+
+
+def metrics(series, runway: dict, dt: float, glide_slope_x_m: float) -> dict:
+    """Every metric a scenario check may name; each is defined in docs/scenarios.md."""
     run = run_window(series)
     if len(run) == 0:
         return {}
@@ -73,8 +79,10 @@ def metrics(series, runway: dict) -> dict:
     m = {}
     phi = st["phi"][i] * RAD2DEG
     m["max_abs_bank_deg"] = float(np.max(np.abs(phi)))
-    m["max_alpha_deg"] = float(np.max(air["alpha_ref_deg"][ia]))
-    m["max_abs_beta_deg"] = float(np.max(np.abs(air["beta_ref_deg"][ia])))
+    valid = air["tas"][ia] >= AIRSPEED_VALID_KT * KT
+    if valid.any():
+        m["max_alpha_deg"] = float(np.max(air["alpha_ref_deg"][ia][valid]))
+        m["max_abs_beta_deg"] = float(np.max(np.abs(air["beta_ref_deg"][ia][valid])))
     m["max_abs_pitch_rate_deg_s"] = float(np.max(np.abs(st["q"][i])) * RAD2DEG)
     m["min_height_m"] = float(np.min(st["h"][i]))
     m["max_height_m"] = float(np.max(st["h"][i]))
@@ -85,34 +93,53 @@ def metrics(series, runway: dict) -> dict:
     m["max_abs_y_m"] = float(np.max(np.abs(st["y_e"][i])))
     if gear is not None:
         ig = _at(series, "gear/loads", run)
-        mains = gear["on_ground"][ig][:, 1:].any(axis=1)
-        any_leg = gear["on_ground"][ig].any(axis=1)
-        airborne = ~any_leg
-        td = None
-        seen_air = False
-        for j in range(len(ig)):
-            if airborne[j]:
-                seen_air = True
-            elif seen_air and mains[j]:
-                td = j
-                break
-        m["lifted_off"] = bool(any_leg[0] and airborne.any()) if len(any_leg) else False
-        if td is not None:
-            # sink rate of the touchdown frame: the earth-axis descent rate of the CG
-            m["touchdown_sink_m_s"] = float(st["z_e_dot"][i][td])
-            m["touchdown_x_m"] = float(st["x_e"][i][td])
-            m["touchdown_frame"] = int(run[td])
-        on_ground_end = bool(any_leg[-1])
-        x_end, y_end = float(st["x_e"][i][-1]), float(st["y_e"][i][-1])
-        m["final_ground_speed_m_s"] = float(gspeed[-1])
-        m["stopped_on_runway"] = bool(on_ground_end and gspeed[-1] < 1.0
-                                      and 0.0 <= x_end <= runway["length_m"]
-                                      and abs(y_end) <= runway["half_width_m"])
+        m.update(_ground_metrics(st, i, gear, ig, gspeed, runway, dt, glide_slope_x_m))
     if ins is not None:
         ii = _at(series, "instruments/signals", run)
-        above = st["h"][i] > 30.0
-        if above.any():
-            m["max_gs_dots"] = float(np.max(np.abs(ins["gs_dots"][ii][above[:len(ii)]])))
-            m["max_loc_dots"] = float(np.max(np.abs(ins["loc_dots"][ii][above[:len(ii)]])))
+        h_ft = st["h"][i][:len(ii)] / FT
+        window = (h_ft >= APPROACH_WINDOW_FT[0]) & (h_ft <= APPROACH_WINDOW_FT[1])
+        if window.any():
+            m["max_gs_dots"] = float(np.max(np.abs(ins["gs_dots"][ii][window])))
+            m["max_loc_dots"] = float(np.max(np.abs(ins["loc_dots"][ii][window])))
         m["peak_n_z"] = float(np.max(ins["n_z"][ii]))
     return m
+
+
+def _ground_metrics(st, i, gear, ig, gspeed, runway, dt, glide_slope_x_m) -> dict:
+    """First contact of any gear after being airborne (the touchdown), lift-off, the stop."""
+    m = {}
+    loaded = gear["on_ground"][ig]
+    any_leg = loaded.any(axis=1)
+    m["lifted_off"] = bool(any_leg[0] and (~any_leg).any()) if len(any_leg) else False
+    airborne = np.flatnonzero(~any_leg)
+    after = [j for j in np.flatnonzero(any_leg) if len(airborne) and j > airborne[0]]
+    if after:
+        td = after[0]
+        legs = loaded[td]
+        # the touching wheels' sink over the frame before (their height's fall per second)
+        wh = gear["wheel_height"][ig]
+        sink = (wh[td - 1] - wh[td]) / dt
+        first = {}
+        for leg in range(loaded.shape[1]):
+            hits = np.flatnonzero(loaded[td:, leg])
+            first[leg] = td + hits[0] if len(hits) else None
+        m["first_contact_legs"] = ",".join(name for name, on in zip(LEG_CODES, legs) if on)
+        m["first_contact_sink_m_s"] = float(np.max(sink[legs]))
+        m["first_contact_pitch_deg"] = float(st["theta"][i][td] * RAD2DEG)
+        m["first_contact_abs_bank_deg"] = float(abs(st["phi"][i][td]) * RAD2DEG)
+        m["first_contact_x_m"] = float(st["x_e"][i][td])
+        m["first_contact_past_gs_m"] = float(st["x_e"][i][td] - glide_slope_x_m)
+        m["first_contact_abs_y_m"] = float(abs(st["y_e"][i][td]))
+        m["first_contact_frame"] = int(st["frame"][i][td])
+        mains = [first[1], first[2]]
+        m["mains_first"] = bool(all(f is not None for f in mains)
+                                and (first[0] is None or first[0] > max(mains)))
+    x_end, y_end = float(st["x_e"][i][-1]), float(st["y_e"][i][-1])
+    m["final_ground_speed_m_s"] = float(gspeed[-1])
+    m["stopped_on_runway"] = bool(any_leg[-1] and gspeed[-1] < 1.0
+                                  and 0.0 <= x_end <= runway["length_m"]
+                                  and abs(y_end) <= runway["half_width_m"])
+    if m["stopped_on_runway"]:
+        m["stop_x_m"], m["stop_abs_y_m"] = x_end, abs(y_end)
+    return m
+

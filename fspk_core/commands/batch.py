@@ -18,14 +18,14 @@ import numpy as np
 from fspk_core.commands.analysis import metrics
 from fspk_core.contract.protocol import DEFAULT_WINDOW
 from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
-from fspk_core.commands.scenario import Scenario, ScenarioError, seeds_for
+from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m, seeds_for
 
 VARIABLE = {"initial.tas_kt", "initial.gamma_deg", "initial.h0_ft", "initial.x0_nm",
             "initial.y0_m", "initial.flap_deg", "wind.sigma_u", "seed"}
 RECORD = {"airframe/state": ("phi", "theta", "psi", "q", "h", "x_e", "y_e", "x_e_dot",
                              "y_e_dot", "z_e_dot", "p", "r"),
           "airframe/air": ("alpha_ref_deg", "beta_ref_deg", "tas"),
-          "gear/loads": ("on_ground",),
+          "gear/loads": ("on_ground", "wheel_height"),
           "instruments/signals": ("gs_dots", "loc_dots", "n_z")}
 
 
@@ -147,6 +147,7 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
     out.mkdir(parents=True, exist_ok=True)
     rows = []
     crashes, limits = member_events(loop)
+    gs_x = glide_slope_x_m(scn)
     for i in range(n):
         bad = loop.non_finite.get(i)
         crash = crashes.get(i)
@@ -154,7 +155,7 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
         # flight then, or the frame before its first non-finite output
         end = min(crash[0] + DEFAULT_WINDOW if crash else loop.k, bad[0] - 1 if bad else loop.k)
         with np.errstate(all="ignore"):
-            m = metrics(member(series, i, end), scn.runway)
+            m = metrics(member(series, i, end), scn.runway, scn.dt, gs_x)
         row = {"member": i, **{k: float(v[i]) for k, v in vary.items()},
                "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bad is not None,
                "diverged_frame": bad[0] if bad else "", "diverged_field": bad[1] if bad else "",

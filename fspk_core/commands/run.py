@@ -16,7 +16,7 @@ from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
 from fspk_core.runtime.registry import SECTIONS, available
-from fspk_core.commands.scenario import Scenario, ScenarioError
+from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m
 
 
 def validate(scn: Scenario):
@@ -179,7 +179,8 @@ def _json(v):
 
 
 def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
-    m = metrics(series, scn.runway) if result.first_run_frame is not None else {}
+    m = (metrics(series, scn.runway, scn.dt, glide_slope_x_m(scn))
+         if result.first_run_frame is not None else {})
     checks = []
     for ch in scn.checks:
         value = m.get(ch.metric)

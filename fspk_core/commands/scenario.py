@@ -23,10 +23,18 @@ EVENT_KINDS = {  # key in the file -> (section, command kind)
     "wind": ("airframe", "wind"),
 }
 PLUGIN_KINDS = ("scas", "dcs", "pilot")
-METRICS = ("touchdown_sink_m_s", "stopped_on_runway", "max_abs_bank_deg", "max_alpha_deg",
-           "min_height_m", "max_height_m", "lifted_off", "final_tas_kt", "max_gs_dots",
-           "max_loc_dots", "touchdown_x_m", "max_abs_y_m", "peak_n_z", "final_gamma_deg",
-           "max_abs_pitch_rate_deg_s", "max_abs_beta_deg")
+METRICS = ("first_contact_sink_m_s", "first_contact_pitch_deg", "first_contact_abs_bank_deg",
+           "first_contact_x_m", "first_contact_past_gs_m", "first_contact_abs_y_m",
+           "mains_first", "stopped_on_runway", "stop_x_m", "stop_abs_y_m",
+           "max_abs_bank_deg", "max_alpha_deg", "min_height_m", "max_height_m", "lifted_off",
+           "final_tas_kt", "max_gs_dots", "max_loc_dots", "max_abs_y_m", "peak_n_z",
+           "final_gamma_deg", "max_abs_pitch_rate_deg_s", "max_abs_beta_deg")
+
+
+def glide_slope_x_m(scn) -> float:
+    """Where the scenario's glide-slope antenna stands (x from the threshold, m)."""
+    from fspk_instruments.model import load_settings
+    return float({**load_settings(), **scn.instruments}["glide_slope_x_m"])
 
 
 class ScenarioError(ValueError):

@@ -36,8 +36,12 @@ class SectionNode(Node):
 
     def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
                  build=None, model: SectionModel | None = None, participant: str | None = None,
-                 context=None, run_events=(), join: bool = False):
+                 context=None, run_events=(), join: bool = False,
+                 finite_outputs: bool = True):
         self.participant = participant or model_cls.name
+        # every section's outputs are checked finite; the test kit's scripted neighbours
+        # publish what they are told, bad values included (they inject faults)
+        self.finite_outputs = finite_outputs
         super().__init__(self.participant.replace("/", "_"), context=context)
         self.ns = namespace
         self.model_cls = model_cls
@@ -270,7 +274,7 @@ class SectionNode(Node):
                 if kind == "crash" and not end:
                     end = f"crash: {args['what']} (frame {k}, {self.participant})"
             for topic, values in outputs.items():
-                bad = non_finite(values)
+                bad = non_finite(values) if self.finite_outputs else None
                 if bad:
                     raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
                 stamp = k - 1 if topic in self.lagged else k

@@ -19,6 +19,7 @@ exactly as the real producer would.
 from __future__ import annotations
 
 import os
+import itertools
 import random
 from dataclasses import dataclass
 
@@ -47,9 +48,14 @@ class TestRunError(RuntimeError):
     pass
 
 
+_DOMAINS = itertools.count(random.SystemRandom().randint(0, 90))
+
+
 def private_domain() -> int:
-    """A ROS_DOMAIN_ID for one test run, away from the default domain 0."""
-    return random.SystemRandom().randint(110, 200)
+    """A ROS_DOMAIN_ID for one test run, away from the default domain 0: the next of
+    110..200 in turn (from a random start), so no two of 91 runs in one process share a
+    domain, and a writer an earlier run left behind cannot feed a later one."""
+    return 110 + next(_DOMAINS) % 91
 
 
 def _scripted_model(script: Script, watched: list[tuple[str, int]]) -> SectionModel:
@@ -105,7 +111,8 @@ class Harness:
         models = [_scripted_model(s, [(t, 1) for t, lag in watched if lag == 0])
                   for s in self.scripts]
         in_process = [InProcess(m.name, m.spec(), lambda ns, ctx, m=m: SectionNode(
-            type(m), namespace=ns, model=m, participant=m.name, context=ctx)) for m in models]
+            type(m), namespace=ns, model=m, participant=m.name, context=ctx,
+            finite_outputs=False)) for m in models]
         collected = {}
 
         def make_recorder(ns, ctx):
