@@ -2,9 +2,14 @@ import pytest
 
 from fspk_core.testing.harness import private_domain
 
+# unit tests start no nodes: they share one domain, so that the tests that do (38 of them,
+# and the test kit's runs) each get one of their own for the whole session
+UNIT_DOMAIN = private_domain()
+
 
 @pytest.fixture(autouse=True)
-def private_ros_domain(monkeypatch):
+def private_ros_domain(monkeypatch, request):
     """Every test that starts nodes gets its own ROS domain, localhost only."""
-    monkeypatch.setenv("ROS_DOMAIN_ID", str(private_domain()))
+    unit = request.module.__name__.endswith("_unit")
+    monkeypatch.setenv("ROS_DOMAIN_ID", str(UNIT_DOMAIN if unit else private_domain()))
     monkeypatch.setenv("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")

@@ -15,6 +15,7 @@ from fspk_core.runtime.launcher import NodeSpec
 from fspk_core.commands.replay import compare, load_recording
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.testing import Harness, Script
+from fspk_core.testing.harness import private_domain
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 
@@ -26,6 +27,8 @@ def fspk(*args, timeout=300):
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
+    # module-scoped: set up before the per-test domain fixture, so it takes its own
+    os.environ["ROS_DOMAIN_ID"] = str(private_domain())
     base = tmp_path_factory.mktemp("runs")
     made = {}
     for name, extra in (("a", []), ("b", []), ("c", ["--composed"]),

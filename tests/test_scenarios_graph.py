@@ -12,6 +12,7 @@ def run(scenario, out, *extra):
     r = subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", "run",
                         f"config/scenarios/{scenario}.yaml", "--out", str(out), *extra],
                        capture_output=True, text=True, timeout=600)
+    assert (out / "summary.json").exists(), r.stdout + r.stderr
     summary = json.loads((out / "summary.json").read_text())
     return r, summary
 
