@@ -4,6 +4,14 @@
 glide_slope_x_m: 0.0
 localizer_x_m: 3652.0
 glide_slope_deg: 6.0          # (9.2.3) selectable: 2.5, 6.0, 10.0
+# receiver coverage (ICAO Annex 10's ILS sectors) and needle full scale
+coverage:
+  range_nm: 10.0              # both beams
+  gs_azimuth_deg: 8.0         # glide slope: +-8 deg either side of the course
+  gs_elevation: [0.45, 1.75]  # ... between 0.45 and 1.75 of the path angle
+  gs_min_m: 30.0              # in front of the antenna (behind it there is no beam)
+  loc_azimuth_deg: 35.0       # localizer: +-35 deg of the course, in front of the antenna
+  full_scale_dots: 2.5        # the needles peg here
 # first-order filter time constants [s] (Fig. 9.1 / 9.3: values not in the text)
 tau:
   ball: 0.6                   # the inclinometer's liquid (9.2 text)

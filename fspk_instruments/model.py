@@ -88,11 +88,24 @@ class InstrumentsModel(SectionModel):
         gs_x, loc_x, gs = self.s["glide_slope_x_m"], self.s["localizer_x_m"], \
             self.s["glide_slope_deg"]
         dist = np.sqrt((x - gs_x) ** 2 + y * y + ze * ze) / NM              # (9.2.2)
-        dx_gs = np.where(np.abs(x - gs_x) < 1.0, -1.0, x - gs_x)
-        d_gs = RAD2DEG * (ze / dx_gs) - gs                                  # (9.2.4)
-        d_loc = RAD2DEG * (y / np.maximum(loc_x - x, 1.0))                  # (9.2.5)
-        dots_gs = self.lag("beam", d_gs / 0.5, dt, reset)                   # (9.2.6)
-        dots_loc = d_loc / 1.0                                              # (9.2.7)
+        # (9.2.4), (9.2.5) as receivers: the angles seen from the antennas (the report's
+        # ratios z/(x - x_GS), y/(x_LC - x) are their small-angle forms, which grow without
+        # bound at the antenna), valid inside the standard coverage (docs/report-gaps.md)
+        to_gs, to_loc = gs_x - x, loc_x - x
+        elevation = RAD2DEG * np.arctan2(-ze, np.maximum(to_gs, 1e-6))
+        d_gs = elevation - gs                                               # (9.2.4)
+        d_loc = RAD2DEG * np.arctan2(y, np.maximum(to_loc, 1e-6))           # (9.2.5)
+        cov = self.s["coverage"]
+        gs_azimuth = RAD2DEG * np.arctan2(np.abs(y), np.maximum(to_gs, 1e-6))
+        gs_valid = ((to_gs > cov["gs_min_m"]) & (to_gs < cov["range_nm"] * NM)
+                    & (gs_azimuth <= cov["gs_azimuth_deg"])
+                    & (elevation >= cov["gs_elevation"][0] * gs)
+                    & (elevation <= cov["gs_elevation"][1] * gs))
+        loc_valid = ((to_loc > 0.0) & (to_loc < cov["range_nm"] * NM)
+                     & (np.abs(d_loc) <= cov["loc_azimuth_deg"]))
+        full = cov["full_scale_dots"]
+        dots_gs = np.clip(self.lag("beam", d_gs / 0.5, dt, reset), -full, full)   # (9.2.6)
+        dots_loc = np.clip(d_loc / 1.0, -full, full)                             # (9.2.7)
         xcp = self.c["X:CP"]
         if forces is not None:
             ay, az = forces["a_y"], forces["a_z"]
@@ -119,7 +132,8 @@ class InstrumentsModel(SectionModel):
             gx, gy = self.gyro.step(dt, app_lat, app_lon, st["psi_dot"])
             bank, pitch = bank - gx, pitch - gy
         out.update(gamma=gamma, distance_nm=dist, glide_slope_deg=z + gs, gs_error_deg=d_gs,
-                   loc_error_deg=d_loc, gs_dots=dots_gs, loc_dots=dots_loc, ball_angle=ball_f,
+                   loc_error_deg=d_loc, gs_dots=dots_gs, loc_dots=dots_loc, gs_valid=gs_valid,
+                   loc_valid=loc_valid, ball_angle=ball_f,
                    n_z=nz_f, turn_needle=needle, sin_psi=np.sin(st["psi"]),
                    cos_psi=np.cos(st["psi"]),
                    adi_pitch_deg=self.lag("adi", pitch, dt, reset) * RAD2DEG,

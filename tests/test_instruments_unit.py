@@ -6,7 +6,6 @@ import pytest
 
 from fspk_core.runtime.core import normalize
 from fspk_core.contract.model import FrameInfo
-from fspk_core.numerics.units import RAD2DEG
 from fspk_instruments.gyro_horizon import turn_entry
 from fspk_instruments.model import InstrumentsModel
 from fspk_visual.model import VisualModel
@@ -50,16 +49,39 @@ def run_instruments(x_e, y_e, z_e, ay=0.0, az=-9.80665, psi_dot=0.0, phi=0.0):
 
 
 def test_beam_errors_at_hand_computed_positions():
-    # (9.2.4) and (9.2.5) measure the beam angles as 57.2958 times the height or offset
-    # ratio: on the 6 deg path z/x = 6/57.2958
+    # (9.2.4) and (9.2.5) as receivers: the angles seen from the antennas (glide slope at the
+    # threshold, localizer 3652 m beyond it); 0.5 deg a glide-slope dot, 1 deg a localizer dot
     x = -1000.0
-    z_on = x * 6.0 / RAD2DEG
+    tan = lambda deg: math.tan(math.radians(deg))   # noqa: E731
+    z_on = x * tan(6.0)
     on = run_instruments(x, 0.0, z_on)
-    assert on["gs_dots"][0] == pytest.approx(0.0, abs=1e-9)
-    high = run_instruments(x, 0.0, x * 6.5 / RAD2DEG)
+    assert on["gs_dots"][0] == pytest.approx(0.0, abs=1e-9) and on["gs_valid"][0]
+    high = run_instruments(x, 0.0, x * tan(6.5))
     assert high["gs_dots"][0] == pytest.approx(1.0, rel=1e-6)  # 0.5 deg above: 1 dot
-    left = run_instruments(x, -(3652.0 - x) * 1.0 / RAD2DEG, z_on)
+    left = run_instruments(x, -(3652.0 - x) * tan(1.0), z_on)
     assert left["loc_dots"][0] == pytest.approx(-1.0, rel=1e-6)   # 1 deg left: -1 dot
+    assert left["loc_valid"][0]
+
+
+def test_receivers_saturate_at_full_scale_and_flag_outside_their_coverage():
+    """Needles peg at 2.5 dots; no spike at the antenna (the small-angle ratio gave 194 dots
+    there); the flags drop behind the glide-slope antenna, below 0.45 of the path angle,
+    beyond 8 deg (glide slope) or 35 deg (localizer) off the course and past 10 n.m."""
+    tan = lambda deg: math.tan(math.radians(deg))   # noqa: E731
+    far_high = run_instruments(-2000.0, 0.0, -2000.0 * tan(9.0))
+    assert far_high["gs_dots"][0] == 2.5 and far_high["gs_valid"][0]      # 3 deg high: pegged
+    near = run_instruments(-5.0, 0.0, -3.0)                                # 5 m before it
+    assert abs(near["gs_dots"][0]) <= 2.5 and not near["gs_valid"][0]
+    behind = run_instruments(200.0, 0.0, -3.0)
+    assert not behind["gs_valid"][0] and behind["loc_valid"][0]
+    low = run_instruments(-2000.0, 0.0, -2000.0 * tan(2.0))
+    assert not low["gs_valid"][0] and low["gs_dots"][0] == -2.5
+    wide = run_instruments(-1000.0, 1000.0 * tan(10.0), -1000.0 * tan(6.0))
+    assert not wide["gs_valid"][0] and wide["loc_valid"][0]
+    aside = run_instruments(-1000.0, 4652.0 * tan(40.0), -100.0)
+    assert not aside["loc_valid"][0] and aside["loc_dots"][0] == 2.5
+    beyond = run_instruments(-25000.0, 0.0, -25000.0 * tan(6.0))
+    assert not beyond["gs_valid"][0] and not beyond["loc_valid"][0]
 
 
 def test_ball_centred_in_a_coordinated_turn_deflected_in_sideslip():

@@ -98,9 +98,10 @@ def metrics(series, runway: dict, dt: float, glide_slope_x_m: float) -> dict:
         ii = _at(series, "instruments/signals", run)
         h_ft = st["h"][i][:len(ii)] / FT
         window = (h_ft >= APPROACH_WINDOW_FT[0]) & (h_ft <= APPROACH_WINDOW_FT[1])
-        if window.any():
-            m["max_gs_dots"] = float(np.max(np.abs(ins["gs_dots"][ii][window])))
-            m["max_loc_dots"] = float(np.max(np.abs(ins["loc_dots"][ii][window])))
+        for beam in ("gs", "loc"):
+            seen = window & ins[f"{beam}_valid"][ii].astype(bool)
+            if seen.any():
+                m[f"max_{beam}_dots"] = float(np.max(np.abs(ins[f"{beam}_dots"][ii][seen])))
         m["peak_n_z"] = float(np.max(ins["n_z"][ii]))
     return m
 

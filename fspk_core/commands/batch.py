@@ -26,7 +26,7 @@ RECORD = {"airframe/state": ("phi", "theta", "psi", "q", "h", "x_e", "y_e", "x_e
                              "y_e_dot", "z_e_dot", "p", "r"),
           "airframe/air": ("alpha_ref_deg", "beta_ref_deg", "tas"),
           "gear/loads": ("on_ground", "wheel_height"),
-          "instruments/signals": ("gs_dots", "loc_dots", "n_z")}
+          "instruments/signals": ("gs_dots", "loc_dots", "gs_valid", "loc_valid", "n_z")}
 
 
 def parse_vary(items: list[str], n: int) -> dict[str, np.ndarray]:

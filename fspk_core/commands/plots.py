@@ -98,8 +98,10 @@ def write_plots(series, events, out_dir: Path, title: str, dt: float, first_run_
              "brake C_B [-]"),
         ], "landing gear"),
         sheet("instruments", [
-            ("instruments/signals", lambda s: [s["gs_dots"], s["loc_dots"]],
-             ["glide slope (+ above)", "localizer (+ right)"], "deviation [dots]"),
+            ("instruments/signals", lambda s: [np.where(s["gs_valid"], s["gs_dots"], np.nan),
+                                               np.where(s["loc_valid"], s["loc_dots"], np.nan)],
+             ["glide slope (+ above)", "localizer (+ right)"],
+             "deviation [dots] (gaps: flag, out of coverage)"),
             ("instruments/signals", lambda s: [s["n_z"]], [""], "N_z [g]"),
             ("instruments/signals", lambda s: [s["ias_kt"]], [""], "IAS [kt]"),
             ("instruments/signals", lambda s: [s["roc_ft_min"]], [""], "rate of climb [ft/min]"),

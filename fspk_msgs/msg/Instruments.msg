@@ -20,8 +20,10 @@ float64 distance_nm       # DIST D_A/C (9.2.2) [n.m.]
 float64 glide_slope_deg   # GSLOPE gamma_GS (9.2.3) [deg]
 float64 gs_error_deg      # delta gamma_GS (9.2.4) [deg], + above the beam
 float64 loc_error_deg     # delta gamma_LOC (9.2.5) [deg], + right of the centre line
-float64 gs_dots           # DOT:GS (9.2.6)
-float64 loc_dots          # DOT:LC (9.2.7)
+float64 gs_dots           # DOT:GS (9.2.6), held at full scale +-2.5 outside it
+float64 loc_dots          # DOT:LC (9.2.7), held at full scale +-2.5 outside it
+bool gs_valid             # the glide-slope receiver is in its coverage (flag out of view)
+bool loc_valid            # the localizer receiver is in its coverage
 float64 ball_angle        # theta_B (9.2.8) [rad], filtered
 float64 n_z               # N_z (9.2.9) [g], filtered
 float64 turn_needle       # NEEDLE turn rate [rad/s], filtered
