@@ -71,7 +71,7 @@ def test_gear_node_on_the_ground_carries_the_weight():
 
 def test_instruments_and_visual_nodes_against_scripted_neighbours():
     import math
-    state = {"x_e": -1000.0, "y_e": 0.0, "z_e": -1000.0 * 6.0 / 57.29577951308232,
+    state = {"x_e": -1000.0, "y_e": 0.0, "z_e": -1000.0 * np.tan(np.radians(6.0)),
              "x_e_dot": 40.0, "z_e_dot": 4.2, "h": 104.7, "n3": 1.0, "l1": 1.0, "m2": 1.0}
     common = [Script("airframe/state", lambda k, seen: state),
               Script("airframe/air", lambda k, seen: {"tas": 40.0, "eas": 40.0, "mach": 0.12,

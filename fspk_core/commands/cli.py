@@ -173,7 +173,8 @@ def cmd_batch(args):
         raise InputError(str(e)) from None
     print(f"fspk: {summary['n']} aircraft x {summary['frames']} frames in "
           f"{summary['wall_s']:.1f} s ({summary['aircraft_frames_per_s']:.0f} aircraft-frames/s)"
-          f"; {summary['members_passing']} pass every check -> {Path(args.out) / 'batch.csv'}")
+          f"; {summary['members_passing']} pass every check, {summary['members_crashed']} "
+          f"crashed, {summary['members_diverged']} diverged -> {Path(args.out) / 'batch.csv'}")
     return 0
 
 
