@@ -162,11 +162,13 @@ def cmd_bag_recover(args):
 def cmd_batch(args):
     from fspk_core.data.aircraft import DataError
     from fspk_core.commands.batch import parse_vary, run_batch
+    from fspk_core.commands.run import validate
     from fspk_core.commands.scenario import ScenarioError, load_scenario
     if not 1 <= args.n <= 100000:
         raise InputError(f"--n must be 1..100000, got {args.n}")
     try:
         scn = load_scenario(args.scenario, duration_s=args.duration)
+        validate(scn)                     # every event against the aircraft, as fspk run
         vary = parse_vary(args.vary or [], args.n)
         summary = run_batch(scn, args.n, vary, Path(args.out))
     except (ScenarioError, DataError) as e:

@@ -161,8 +161,10 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     if wind is not None:
         wind = _command(where, "wind", wind)
     pilot = doc.get("pilot")
-    if pilot is not None and not isinstance(pilot, dict):
-        raise ScenarioError(f"{where}: pilot: a mapping of the scripted pilot's options")
+    if pilot is not None:
+        if not isinstance(pilot, dict):
+            raise ScenarioError(f"{where}: pilot: a mapping of the scripted pilot's options")
+        _options(f"{where}: pilot", pilot, "pilot")
     plugins = []
     for i, p in enumerate(doc.get("plugins", []) or []):
         if not isinstance(p, dict) or p.get("kind") not in PLUGIN_KINDS:
@@ -171,8 +173,12 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
         unknown = set(p) - {"kind", "name", "options"}
         if unknown:
             raise ScenarioError(f"{where}: plugins[{i}]: unknown key(s) {sorted(unknown)}")
+        options = p.get("options", {}) or {}
+        if not isinstance(options, dict):
+            raise ScenarioError(f"{where}: plugins[{i}].options: a mapping of option: value")
+        _options(f"{where}: plugins[{i}] ({p['kind']}).options", options, p["kind"])
         plugins.append({"kind": p["kind"], "name": p.get("name", p["kind"]),
-                        "options": p.get("options", {}) or {}})
+                        "options": options})
     events = []
     for i, e in enumerate(doc.get("events", []) or []):
         loc = f"{where}: events[{i}]"
@@ -195,15 +201,108 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
         unknown = set(c) - {"name", "metric", "min", "max", "equals"}
         if unknown:
             raise ScenarioError(f"{loc}: unknown key(s) {sorted(unknown)}")
+        if all(c.get(b) is None for b in ("min", "max", "equals")):
+            raise ScenarioError(f"{loc}: needs min, max or equals (a check that cannot fail "
+                                f"checks nothing)")
+        for b in ("min", "max"):
+            if c.get(b) is not None and not _finite(c[b]):
+                raise ScenarioError(f"{loc}: {b}: expected a finite number, got {c[b]!r}")
+        if c.get("min") is not None and c.get("max") is not None and c["min"] > c["max"]:
+            raise ScenarioError(f"{loc}: min {c['min']} is above max {c['max']}")
+        if c.get("equals") is not None and not (isinstance(c["equals"], bool)
+                                                or _finite(c["equals"])):
+            raise ScenarioError(f"{loc}: equals: expected true, false or a finite number, "
+                                f"got {c['equals']!r}")
         checks.append(Check(c.get("name", c["metric"]), c["metric"], c.get("min"),
                             c.get("max"), c.get("equals")))
-    runway = doc.get("runway", {"length_m": 1500.0, "half_width_m": 22.5})
-    instruments = doc.get("instruments", {}) or {}
+    runway = _runway(where, doc.get("runway", {"length_m": 1500.0, "half_width_m": 22.5}))
+    instruments = _instruments(where, doc.get("instruments", {}) or {})
     return Scenario(str(path), name, str(doc.get("description", "")), aircraft, dt,
                     float(duration), seeds, s, dict(initial), dict(flags), wind, pilot,
                     plugins, sorted((ev for ev in events if ev.t <= duration),
                                     key=lambda ev: ev.t), checks, runway, instruments,
                     int(doc.get("max_trim_frames", 3000)))
+
+
+def _finite(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+RUNWAY_RANGES = {"length_m": (1.0, 20000.0), "half_width_m": (1.0, 500.0)}
+
+
+def _runway(where, rw) -> dict:
+    if not isinstance(rw, dict) or set(rw) != set(RUNWAY_RANGES):
+        raise ScenarioError(f"{where}: runway: needs exactly length_m and half_width_m, got "
+                            f"{rw!r}")
+    for key, (lo, hi) in RUNWAY_RANGES.items():
+        if not _finite(rw[key]) or not lo <= rw[key] <= hi:
+            raise ScenarioError(f"{where}: runway.{key}: expected a number in [{lo:g}, {hi:g}] "
+                                f"m, got {rw[key]!r}")
+    return {k: float(v) for k, v in rw.items()}
+
+
+def _instruments(where, overrides) -> dict:
+    """Overrides of config/instruments.yaml's settings: a known key, of its value's type."""
+    from fspk_instruments.model import load_settings
+    if not isinstance(overrides, dict):
+        raise ScenarioError(f"{where}: instruments: a mapping of setting: value")
+    defaults = load_settings()
+    for key, v in overrides.items():
+        loc = f"{where}: instruments.{key}"
+        if key not in defaults or isinstance(defaults[key], dict):
+            known = sorted(k for k, d in defaults.items() if not isinstance(d, dict))
+            raise ScenarioError(f"{loc}: not a setting a scenario may override (known: "
+                                f"{', '.join(known)})")
+        if isinstance(defaults[key], bool):
+            if not isinstance(v, bool):
+                raise ScenarioError(f"{loc}: expected true or false, got {v!r}")
+        elif not _finite(v):
+            raise ScenarioError(f"{loc}: expected a finite number, got {v!r}")
+    if overrides.get("glide_slope_deg", 6.0) not in (2.5, 6.0, 10.0):
+        raise ScenarioError(f"{where}: instruments.glide_slope_deg: 2.5, 6.0 or 10.0 (9.2.3), "
+                            f"got {overrides['glide_slope_deg']!r}")
+    return dict(overrides)
+
+
+def _declared_options(kind: str) -> dict:
+    """A plug-in's options: its model's keyword arguments and their defaults."""
+    import inspect
+    from fspk_autopilot.laws import DcsModel, ScasModel
+    from fspk_autopilot.pilot import PilotModel
+    cls = {"scas": ScasModel, "dcs": DcsModel, "pilot": PilotModel}[kind]
+    return {name: p.default for name, p in inspect.signature(cls).parameters.items()
+            if p.default is not inspect.Parameter.empty and name != "n"}
+
+
+# options whose default is None: what they take instead
+NONE_DEFAULT_KINDS = {"inputs": dict, "rotate": dict, "brakes_after_touchdown_s": float}
+
+
+def _options(loc, options: dict, kind: str):
+    """Each option declared by the plug-in, of its default's type, finite (numbers >= 0 where
+    the name says seconds); the model's own constructor checks the structured ones."""
+    declared = _declared_options(kind)
+    for key, v in options.items():
+        if key not in declared:
+            raise ScenarioError(f"{loc}.{key}: unknown option (known: "
+                                f"{', '.join(sorted(declared))})")
+        default = declared[key]
+        want = NONE_DEFAULT_KINDS.get(key, type(default)) if default is None else type(default)
+        if v is None and default is None:
+            continue
+        if want is bool:
+            ok = isinstance(v, bool)
+        elif want in (int, float):
+            ok = _finite(v) and (not key.endswith("_s") or v >= 0)
+        else:
+            ok = isinstance(v, want)
+        if not ok:
+            expected = {bool: "true or false", int: "a finite number", float:
+                        "a finite number"}.get(want, f"a {want.__name__}")
+            if want in (int, float) and key.endswith("_s"):
+                expected += " of seconds >= 0"
+            raise ScenarioError(f"{loc}.{key}: expected {expected}, got {v!r}")
 
 
 def _command(where, kind, args):
