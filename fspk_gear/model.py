@@ -45,9 +45,10 @@ class GearModel(SectionModel):
         self.zeta_tire = t.scalar("TIRE_DAMPING")
         w = c["WEIT"]
         share = np.array([-c["LXGL"], c["LXGN"] / 2, c["LXGN"] / 2]) / (c["LXGN"] - c["LXGL"])
+        self.leg_mass = share * w / G0                   # each leg's static share of the mass
         k_static = np.array([self._slope(t["TIRE_NOSE"], 0.04), self._slope(t["TIRE_MAIN"], 0.05),
                              self._slope(t["TIRE_MAIN"], 0.05)])
-        self.c_tire = 2.0 * self.zeta_tire * np.sqrt(k_static * share * w / G0)
+        self.c_tire = 2.0 * self.zeta_tire * np.sqrt(k_static * self.leg_mass)
         self.lx = np.array([c["LXGN"], c["LXGL"], c["LXGR"]])
         self.ly = np.array([0.0, c["LYGL"], c["LYGR"]])
         self.lz = np.array([c["LZGN"], c["LZGL"], c["LZGR"]])
@@ -62,17 +63,16 @@ class GearModel(SectionModel):
         self._k_past_max = np.array([self._slope(t["TIRE_NOSE"], c["T:NOSE"]),
                                      self._slope(t["TIRE_MAIN"], c["T:MAIN"]),
                                      self._slope(t["TIRE_MAIN"], c["T:MAIN"])])
-        self.leg_mass = share * w / G0
         # The tire's grip on the runway (GEAR, docs/gear.md): a horizontal spring-damper
         # anchored at the contact patch that slides once its force reaches the friction limit
         # (elasto-plastic). Stiffness TIRE_GRIP_STIFFNESS of the vertical one at the static
         # deflection, damping TIRE_GRIP_DAMPING of the leg's critical value.
         self.k_grip = t.scalar("TIRE_GRIP_STIFFNESS") * k_static
-        self.c_grip = 2.0 * t.scalar("TIRE_GRIP_DAMPING") * np.sqrt(self.k_grip * share * w / G0)
+        self.c_grip = 2.0 * t.scalar("TIRE_GRIP_DAMPING") * np.sqrt(self.k_grip * self.leg_mass)
         self.mu_side_max = float(np.max(np.abs(t["MU_SIDE"](np.array([np.pi / 2])))))
         self.cornering_speed = t.scalar("CORNERING_SPEED")
         # the strut's friction (not in the report's law): OLEO_FRICTION of the static leg load
-        self.oleo_friction = t.scalar("OLEO_FRICTION") * share * w
+        self.oleo_friction = t.scalar("OLEO_FRICTION") * self.leg_mass * G0
         self.grip = np.zeros((n, 2, 3))              # contact-patch deflections (x, y) per leg
         # What the ground must not touch (gear.json points, moved to the CG as the legs are
         # by AIRPLANE) and the runway the wheels must stay on (x from the threshold, |y|)
@@ -132,7 +132,8 @@ class GearModel(SectionModel):
         c = self._damping(y, dt)
         v = self._oleo_rate(fv - fs + c * dx_rate, np.maximum(k_tire + k_oleo, 0.0) * h + c, x)
         unloads = (y > 0.0) & (fv + c * (dx_rate - v) < 0.0)
-        v = np.where(unloads, self._oleo_rate(-fs, k_oleo * h, x), v)
+        if unloads.any():
+            v = np.where(unloads, self._oleo_rate(-fs, k_oleo * h, x), v)
         self.x = np.clip(x + v * h, 0.0, self.oleo_max)     # O:NOSE / O:MAX: a rigid stop
         self.xdot = (self.x - x) / h
 

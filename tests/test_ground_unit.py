@@ -36,7 +36,7 @@ def test_at_rest_with_brakes_on_the_aircraft_stands_still(tmp_path):
     """60 s on a level runway, brakes on, engines at idle, every section model: over the last
     5 s the tire forces vary by less than 1 % of the static load, the ground speed stays
     below 1 mm/s and the body rates below 0.01 deg/s."""
-    from fspk_core.commands.batch import build, fly
+    from fspk_core.commands.batch import build
     from fspk_core.commands.scenario import load_scenario
     path = tmp_path / "parked.yaml"
     path.write_text("""

@@ -15,7 +15,6 @@ import pickle
 import time
 import traceback
 
-import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
