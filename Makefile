@@ -30,7 +30,7 @@ run: setup
 	$(VENV)/bin/fspk run $(SCENARIO)
 
 test: setup
-	$(PY) -m pytest -q tests
+	$(PY) -m pytest -q -n 2 --dist loadfile tests
 
 bench: setup
 	$(VENV)/bin/fspk bench

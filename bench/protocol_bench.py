@@ -16,7 +16,7 @@ from fspk_core.runtime.relay import report_dataflow
 def measure(composed: bool, frames: int, window: int) -> float:
     nodes = [NodeSpec("relay", n, o) for n, o in report_dataflow().items()]
     result = Launcher(nodes, ClockConfig(dt=0.02, run_frames=frames, window=window),
-                      composed=composed).run()
+                      composed=composed, isolated=True).run()
     assert result.ok, result.reason
     return result.frames / result.wall_s
 

@@ -22,7 +22,7 @@ def test_a_crash_ends_the_run_with_exit_1_and_a_complete_readable_bag(tmp_path):
     scn.write_text(text)
     out = tmp_path / "run"
     r = subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", "run", str(scn),
-                        "--out", str(out), "--composed"], capture_output=True, text=True,
+                        "--out", str(out), "--composed", "--no-plots"], capture_output=True, text=True,
                        timeout=300)
     assert r.returncode == 1, r.stdout + r.stderr
     assert "crash: runway excursion" in r.stderr

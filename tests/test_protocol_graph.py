@@ -116,9 +116,10 @@ def test_a_participant_joins_at_run_time():
         options = {"inputs": [["airframe/state", 0]], "outputs": []}
         cls = relay_class("late", options)
         box["node"] = SectionNode(cls, namespace=ns, model=cls(), participant="late",
-                                  context=ctx, join=True)
+                                  context=ctx)
+        box["node"].join()
         return box["node"]
-    cfg = ClockConfig(dt=0.02, run_frames=400, deadline_s=5.0)
+    cfg = ClockConfig(dt=0.02, run_frames=400, deadline_s=5.0, allow_join=True)
     result, frames = run_relays(True, clock=cfg, watchers=[joiner])
     assert result.ok, result.reason
     done = box["node"].computed

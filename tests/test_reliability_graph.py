@@ -33,7 +33,7 @@ def runs(tmp_path_factory):
     made = {}
     for name, extra in (("a", []), ("b", []), ("c", ["--composed"]),
                         ("fa", ["--fixed-point"]), ("fc", ["--fixed-point", "--composed"])):
-        fspk("run", SCENARIO, "--duration", "13", "--out", str(base / name), *extra)
+        fspk("run", SCENARIO, "--duration", "13", "--no-plots", "--out", str(base / name), *extra)
         summary = json.loads((base / name / "summary.json").read_text())
         # 13 s end before the landing: the run completes, its landing checks cannot pass
         assert summary["run_frames"] == 650 and summary["reason"].startswith("failed checks")
@@ -58,7 +58,7 @@ def test_fixed_point_runs_are_deterministic_and_differ_from_float(runs):
 
 
 def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
-    r = fspk("replay", str(runs["a"]), "--inputs", "--out", str(tmp_path / "re"))
+    r = fspk("replay", str(runs["a"]), "--inputs", "--no-plots", "--out", str(tmp_path / "re"))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "identical" in r.stdout
     s = json.loads((tmp_path / "re" / "summary.json").read_text())
@@ -67,12 +67,12 @@ def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
 
 def test_replay_as_drives_the_instruments_from_the_recording(runs, tmp_path):
     played = "airframe,cockpit,engine,gear,aero,visual,pilot,scas,dcs"
-    r = fspk("replay", str(runs["a"]), "--as", played, "--out", str(tmp_path / "as"))
+    r = fspk("replay", str(runs["a"]), "--as", played, "--no-plots", "--out", str(tmp_path / "as"))
     assert r.returncode == 0, r.stdout + r.stderr
     s = json.loads((tmp_path / "as" / "summary.json").read_text())
     assert s["replay"]["identical"] and "instruments" not in s["replay"]["played"]
     bad = fspk("replay", str(runs["a"]), "--as", "wings", "--out", str(tmp_path / "x"))
-    assert bad.returncode == 2 and "unknown section" in bad.stderr
+    assert bad.returncode == 2 and "unknown participant(s) wings" in bad.stderr
 
 
 @pytest.fixture
@@ -83,7 +83,7 @@ def start_run():
 
     def start(out, duration="40", extra=()):
         p = subprocess.Popen([sys.executable, "-m", "fspk_core.commands.cli", "run", SCENARIO,
-                              "--duration", duration, "--out", str(out), *extra],
+                              "--duration", duration, "--no-plots", "--out", str(out), *extra],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         started.append(p)
         return p
@@ -116,12 +116,14 @@ def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path, start_run):
 def test_sigkill_then_bag_recover(tmp_path, start_run):
     p = start_run(tmp_path / "kill")
     wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 3_000_000)
+    nodes = children(p)
+    assert len(nodes) >= 7, nodes                                # the sections' processes
     p.kill()
     p.wait(timeout=30)
-    time.sleep(1.0)
-    orphans = subprocess.run(["pgrep", "-f", f"fspk_core.runtime.node_main.*{tmp_path.name}"],
-                             capture_output=True, text=True)
-    assert orphans.stdout.strip() == ""
+    t0 = time.monotonic()
+    while any(Path(f"/proc/{n}").exists() for n in nodes) and time.monotonic() - t0 < 10:
+        time.sleep(0.1)
+    assert not [n for n in nodes if Path(f"/proc/{n}").exists()], "orphaned nodes"
     r = fspk("bag", "recover", str(tmp_path / "kill"))
     assert r.returncode == 0, r.stdout + r.stderr
     s = json.loads((tmp_path / "kill" / "summary.json").read_text())
@@ -130,18 +132,31 @@ def test_sigkill_then_bag_recover(tmp_path, start_run):
     assert len(rec.frames["frame"]) == s["recovered"]["frames"]
 
 
-def node_pid(participant: str, timeout=60.0) -> int:
-    """The pid of the node process `fspk run` started for `participant`."""
+def _processes():
+    """(pid, parent pid, argv) of every process."""
+    for d in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            cmd = Path(f"/proc/{d}/cmdline").read_bytes().split(b"\0")
+            parent = int(Path(f"/proc/{d}/stat").read_text().rsplit(")", 1)[1].split()[1])
+        except (OSError, ValueError, IndexError):
+            continue
+        yield int(d), parent, cmd
+
+
+def children(run: subprocess.Popen) -> list[int]:
+    return [pid for pid, parent, _ in _processes() if parent == run.pid]
+
+
+def node_pid(run: subprocess.Popen, participant: str, timeout=60.0) -> int:
+    """The pid of the node process that this `fspk run` started for `participant` (not
+    another test's: the suite runs on two workers)."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
-        for d in filter(str.isdigit, os.listdir("/proc")):
-            try:
-                cmd = Path(f"/proc/{d}/cmdline").read_bytes().split(b"\0")
-            except OSError:
-                continue
-            if b"fspk_core.runtime.node_main" in cmd and cmd[cmd.index(b"fspk_core.runtime.node_main") + 2] \
-                    == participant.encode():
-                return int(d)
+        for pid, parent, cmd in _processes():
+            if (parent == run.pid and b"fspk_core.runtime.node_main" in cmd
+                    and cmd[cmd.index(b"fspk_core.runtime.node_main") + 2]
+                    == participant.encode()):
+                return pid
         time.sleep(0.1)
     raise AssertionError(f"no node process of {participant}")
 
@@ -149,7 +164,7 @@ def node_pid(participant: str, timeout=60.0) -> int:
 def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path, start_run):
     p = start_run(tmp_path / "abort")
     wait_for_bytes(tmp_path / "abort" / "run" / "run.mcap", 2_000_000)
-    os.kill(node_pid("gear"), signal.SIGKILL)
+    os.kill(node_pid(p, "gear"), signal.SIGKILL)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 1 and "gear: process exited with status -9" in err
     s = json.loads((tmp_path / "abort" / "summary.json").read_text())
@@ -168,7 +183,7 @@ def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs,
     # The cockpit dies just after the airframe is back: before the airframe has read the
     # cockpit's last outputs, which the restarted cockpit then sends again.
     for victim in ("airframe", "cockpit"):
-        os.kill(node_pid(victim), signal.SIGKILL)
+        os.kill(node_pid(p, victim), signal.SIGKILL)
         log = out / "logs" / f"{victim}.log"
         t0 = time.monotonic()
         while "rejoined at frame" not in log.read_text() and time.monotonic() - t0 < 60:
@@ -293,7 +308,8 @@ def test_a_plugin_stamping_one_frame_ahead_is_named():
                 constants="qstol", watchers=[OffByOne], scripts=[
                     Script("airframe/air", lambda k, seen: {"eas": 40.0}),
                     Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0})])
-    h.clock = ClockConfig(dt=0.02, deadline_s=4.0)     # the consumer reports after 1 s
+    h.clock = ClockConfig(dt=0.02, deadline_s=4.0,     # the consumer reports after 1 s
+                          expected={"off_by_one": ["autopilot/scas"]})
     with pytest.raises(TestRunError, match="cockpit"):
         h.run(frames=3000, init_frames=1)
     assert any("autopilot/scas@" in t and "stamps frames wrongly" in t for t in texts), texts

@@ -42,6 +42,24 @@ def _engine_9(d):
      "plugins[0] (scas).options.k_q: expected a finite number, got inf"),
     (lambda d: d["plugins"][0].__setitem__("options", {"gain": 1.0}),
      "plugins[0] (scas).options.gain: unknown option"),
+    (lambda d: d["plugins"][0].__setitem__("kind", "my_scas"),
+     "plugins[0].kind: unknown kind 'my_scas': not a shipped plug-in"),
+    (lambda d: d["plugins"][0].__setitem__("kind", "no_such_module:Law"),
+     "plugins[0].kind: kind 'no_such_module:Law': cannot import 'no_such_module'"),
+    (lambda d: d["plugins"][0].__setitem__("kind", "fspk_autopilot.laws:Nope"),
+     "module 'fspk_autopilot.laws' has no 'Nope'"),
+    (lambda d: d["plugins"][0].__setitem__("kind", "fspk_core.paths:Path"),
+     "Path is not a SectionModel subclass"),
+    (lambda d: d["plugins"][0].__setitem__("name", "gear"),
+     "plugins[0].name: 'gear' is taken (by the graph)"),
+    (lambda d: d["plugins"][1].__setitem__("name", "scas"),
+     "plugins[1].name: 'scas' is taken (by another entry)"),
+    (lambda d: d.__setitem__("external", [{"name": "scas"}]),
+     "external[0].name: 'scas' is taken"),
+    (lambda d: d.__setitem__("external", [{"name": "law", "provides": ["my/topic"]}]),
+     "external[0].provides: a list of the graph's topics"),
+    (lambda d: d.__setitem__("external", [{"name": "law", "topics": []}]),
+     "external[0]: a mapping of name and provides"),
 ])
 def test_a_bad_key_is_refused_naming_it(tmp_path, edit, expected):
     doc = copy.deepcopy(BASE)
@@ -56,3 +74,40 @@ def test_a_bad_key_is_refused_naming_it(tmp_path, edit, expected):
 @pytest.mark.parametrize("name", ["approach_engine_failure", "takeoff", "checkout_pulses"])
 def test_the_shipped_scenarios_pass_every_check_of_their_keys(name):
     validate(load_scenario(f"config/scenarios/{name}.yaml"))
+
+
+def test_a_plugin_by_import_path_and_by_entry_point(tmp_path, monkeypatch):
+    """module:Class beside the scenario file, and a short name an installed package gives
+    through the fspk.plugins entry-point group (a dist-info on the path, as pip makes it)."""
+    import importlib
+
+    from fspk_core.runtime import registry
+    (tmp_path / "my_laws.py").write_text(
+        "from fspk_autopilot.laws import ScasModel\n\n\nclass Mine(ScasModel):\n"
+        "    name = 'mine'\n")
+    dist = tmp_path / "my_laws-0.1.dist-info"
+    dist.mkdir()
+    (dist / "METADATA").write_text("Metadata-Version: 2.1\nName: my-laws\nVersion: 0.1\n")
+    (dist / "entry_points.txt").write_text("[fspk.plugins]\nmine = my_laws:Mine\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    importlib.invalidate_caches()
+    doc = copy.deepcopy(BASE)
+    doc["plugins"] = [{"kind": "my_laws:Mine", "options": {"k_q": 0.5}},
+                      {"kind": "mine", "name": "again"}]
+    path = tmp_path / "s.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    scn = load_scenario(path)
+    validate(scn)
+    assert [(p["kind"], p["name"]) for p in scn.plugins] == [("my_laws:Mine", "mine"),
+                                                              ("mine", "again")]
+    assert registry.plugin_class("mine") is registry.plugin_class("my_laws:Mine")
+    assert str(tmp_path) in registry.child_pythonpath({})
+
+
+def test_fspk_batch_flies_a_plugin_by_import_path(tmp_path):
+    """The same scenario through the models (no ROS): the law levels the wings."""
+    from fspk_core.commands.batch import run_batch
+    scn = load_scenario("examples/level_pulse_plugin.yaml", duration_s=4.0)
+    validate(scn)
+    summary = run_batch(scn, 2, {}, tmp_path)
+    assert summary["members_passing"] == 2, summary

@@ -18,7 +18,8 @@ import numpy as np
 from fspk_core.commands.analysis import metrics
 from fspk_core.contract.protocol import DEFAULT_WINDOW
 from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
-from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m, seeds_for
+from fspk_core.commands.scenario import (Scenario, ScenarioError, glide_slope_x_m, plugins_of,
+                                         seeds_for)
 
 VARIABLE = {"initial.tas_kt", "initial.gamma_deg", "initial.h0_ft", "initial.x0_nm",
             "initial.y0_m", "initial.flap_deg", "wind.sigma_u", "seed"}
@@ -46,8 +47,7 @@ def parse_vary(items: list[str], n: int) -> dict[str, np.ndarray]:
 def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
     """The CoreLoop of n members and their (initial values, seeds)."""
     from fspk_airframe.trim import InitialValues
-    from fspk_autopilot.laws import DcsModel, ScasModel
-    from fspk_autopilot.pilot import PilotModel
+    from fspk_core.runtime.registry import build_plugin, plugin_class
 
     from fspk_core.data.aircraft import load_constants
     from fspk_core.commands.assembly import section_models
@@ -73,12 +73,8 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
         by["airframe"].apply_command("wind", scn.wind)
     if "wind.sigma_u" in vary:
         by["airframe"].wind.settings.sigma_u = vary["wind.sigma_u"]
-    extra = []
-    if scn.pilot is not None:
-        extra.append(PilotModel(c, n, **scn.pilot))
-    for p in scn.plugins:
-        cls = {"scas": ScasModel, "dcs": DcsModel}[p["kind"]]
-        extra.append(cls(n, **p["options"]))
+    extra = [build_plugin(plugin_class(p["kind"]), p["options"], c, n)
+             for p in plugins_of(scn)]
     loop = CoreLoop(models + extra, n=n, dt=scn.dt)
     for ev in scn.events:
         loop.schedule(ev.run_frame(scn.dt), ev.section, ev.kind, ev.args, run=True)

@@ -45,7 +45,7 @@ def _graph(composed: bool, fixed_point: bool, seconds: float) -> float:
     scn = load_scenario(SCENARIO, duration_s=seconds)
     with tempfile.TemporaryDirectory() as tmp:
         _, summary = execute(scn, Path(tmp) / "run", composed=composed, fixed_point=fixed_point,
-                             log=lambda *_: None)
+                             log=lambda *_: None, isolated=True)
     return summary["frames"] / summary["graph_wall_s"]
 
 

@@ -93,10 +93,14 @@ def cmd_run(args):
     print(f"fspk: flying {scn.name} ({scn.aircraft}, {scn.duration_s:g} s at "
           f"{1 / scn.dt:g} Hz, {'one process' if args.composed else 'separate processes'}"
           f"{', fixed point' if args.fixed_point else ''}) -> {out}", flush=True)
+    _check_join_timeout(args)
     try:
         status, summary = execute(scn, out, composed=args.composed, rate=rate,
                                   fixed_point=args.fixed_point, policy=args.policy,
-                                  deadline_s=args.deadline)
+                                  deadline_s=args.deadline, expect=args.expect or (),
+                                  join_timeout_s=args.join_timeout,
+                                  allow_join=args.allow_late_join, isolated=args.isolated,
+                                  log=lambda m: print(m, flush=True), plots=not args.no_plots)
     except (ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     tr = summary.get("trim", {})
@@ -115,11 +119,32 @@ def cmd_run(args):
         v = ch["value"]
         shown = f"{v:.3f}" if isinstance(v, float) else str(v)
         print(f"  check {'PASS' if ch['passed'] else 'FAIL'}: {ch['name']} = {shown}")
-    print(f"  bag: {out / 'run.mcap'}\n  summary: {out / 'summary.json'}\n  plots: "
-          f"{out / 'plots'}/")
+    print(f"  bag: {out / 'run.mcap'}\n  summary: {out / 'summary.json'}"
+          + (f"\n  plots: {out / 'plots'}/" if summary.get("plots") else ""))
     if status:
         print(f"fspk: run failed: {summary['reason']}", file=sys.stderr)
     return status
+
+
+def _check_join_timeout(args):
+    if not args.join_timeout > 0:
+        raise InputError(f"--join-timeout must be > 0 s, got {args.join_timeout}")
+
+
+def cmd_node(args):
+    from fspk_core.commands.node import NodeError, resolve, run_node
+    try:
+        options = json.loads(args.options)
+    except json.JSONDecodeError as e:
+        raise InputError(f"--options: not JSON: {e}") from None
+    if not args.namespace.startswith("/"):
+        raise InputError(f"--namespace must be absolute (/fspk), got {args.namespace!r}")
+    try:
+        participant = resolve(args.kind, args.participant, options)
+    except NodeError as e:
+        raise InputError(str(e)) from None
+    return run_node(args.kind, participant, args.namespace, options,
+                    log=lambda m: print(m, flush=True))
 
 
 def cmd_replay(args):
@@ -128,12 +153,15 @@ def cmd_replay(args):
     from fspk_core.commands.scenario import ScenarioError
     if bool(args.inputs) == bool(args.as_sections):
         raise InputError("replay: give --inputs or --as SECTION[,SECTION...]")
+    _check_join_timeout(args)
     out = Path(args.out) if args.out else Path(args.bag).with_name(
         Path(args.bag).name + "-replay")
     try:
         status, summary, result = replay(
             Path(args.bag), out, inputs=args.inputs,
-            sections=[s for s in (args.as_sections or "").split(",") if s])
+            sections=[s for s in (args.as_sections or "").split(",") if s],
+            expect=args.expect or (), join_timeout_s=args.join_timeout,
+            log=lambda m: print(m, flush=True), plots=not args.no_plots)
     except (ReplayError, ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     print(f"fspk: replayed {args.bag} -> {out}: {result['compared']} messages compared, "
@@ -203,7 +231,25 @@ def build_parser():
                    help="what a late participant does to the run (default abort)")
     r.add_argument("--deadline", type=float, default=5.0,
                    help="wall-clock seconds a frame may take (default 5)")
+    r.add_argument("--expect", action="append", metavar="NAME",
+                   help="wait for this participant to join before the first frame "
+                        "(repeatable; fspk node, a node of your own)")
+    r.add_argument("--join-timeout", type=float, default=60.0, metavar="S",
+                   help="seconds to wait for the expected participants (default 60)")
+    r.add_argument("--allow-late-join", action="store_true",
+                   help="let participants nobody expected join the running graph")
+    r.add_argument("--isolated", action="store_true",
+                   help="a private ROS_DOMAIN_ID, unseen by other nodes")
+    r.add_argument("--no-plots", action="store_true",
+                   help="skip the plot sheets (bag and summary only)")
     r.set_defaults(func=cmd_run)
+    nd = sub.add_parser("node", help="run one participant that joins a running graph")
+    nd.add_argument("kind", help="scas, dcs, pilot, a section, an fspk.plugins entry point, "
+                                 "or module:Class (a SectionModel)")
+    nd.add_argument("--participant", help="roster name (default the kind, or the class's name)")
+    nd.add_argument("--namespace", default="/fspk", help="the run's namespace (default /fspk)")
+    nd.add_argument("--options", default="{}", help="the model's options as JSON")
+    nd.set_defaults(func=cmd_node)
     bt = sub.add_parser("batch", help="N aircraft at once through the models (no ROS)")
     bt.add_argument("scenario")
     bt.add_argument("--n", type=int, required=True)
@@ -252,6 +298,10 @@ def build_parser():
     rp.add_argument("--as", dest="as_sections", metavar="SECTION[,SECTION...]",
                     help="play these sections' recorded outputs in place of the live nodes")
     rp.add_argument("--out", help="output folder (default BAG-replay)")
+    rp.add_argument("--expect", action="append", metavar="NAME",
+                    help="wait for this participant of yours to join (repeatable)")
+    rp.add_argument("--join-timeout", type=float, default=60.0, metavar="S")
+    rp.add_argument("--no-plots", action="store_true", help="skip the plot sheets")
     rp.set_defaults(func=cmd_replay)
     b = sub.add_parser("bag", help="bag tools")
     bsub = b.add_subparsers(dest="bag_command", metavar="BAGCOMMAND")

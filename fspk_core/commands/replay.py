@@ -1,9 +1,12 @@
 """`fspk replay`: re-fly a recording, or drive live sections from it; and comparing runs.
 
---inputs: the recorded pilot inputs (cockpit/pilot) are played, and every command the run
-applied (service requests, scenario events: the `events` topic, by frame) is applied again at
-its frame through a fresh graph; everything else is live. --as SECTION[,...]: those sections'
-recorded outputs are played in lockstep in place of the live nodes.
+--inputs: the recorded pilot inputs (cockpit/pilot) and the outputs of every external
+participant (one that joined the roster from outside the launch: `fspk node`, a user's own
+node) are played, and every command the run applied (service requests, scenario events: the
+`events` topic, by frame) is applied again at its frame through a fresh graph; everything
+else is live — the external nodes are not needed. --as NAME[,...]: those participants'
+recorded outputs (sections, plug-ins, external participants) are played in lockstep in
+place of the live nodes.
 """
 from __future__ import annotations
 
@@ -17,6 +20,8 @@ from fspk_core.runtime.topics import TOPICS
 
 CONFIG_TOPIC = "run_config"
 NOT_COMPARED = ("done", "roster", "constants", "events", CONFIG_TOPIC)
+# events that are not commands to apply again: what the run observed or decided itself
+OBSERVED = ("reject", "crash", "limit")
 
 
 class ReplayError(ValueError):
@@ -28,6 +33,8 @@ class Recording:
     config: dict
     frames: dict[str, dict[int, bytes]] = field(default_factory=dict)   # topic -> stamp -> raw
     events: list[dict] = field(default_factory=list)
+    # participant -> (first frame, topics it provided), from the recorded rosters
+    participants: dict[str, tuple[int, list[str]]] = field(default_factory=dict)
 
 
 def load_recording(bag_dir: Path, namespace: str = "/fspk") -> Recording:
@@ -43,6 +50,12 @@ def load_recording(bag_dir: Path, namespace: str = "/fspk") -> Recording:
         rel = topic[len(prefix):]
         if rel == CONFIG_TOPIC:
             rec.config = json.loads(deserialize(raw, TOPICS[rel]).data)
+        elif rel == "roster":
+            ro = deserialize(raw, TOPICS[rel])
+            if not ro.end:
+                for name, provides in zip(ro.participants, ro.provides):
+                    rec.participants.setdefault(name, (int(ro.frame),
+                                                       [t for t in provides.split(",") if t]))
         elif rel == "events":
             ev = deserialize(raw, TOPICS[rel])
             rec.events.append({"frame": int(ev.frame), "source": ev.source, "kind": ev.kind,
@@ -63,7 +76,7 @@ def compare(a: Recording, b: Recording, topics=None) -> dict:
         for stamp in sorted(set(fa) & set(fb)):
             compared += 1
             typ = TOPICS[topic]
-            if canonical(fa[stamp], typ) != canonical(fb[stamp], typ):
+            if _comparable(fa[stamp], typ) != _comparable(fb[stamp], typ):
                 ma, mb = deserialize(fa[stamp], typ), deserialize(fb[stamp], typ)
                 fld = next((f for f in ma.__dataclass_fields__ if f != "header"
                             and str(getattr(ma, f)) != str(getattr(mb, f))), "?")
@@ -81,6 +94,18 @@ def compare(a: Recording, b: Recording, topics=None) -> dict:
     return out
 
 
+def _comparable(raw: bytes, typ: str) -> bytes:
+    """The content a reproduction must match: a frame's roster version counts the joins
+    and leaves of that run's graph (a replay plays its external participants from the
+    start), not the flight."""
+    if typ != TOPICS["frame"]:
+        return canonical(raw, typ)
+    msg = deserialize(raw, typ)
+    msg.roster_version = 0
+    from fspk_core.recording.bag import typestore
+    return bytes(typestore().serialize_cdr(msg, typ))
+
+
 @dataclass
 class ReplayPlan:
     """What `execute` needs to replay: who is played from the recording, which recorded
@@ -88,6 +113,8 @@ class ReplayPlan:
     recording: Recording
     played: list[str]                 # participants replaced by players
     events: list[dict]                # recorded commands, by frame and source
+    external: dict[str, list[str]] = field(default_factory=dict)   # name -> its topics
+    kinds: dict[str, str] = field(default_factory=dict)   # plug-in name -> its kind
 
     def players(self):
         from fspk_core.runtime.launcher import InProcess
@@ -95,15 +122,19 @@ class ReplayPlan:
         from fspk_core.runtime.registry import participant_spec
         out = []
         for name in self.played:
-            spec = participant_spec("pilot" if name == "pilot" else name, name, {})
-            topics = [t for t in (*spec.outputs, *spec.lagged_outputs)
-                      if t in self.recording.frames]
-            missing = [t for t in (*spec.outputs, *spec.lagged_outputs)
-                       if TOPICS[t].startswith("fspk_msgs/") and t not in self.recording.frames]
+            if name in self.external:
+                outputs, lagged_outputs = self.external[name], []
+            else:
+                spec = participant_spec(self.kinds.get(name, name), name, {})
+                outputs, lagged_outputs = spec.outputs, spec.lagged_outputs
+            topics = [t for t in (*outputs, *lagged_outputs) if t in self.recording.frames]
+            missing = [t for t in (*outputs, *lagged_outputs)
+                       if TOPICS.get(t, "").startswith("fspk_msgs/")
+                       and t not in self.recording.frames]
             if missing:
                 raise ReplayError(f"the recording has no {', '.join(missing)} to play for {name}")
             recorded = {t: self.recording.frames[t] for t in topics}
-            lagged = [t for t in spec.lagged_outputs if t in recorded]
+            lagged = [t for t in lagged_outputs if t in recorded]
             out.append(InProcess(name, player_spec(name, [t for t in topics if t not in lagged],
                                                    lagged),
                                  lambda ns, ctx, n=name, r=recorded, lg=lagged: PlayerNode(
@@ -111,11 +142,15 @@ class ReplayPlan:
         return out
 
 
-def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), composed=None):
-    """Fly a recorded run again (inputs) or with `sections` played; returns (status,
-    summary, comparison with the recording)."""
+def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), composed=None,
+           expect=(), join_timeout_s=60.0, log=print, plots=True):
+    """Fly a recorded run again (inputs) or with `sections` played, with `expect`ed
+    participants of the user's beside them; returns (status, summary, comparison with the
+    recording)."""
     from fspk_core.commands.run import execute
     from fspk_core.commands.scenario import load_scenario
+    from fspk_core.commands.scenario import plugins_of
+    from fspk_core.runtime.registry import SECTIONS
     rec = load_recording(bag_dir)
     cfg = rec.config
     out.mkdir(parents=True, exist_ok=True)
@@ -123,23 +158,34 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     scenario_file.write_text(cfg["scenario_yaml"])
     scn = load_scenario(scenario_file, seed=cfg["seed"], duration_s=cfg["duration_s"])
     scn.path = cfg["scenario_path"]
+    plugins = {p["name"]: p["kind"] for p in plugins_of(scn)}
+    external = {n: topics for n, (first, topics) in rec.participants.items()
+                if n not in SECTIONS and n not in plugins and n != "recorder"}
+    late = {n: rec.participants[n][0] for n in external if rec.participants[n][0] > 0}
+    if late:
+        raise ReplayError("participants that joined after frame 0 cannot be replayed: "
+                          + ", ".join(f"{n} (frame {f})" for n, f in late.items())
+                          + " (fly them expected: fspk run --expect NAME)")
+    commands = [e for e in rec.events if e["kind"] not in OBSERVED and e["source"] != "clock"]
     if inputs:
-        played = ["pilot"] if scn.pilot is not None else []
-        events = [e for e in rec.events if e["kind"] != "reject"]
+        played = (["pilot"] if "pilot" in plugins else []) + sorted(external)
+        events = commands
     else:
-        from fspk_core.runtime.registry import SECTIONS
-        unknown = [s for s in sections if s not in SECTIONS + tuple(
-            p["name"] for p in scn.plugins) + ("pilot",)]
+        known = (*SECTIONS, *plugins, *external)
+        unknown = [s for s in sections if s not in known]
         if unknown:
-            raise ReplayError(f"--as: unknown section(s) {', '.join(unknown)} (sections: "
-                              f"{', '.join(SECTIONS)}, plug-ins: "
-                              f"{', '.join(p['name'] for p in scn.plugins) or 'none'})")
-        played = list(sections)
-        events = [e for e in rec.events if e["kind"] != "reject" and e["source"] not in played]
-    plan = ReplayPlan(rec, played, events)
+            raise ReplayError(f"--as: unknown participant(s) {', '.join(unknown)} (sections: "
+                              f"{', '.join(SECTIONS)}; plug-ins and external participants "
+                              f"of this run: {', '.join([*plugins, *external]) or 'none'})")
+        # an external participant is not in the scenario's graph: played whether named or not
+        played = list(dict.fromkeys([*sections, *sorted(external)]))
+        events = [e for e in commands if e["source"] not in played]
+    plan = ReplayPlan(rec, played, events, external, plugins)
     status, summary = execute(scn, out, composed=cfg["composed"] if composed is None
                               else composed, fixed_point=cfg["fixed_point"],
-                              policy=cfg["policy"], deadline_s=cfg["deadline_s"], replay=plan)
+                              policy=cfg["policy"], deadline_s=cfg["deadline_s"], replay=plan,
+                              expect=expect, join_timeout_s=join_timeout_s, log=log,
+                              plots=plots)
     result = compare(rec, load_recording(out))
     summary["replay"] = {"of": str(bag_dir), "played": played, **result}
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str) + "\n")

@@ -10,13 +10,15 @@ import numpy as np
 
 from fspk_core.data.aircraft import load_constants
 from fspk_core.commands.analysis import load_series, metrics
+from fspk_core.runtime import ros
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
-from fspk_core.runtime.registry import SECTIONS, available
-from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m
+from fspk_core.runtime.registry import (SECTIONS, PluginError, available, build_plugin,
+                                        plugin_class)
+from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m, plugins_of
 
 
 def validate(scn: Scenario):
@@ -37,20 +39,13 @@ def validate(scn: Scenario):
             models["airframe"].check_command("wind", scn.wind)
         except CommandError as e:
             raise ScenarioError(f"{scn.path}: wind: {e}") from None
-    if scn.pilot is not None:
-        from fspk_autopilot.pilot import PilotModel
+    for p in plugins_of(scn):
         try:
-            PilotModel(c, **scn.pilot)
-        except (TypeError, ValueError) as e:
-            raise ScenarioError(f"{scn.path}: pilot: {e}") from None
-    for p in scn.plugins:
-        if p["kind"] in ("scas", "dcs"):
-            from fspk_autopilot.laws import DcsModel, ScasModel
-            try:
-                (ScasModel if p["kind"] == "scas" else DcsModel)(**p["options"])
-            except TypeError as e:
-                raise ScenarioError(f"{scn.path}: plugins {p['name']}: {e}") from None
+            build_plugin(plugin_class(p["kind"]), p["options"], c)
+        except PluginError as e:
+            raise ScenarioError(f"{scn.path}: plugins {p['name']}: {e}") from None
     return c
+
 
 
 def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
@@ -82,9 +77,7 @@ def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
             if s in frame_events:
                 opts["frame_events"] = frame_events[s]
             nodes.append(NodeSpec(s, s, opts))
-    if scn.pilot is not None and "pilot" not in played:
-        nodes.append(NodeSpec("pilot", "pilot", dict(scn.pilot)))
-    for p in scn.plugins:
+    for p in plugins_of(scn):
         if p["name"] not in played:
             nodes.append(NodeSpec(p["kind"], p["name"], dict(p["options"])))
     return nodes
@@ -94,18 +87,35 @@ def missing_sections() -> list[str]:
     return [s for s in SECTIONS if not available(s)]
 
 
+def expected_participants(scn: Scenario, expect=(), replay=None) -> dict:
+    """Who the run waits for before its first frame: the scenario's `external:` and
+    `--expect` names (name -> the topics it must provide, None: any), but those a replay
+    plays from the recording."""
+    out = {e["name"]: e["provides"] for e in scn.external}
+    for name in expect:
+        if name in out or name in {p["name"] for p in plugins_of(scn)} or name in SECTIONS:
+            raise ScenarioError(f"--expect {name}: that participant is already in the run")
+        out[name] = None
+    played = set(replay.played) if replay else set()
+    return {n: p for n, p in out.items() if n not in played}
+
+
 def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
-            policy="abort", deadline_s=1.0, log=print, replay=None) -> tuple[int, dict]:
+            policy="abort", deadline_s=1.0, log=print, replay=None, expect=(),
+            join_timeout_s=60.0, allow_join=False, isolated=False,
+            plots=True) -> tuple[int, dict]:
     """Fly the scenario (or replay a recording of it: `replay` is a ReplayPlan); returns
     (exit status, summary)."""
     validate(scn)
+    expected = expected_participants(scn, expect, replay)
     nodes = plan(scn, replay)
     out.mkdir(parents=True, exist_ok=True)
     bag_dir = out / BAG_NAME
     if bag_dir.exists():
         shutil.rmtree(bag_dir)
     launcher = Launcher(nodes, ClockConfig(), composed=composed, log_dir=str(out / "logs"),
-                        in_process=replay.players() if replay is not None else ())
+                        in_process=replay.players() if replay is not None else (),
+                        isolated=isolated)
     specs = launcher.participant_specs()
     gated, foreign = recorded_topics(specs)
     box = {}
@@ -113,12 +123,13 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     config = {"scenario_path": scn.path, "scenario_yaml": Path(scn.path).read_text(),
               "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
               "fixed_point": fixed_point, "rate": rate, "policy": policy,
-              "deadline_s": deadline_s}
+              "deadline_s": deadline_s, "expect": sorted(expected)}
 
     def make_recorder(ns, ctx):
         box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
                                   flush_every=max(1, int(round(1.0 / scn.dt))),
-                                  extra=tuple(foreign))
+                                  extra=tuple(foreign),
+                                  launched={s.name for s in specs} | {"recorder"})
         box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
         return box["rec"]
     launcher.in_process.append(InProcess("recorder", recorder_spec(gated), make_recorder))
@@ -126,10 +137,15 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
                                      max_init_frames=scn.max_trim_frames,
                                      run_frames=scn.run_frames, rate=rate,
                                      fixed_point=fixed_point, policy=policy,
-                                     deadline_s=deadline_s)
+                                     deadline_s=deadline_s, expected=expected,
+                                     join_timeout_s=join_timeout_s, allow_join=allow_join)
     missing = missing_sections()
     if missing:
         log(f"fspk: sections not built yet, flying without them: {', '.join(missing)}")
+    def started(launcher_):
+        log(f"  ROS 2 domain {ros.domain_id()}, namespace {launcher_.ns}"
+            + (f"; waiting for {', '.join(sorted(expected))} to join" if expected else ""))
+    launcher.on_start = started
     t0 = time.monotonic()
     try:
         result = launcher.run()
@@ -140,7 +156,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     _flatten_bag(bag_dir, out)
     series, events = load_series(out)
     summary = summarize(scn, result, series, events, wall, fixed_point, composed)
-    if result.first_run_frame is not None and "frame" in series:
+    if plots and result.first_run_frame is not None and "frame" in series:
         from fspk_core.commands.plots import write_plots
         paths = write_plots(series, events, out / "plots", scn.name, scn.dt,
                             result.first_run_frame)

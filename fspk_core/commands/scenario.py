@@ -14,7 +14,7 @@ from fspk_core.contract.model import CommandError
 
 KNOWN = {"name", "description", "aircraft", "dt", "duration_s", "seed", "seeds", "initial",
          "flags", "wind", "pilot", "plugins", "events", "checks", "runway", "instruments",
-         "max_trim_frames"}
+         "max_trim_frames", "external"}
 EVENT_KINDS = {  # key in the file -> (section, command kind)
     "engine_failure": ("engine", "engine_failure"),
     "flags": ("cockpit", "flags"),
@@ -22,7 +22,9 @@ EVENT_KINDS = {  # key in the file -> (section, command kind)
     "engage": ("cockpit", "engage"),
     "wind": ("airframe", "wind"),
 }
-PLUGIN_KINDS = ("scas", "dcs", "pilot")
+# names the graph gives its own participants: no plug-in or external participant takes one
+RESERVED_NAMES = ("constants", "airframe", "cockpit", "engine", "gear", "aero", "instruments",
+                  "visual", "pilot", "recorder", "clock")
 METRICS = ("first_contact_sink_m_s", "first_contact_pitch_deg", "first_contact_abs_bank_deg",
            "first_contact_x_m", "first_contact_past_gs_m", "first_contact_abs_y_m",
            "mains_first", "stopped_on_runway", "stop_x_m", "stop_abs_y_m",
@@ -87,16 +89,24 @@ class Scenario:
     flags: dict
     wind: dict | None
     pilot: dict | None
-    plugins: list[dict]
+    plugins: list[dict]          # {kind, name, options}: kind a registry kind or module:Class
     events: list[Event]
     checks: list[Check]
     runway: dict = field(default_factory=lambda: {"length_m": 1500.0, "half_width_m": 22.5})
     instruments: dict = field(default_factory=dict)
     max_trim_frames: int = 3000
+    external: list[dict] = field(default_factory=list)   # {name, provides or None}
 
     @property
     def run_frames(self) -> int:
         return int(round(self.duration_s / self.dt))
+
+
+def plugins_of(scn: Scenario) -> list[dict]:
+    """The scenario's plug-ins, its scripted pilot first (a plug-in of kind pilot)."""
+    pilot = [] if scn.pilot is None else [{"kind": "pilot", "name": "pilot",
+                                           "options": dict(scn.pilot)}]
+    return pilot + list(scn.plugins)
 
 
 def seeds_for(seed: int) -> tuple[int, int, int, int]:
@@ -164,21 +174,11 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     if pilot is not None:
         if not isinstance(pilot, dict):
             raise ScenarioError(f"{where}: pilot: a mapping of the scripted pilot's options")
-        _options(f"{where}: pilot", pilot, "pilot")
-    plugins = []
-    for i, p in enumerate(doc.get("plugins", []) or []):
-        if not isinstance(p, dict) or p.get("kind") not in PLUGIN_KINDS:
-            raise ScenarioError(f"{where}: plugins[{i}]: kind must be one of "
-                                f"{', '.join(PLUGIN_KINDS)}")
-        unknown = set(p) - {"kind", "name", "options"}
-        if unknown:
-            raise ScenarioError(f"{where}: plugins[{i}]: unknown key(s) {sorted(unknown)}")
-        options = p.get("options", {}) or {}
-        if not isinstance(options, dict):
-            raise ScenarioError(f"{where}: plugins[{i}].options: a mapping of option: value")
-        _options(f"{where}: plugins[{i}] ({p['kind']}).options", options, p["kind"])
-        plugins.append({"kind": p["kind"], "name": p.get("name", p["kind"]),
-                        "options": options})
+        from fspk_core.runtime.registry import plugin_class
+        check_options(f"{where}: pilot", pilot, plugin_class("pilot"))
+    plugins = _plugins(where, path, doc.get("plugins", []) or [])
+    external = _external(where, doc.get("external", []) or [],
+                         {p["name"] for p in plugins})
     events = []
     for i, e in enumerate(doc.get("events", []) or []):
         loc = f"{where}: events[{i}]"
@@ -221,7 +221,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
                     float(duration), seeds, s, dict(initial), dict(flags), wind, pilot,
                     plugins, sorted((ev for ev in events if ev.t <= duration),
                                     key=lambda ev: ev.t), checks, runway, instruments,
-                    int(doc.get("max_trim_frames", 3000)))
+                    int(doc.get("max_trim_frames", 3000)), external)
 
 
 def _finite(v) -> bool:
@@ -265,24 +265,75 @@ def _instruments(where, overrides) -> dict:
     return dict(overrides)
 
 
-def _declared_options(kind: str) -> dict:
-    """A plug-in's options: its model's keyword arguments and their defaults."""
-    import inspect
-    from fspk_autopilot.laws import DcsModel, ScasModel
-    from fspk_autopilot.pilot import PilotModel
-    cls = {"scas": ScasModel, "dcs": DcsModel, "pilot": PilotModel}[kind]
-    return {name: p.default for name, p in inspect.signature(cls).parameters.items()
-            if p.default is not inspect.Parameter.empty and name != "n"}
+def _participant_name(loc: str, name, taken: set) -> str:
+    if not isinstance(name, str) or not name or not name.replace("_", "").isalnum():
+        raise ScenarioError(f"{loc}.name: letters, digits and _ only, got {name!r}")
+    if name in RESERVED_NAMES or name in taken:
+        raise ScenarioError(f"{loc}.name: {name!r} is taken (by "
+                            f"{'the graph' if name in RESERVED_NAMES else 'another entry'})")
+    taken.add(name)
+    return name
+
+
+def _plugins(where: str, path: Path, entries) -> list[dict]:
+    """plugins: [{kind, name, options}]: kind a shipped plug-in, an entry point of
+    fspk.plugins or module:Class (looked up beside the scenario file too)."""
+    from fspk_core.runtime.registry import PluginError, add_import_path, plugin_class
+    if not isinstance(entries, list):
+        raise ScenarioError(f"{where}: plugins: a list of {{kind, name, options}}")
+    add_import_path(path.resolve().parent)
+    out, taken = [], set()
+    for i, p in enumerate(entries):
+        loc = f"{where}: plugins[{i}]"
+        if not isinstance(p, dict) or "kind" not in p:
+            raise ScenarioError(f"{loc}: a mapping with kind (and name, options)")
+        unknown = set(p) - {"kind", "name", "options"}
+        if unknown:
+            raise ScenarioError(f"{loc}: unknown key(s) {sorted(unknown)}")
+        try:
+            cls = plugin_class(p["kind"])
+        except PluginError as e:
+            raise ScenarioError(f"{loc}.kind: {e}") from None
+        options = p.get("options", {}) or {}
+        if not isinstance(options, dict):
+            raise ScenarioError(f"{loc}.options: a mapping of option: value")
+        check_options(f"{loc} ({p['kind']}).options", options, cls)
+        name = _participant_name(loc, p.get("name", cls.name if ":" in p["kind"]
+                                            else p["kind"]), taken)
+        out.append({"kind": p["kind"], "name": name, "options": options})
+    return out
+
+
+def _external(where: str, entries, taken: set) -> list[dict]:
+    """external: [{name, provides}]: participants the run waits for (docs/plug-in-contract.md)."""
+    from fspk_core.runtime.topics import TOPICS
+    if not isinstance(entries, list):
+        raise ScenarioError(f"{where}: external: a list of {{name, provides}}")
+    out = []
+    for i, e in enumerate(entries):
+        loc = f"{where}: external[{i}]"
+        if not isinstance(e, dict) or "name" not in e or set(e) - {"name", "provides"}:
+            raise ScenarioError(f"{loc}: a mapping of name and provides (topics)")
+        name = _participant_name(loc, e["name"], taken)
+        provides = e.get("provides")
+        if provides is not None:
+            if not isinstance(provides, list) or not all(
+                    isinstance(t, str) and t in TOPICS for t in provides):
+                raise ScenarioError(f"{loc}.provides: a list of the graph's topics "
+                                    f"(e.g. autopilot/scas), got {provides!r}")
+        out.append({"name": name, "provides": provides})
+    return out
 
 
 # options whose default is None: what they take instead
 NONE_DEFAULT_KINDS = {"inputs": dict, "rotate": dict, "brakes_after_touchdown_s": float}
 
 
-def _options(loc, options: dict, kind: str):
+def check_options(loc, options: dict, cls):
     """Each option declared by the plug-in, of its default's type, finite (numbers >= 0 where
     the name says seconds); the model's own constructor checks the structured ones."""
-    declared = _declared_options(kind)
+    from fspk_core.runtime.registry import plugin_options
+    declared = plugin_options(cls)
     for key, v in options.items():
         if key not in declared:
             raise ScenarioError(f"{loc}.{key}: unknown option (known: "

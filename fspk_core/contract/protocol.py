@@ -207,5 +207,12 @@ class InputGate:
                 del buf[s]
         return got
 
+    def add(self, inp: InputSpec) -> None:
+        """A further input (the recorder, as participants join with new topics)."""
+        self.inputs = (*self.inputs, inp)
+        self._buffers.setdefault(inp.topic, {})
+        if inp.untrusted:
+            self.untrusted.add(inp.topic)
+
     def buffered(self) -> int:
         return sum(len(b) for b in self._buffers.values())

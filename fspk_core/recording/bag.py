@@ -77,6 +77,8 @@ def read_messages(bag_dir: Path, topics: list[str] | None = None):
     from rosbags.rosbag2 import Reader
     with Reader(Path(bag_dir)) as reader:
         conns = [c for c in reader.connections if topics is None or c.topic in topics]
+        if not conns:            # (rosbags reads every connection when given none)
+            return
         for conn, t_ns, raw in reader.messages(connections=conns):
             yield conn.topic, t_ns, raw
 

@@ -3,12 +3,17 @@
 It subscribes without deserializing (raw CDR), reads each message's frame from its bytes,
 and reports Done k once it holds every per-frame topic stamped for frame k — so the run
 cannot end before its recording is complete. Frames are written in a fixed topic order;
-other topics (events, done, diagnostics, /clock) as they come. Writes go to a rosbag2 MCAP
-bag, flushed every `flush_every` frames, or to memory (`frames`) for tests.
+other topics (events, done, diagnostics, /clock) as they come. A participant that joins
+adds its per-frame topics (the roster says which, and from which frame): they are gated
+like the sections'. Any other topic that appears under the namespace is discovered and
+recorded as it comes, with its type. Writes go to a rosbag2 MCAP bag, flushed every
+`flush_every` frames, or to memory (`frames`) for tests.
 """
 from __future__ import annotations
 
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile
 
 from fspk_core.runtime import ros
 from fspk_core.recording.bag import BagWriter, topic_types
@@ -39,9 +44,10 @@ def recorder_spec(gated: list[tuple[str, int]]) -> ParticipantSpec:
 
 class RecorderNode(Node):
     def __init__(self, gated: list[tuple[str, int]], *, namespace: str = "/fspk",
-                 bag_path=None, flush_every: int = 50, context=None, extra: tuple = ()):
+                 bag_path=None, flush_every: int = 50, context=None, extra: tuple = (),
+                 launched=None):
         super().__init__("recorder", context=context)
-        from fspk_msgs.msg import Done
+        from fspk_msgs.msg import Done, Roster
         self.ns = namespace
         self.spec = recorder_spec(gated)
         self.gate = InputGate(self.spec.inputs)
@@ -53,13 +59,15 @@ class RecorderNode(Node):
         self.next_k = 0
         self.last_t_ns = 0
         self._dt_ns = 0
+        self.lag = {i.topic: i.lag for i in self.spec.inputs}
+        # the launch's participants (their topics are in `gated` or deliberately not, as the
+        # test kit's mocks); the topics of any other that joins are added. None: no joiners.
+        self.launched = launched
+        self.roster_version = 0
         types = topic_types(namespace)
         for inp in self.spec.inputs:
-            name = full(namespace, inp.topic)
-            self.create_subscription(ros.msg_class(types[name]), name,
-                                     lambda raw, t=inp.topic: self._on_gated(t, raw),
-                                     ros.PROTOCOL_QOS if inp.topic == "frame" else ros.DATA_QOS,
-                                     raw=True)
+            self._subscribe_gated(inp.topic)
+        self.subscribed = {full(namespace, t) for t in (*self.order, *UNGATED, *extra)}
         for topic in (*UNGATED, *extra):
             name = full(namespace, topic)
             qos = {"events": ros.EVENT_QOS, "done": ros.PROTOCOL_QOS, "roster": ros.LATCHED_QOS,
@@ -68,7 +76,91 @@ class RecorderNode(Node):
             self.create_subscription(ros.msg_class(types[name]), name,
                                      lambda raw, n=name: self._on_ungated(n, raw), qos, raw=True)
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
+        self._diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics",
+                                               ros.VOLATILE_QOS)
+        self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
+                                 ros.LATCHED_QOS)
         self._ready_timer = self.create_timer(0.02, self._announce)
+        self.skipped: dict[str, str] = {}     # discovered topics it cannot record: why
+        self.create_timer(0.5, self._discover)
+
+    def _subscribe_gated(self, topic: str):
+        self.create_subscription(ros.msg_class(TOPICS[topic]), full(self.ns, topic),
+                                 lambda raw, t=topic: self._on_gated(t, raw),
+                                 ros.PROTOCOL_QOS if topic == "frame" else ros.DATA_QOS,
+                                 raw=True)
+
+    def _on_roster(self, msg):
+        """A joined participant's per-frame topics are recorded from its first frame; a
+        participant that left is not waited for."""
+        self.roster_version = max(self.roster_version, int(msg.version))
+        if msg.end:
+            return
+        live = {t for p in msg.provides for t in p.split(",") if t}
+        joined = {t for name, p in zip(msg.participants, msg.provides)
+                  if self.launched is not None and name not in self.launched
+                  for t in p.split(",") if t}
+        for topic in sorted(joined):
+            if topic not in self.lag and TOPICS.get(topic, "").startswith("fspk_msgs/"):
+                self.gate.add(InputSpec(topic, topic, 0, optional=True))
+                self.gate.live_from[topic] = int(msg.frame)
+                self.lag[topic] = 0
+                self.order.append(topic)
+                self.subscribed.add(full(self.ns, topic))
+                self._subscribe_gated(topic)
+        for inp in self.gate.inputs:
+            if inp.optional and inp.topic not in live:
+                self.gate.live_from.pop(inp.topic, None)
+        self._on_gated(None, None)
+
+    def _discover(self):
+        """Record, as they come, the other topics that appear under the namespace."""
+        prefix = self.ns.rstrip("/") + "/"
+        for name, type_names in self.get_topic_names_and_types():
+            if name in self.subscribed or name in self.skipped or not name.startswith(prefix):
+                continue
+            rel = name[len(prefix):]
+            if rel in TOPICS:       # the graph's own: recorded when a participant provides it
+                continue
+            why = self._recordable(type_names)
+            if why:
+                self.skipped[name] = why
+                self._warn(f"recorder: {name} is not recorded: {why}", name)
+                continue
+            info = self.get_publishers_info_by_topic(name)
+            # volatile matches any writer; the writer's reliability keeps best effort matched
+            qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=64,
+                             durability=DurabilityPolicy.VOLATILE,
+                             reliability=info[0].qos_profile.reliability if info
+                             else ros.DATA_QOS.reliability)
+            if self.bag:
+                self.bag.types[name] = type_names[0]
+            self.subscribed.add(name)
+            self.create_subscription(ros.msg_class(type_names[0]), name,
+                                     lambda raw, n=name: self._on_ungated(n, raw), qos,
+                                     raw=True)
+
+    @staticmethod
+    def _recordable(type_names) -> str:
+        from fspk_core.recording.bag import typestore
+        if len(type_names) != 1:
+            return f"published with several types {type_names}"
+        try:
+            ros.msg_class(type_names[0])
+        except (ImportError, AttributeError, ValueError):
+            return f"its type {type_names[0]} is not installed here"
+        if type_names[0] not in typestore().types:
+            return f"its type {type_names[0]} is not in the bag's type store"
+        return ""
+
+    def _warn(self, text: str, topic: str):
+        self.get_logger().warning(text)
+        arr = DiagnosticArray()
+        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name="fspk/recorder", message=text,
+                              hardware_id="fspk")
+        st.values = [KeyValue(key="topic", value=topic)]
+        arr.status = [st]
+        self._diag_pub.publish(arr)
 
     def _announce(self):
         self._ready_timer.cancel()
@@ -77,9 +169,10 @@ class RecorderNode(Node):
     def _send_done(self, k: int):
         self._done_pub.publish(done(k, PARTICIPANT))
 
-    def _on_gated(self, topic: str, raw: bytes):
-        self.gate.put(topic, frame_of(raw), raw)
-        while self.gate.ready(self.next_k):
+    def _on_gated(self, topic: str | None, raw: bytes | None):
+        if topic is not None:
+            self.gate.put(topic, frame_of(raw), raw)
+        while self.gate.ready(self.next_k) and self._roster_current(self.next_k):
             k = self.next_k
             got = self.gate.take(k)
             frame_raw = got["frame"]
@@ -89,14 +182,18 @@ class RecorderNode(Node):
                 raw_ = got[topic_]
                 if raw_ is None:
                     continue
-                lag = 0 if topic_ == "frame" else next(i.lag for i in self.spec.inputs
-                                                       if i.topic == topic_)
+                lag = self.lag[topic_]
                 stamp = k - lag
                 self._store(full(self.ns, topic_), stamp, t_ns - lag * self._dt_ns, raw_)
             if self.bag and (k + 1) % self.flush_every == 0:
                 self.bag.flush()
             self.next_k += 1
             self._send_done(k)
+
+    def _roster_current(self, k: int) -> bool:
+        """Frame k's tick names its roster: a topic that joined with it is waited for."""
+        f = codec("fspk_msgs/msg/Frame").values(self.gate.held("frame", k))
+        return f["roster_version"] <= self.roster_version
 
     def _frame_time(self, raw: bytes) -> int:
         f = codec("fspk_msgs/msg/Frame").values(raw)

@@ -11,6 +11,7 @@ The runner drives `poll()`; whoever spins the executor calls it between spins.
 from __future__ import annotations
 
 import array
+import json
 import time
 from dataclasses import dataclass, field
 
@@ -36,10 +37,17 @@ class ClockConfig:
     run_frames: int | None = None  # RUN frames to fly, None = until STOP
     window: int = DEFAULT_WINDOW
     rate: float = 0.0             # 0 as fast as possible, 1 real time, F a factor
-    deadline_s: float = 1.0       # wall-clock time a frame may take before it is late
+    deadline_s: float = 5.0       # wall-clock time a frame may take before it is late (as fspk run)
     policy: str = "abort"         # "abort" ends the run when a participant is late; "hold"
     fixed_point: bool = False
     start_timeout_s: float = 60.0
+    # participants from outside the launch (`fspk run --expect`, a scenario's `external:`):
+    # name -> the topics it must provide (None: whatever it declares). The first frame waits
+    # until each has joined, for join_timeout_s; a join nobody expected is refused unless
+    # allow_join (then it joins at the next frame).
+    expected: dict[str, list[str] | None] = field(default_factory=dict)
+    join_timeout_s: float = 60.0
+    allow_join: bool = False
 
     def check(self):
         if not (self.dt > 0 and self.dt <= 1.0):
@@ -52,6 +60,12 @@ class ClockConfig:
             raise ProtocolError(f"clock: rate must be >= 0, got {self.rate}")
         if not self.roster:
             raise ProtocolError("clock: the roster is empty")
+        clash = sorted(set(self.expected) & set(self.roster))
+        if clash:
+            raise ProtocolError(f"clock: expected participant(s) {', '.join(clash)} are "
+                                f"already on the roster (names must be unique)")
+        if not self.join_timeout_s > 0:
+            raise ProtocolError(f"clock: join timeout must be > 0 s, got {self.join_timeout_s}")
 
 
 @dataclass
@@ -74,7 +88,7 @@ class ClockNode(Node):
     def __init__(self, config: ClockConfig, *, namespace: str = "/fspk", context=None):
         config.check()
         super().__init__("clock", context=context)
-        from fspk_msgs.msg import Checkpoint, Done, Frame, Roster, TrimValues
+        from fspk_msgs.msg import Checkpoint, Done, Event, Frame, Roster, TrimValues
         from fspk_msgs.srv import ClockControl, JoinRoster
         self.cfg = config
         self.ns = namespace
@@ -104,6 +118,10 @@ class ClockNode(Node):
         self._last_late_report = 0.0
         self._t_start = time.monotonic()
         self._roster_cls = Roster
+        self.roster_version = 0
+        self._waiting_report = 0.0
+        self._event_cls = Event
+        self.event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
         self.frame_pub = self.create_publisher(Frame, full(namespace, "frame"), ros.PROTOCOL_QOS)
         self.roster_pub = self.create_publisher(Roster, full(namespace, "roster"),
                                                 ros.LATCHED_QOS)
@@ -218,8 +236,10 @@ class ClockNode(Node):
         if req.rejoin:
             self._rejoin(name, resp)
         elif req.join:
-            if name in self.roster:
-                resp.ok, resp.message = False, f"{name!r} is already on the roster"
+            refused = self._join_refusal(name, list(req.provides))
+            if refused:
+                resp.ok, resp.message = False, refused
+                self._announce_join("join_refused", name, refused, DiagnosticStatus.ERROR)
                 return resp
             first = self.next_k
             self.roster[name] = list(req.provides)
@@ -230,6 +250,9 @@ class ClockNode(Node):
             self.ready.add(name)
             self._publish_roster(first)
             resp.ok, resp.message, resp.frame = True, f"{name} joins at frame {first}", first
+            late = "" if name in self.cfg.expected else " (not expected: late joins allowed)"
+            self._announce_join("join", name, resp.message + late, DiagnosticStatus.OK,
+                                provides=list(req.provides))
         else:
             if name not in self.roster:
                 resp.ok, resp.message = False, f"{name!r} is not on the roster"
@@ -241,8 +264,48 @@ class ClockNode(Node):
             self._publish_roster(self.next_k)
             resp.ok, resp.message, resp.frame = True, f"{name} left at frame {self.next_k}", \
                 self.next_k
+            self._announce_join("leave", name, resp.message, DiagnosticStatus.OK)
         self.poll()
         return resp
+
+    def _join_refusal(self, name: str, provides: list[str]) -> str:
+        """Why a join is refused ("" if it is not): names participant and topic."""
+        if not name or "/" in name or not name.replace("_", "").isalnum():
+            return f"participant name {name!r}: letters, digits and _ only"
+        if name in self.roster:
+            return f"{name!r} is already on the roster (participant names are unique)"
+        if self.finished:
+            return "the run has ended"
+        if name not in self.cfg.expected and not self.cfg.allow_join:
+            return (f"{name!r} is not expected by this run (fspk run --expect {name}, a "
+                    f"scenario's external:, or --allow-late-join)")
+        for topic in provides:
+            if not topic or topic.startswith("/") or " " in topic:
+                return f"{name!r} provides {topic!r}: a topic name relative to the namespace"
+            owner = next((n for n, p in self.roster.items() if topic in p), None)
+            if owner is not None:
+                return f"{name!r} provides {topic!r}, which {owner!r} already provides"
+        declared = self.cfg.expected.get(name)
+        if declared is not None and sorted(declared) != sorted(provides):
+            return (f"{name!r} provides {sorted(provides)}, but the run expects it to provide "
+                    f"{sorted(declared)}")
+        return ""
+
+    def _announce_join(self, kind: str, name: str, text: str, level, **detail):
+        """A join, a refused join or a leave: on `events` (so the bag has it) and
+        /diagnostics, and in the log."""
+        ev = self._event_cls()
+        ev.frame, ev.source, ev.kind = self.next_k, "clock", kind
+        ev.detail = json.dumps({"participant": name, "message": text, **detail},
+                               sort_keys=True)
+        self.event_pub.publish(ev)
+        self._diagnose(level, text, [name])
+        line = f"{kind.replace('_', ' ')}: {text}"
+        # (rclpy: one call site logs at one severity)
+        if level == DiagnosticStatus.ERROR:
+            self.get_logger().error(line)
+        else:
+            self.get_logger().info(line)
 
     def _rejoin(self, name: str, resp):
         """A restarted participant comes back: it resumes after its newest checkpoint of a
@@ -272,6 +335,8 @@ class ClockNode(Node):
         the next pacing instant (or a short idle interval)."""
         wait = 0.05
         while not self.finished:
+            if self.next_k == 0 and not self._expected_joined():
+                break
             if self.ready != set(self.roster):
                 if time.monotonic() - self._t_start > self.cfg.start_timeout_s:
                     missing = sorted(set(self.roster) - self.ready)
@@ -307,6 +372,25 @@ class ClockNode(Node):
             self.next_k += 1
         self._check_deadline()
         return wait
+
+    def _expected_joined(self) -> bool:
+        """Before frame 0: have all expected participants joined? Says whom it waits for
+        every few seconds, and ends the run naming who never came."""
+        missing = sorted(set(self.cfg.expected) - set(self.roster))
+        if not missing:
+            return True
+        waited = time.monotonic() - self._t_start
+        if waited > self.cfg.join_timeout_s:
+            self._finish(False, f"expected participant(s) never joined within "
+                                f"{self.cfg.join_timeout_s:g} s: {', '.join(missing)}",
+                         missing[0])
+        elif waited - self._waiting_report >= 5.0 or not self._waiting_report:
+            self._waiting_report = max(waited, 1e-9)
+            text = (f"waiting for {', '.join(missing)} to join {full(self.ns, 'clock/join')} "
+                    f"({waited:.0f} of {self.cfg.join_timeout_s:g} s)")
+            self.get_logger().info(text)
+            self._diagnose(DiagnosticStatus.WARN, text, missing)
+        return False
 
     def _end_reached(self, completed: int) -> bool:
         if self.stop_requested and completed == self.next_k - 1:
@@ -368,7 +452,8 @@ class ClockNode(Node):
         c = self._frame_codec
         raw = c.encode(c.plain(k, t_ns, {"t": t_ns * 1e-9, "dt": self.cfg.dt, "mode": mode,
                                          "fixed_point": self.cfg.fixed_point,
-                                         "run_frame": self.run_frame if mode == MODE_RUN else 0}))
+                                         "run_frame": self.run_frame if mode == MODE_RUN else 0,
+                                         "roster_version": self.roster_version}))
         if mode == MODE_RUN:
             self.run_frame += 1
             self.result.run_frames = self.run_frame
@@ -379,8 +464,10 @@ class ClockNode(Node):
         clock.clock.sec, clock.clock.nanosec = divmod(t_ns, 1_000_000_000)
         self.clock_pub.publish(clock)
 
-    def _publish_roster(self, first_frame: int):
+    def _publish_roster(self, first_frame: int, end: str = ""):
+        self.roster_version += 1
         msg = self._roster_cls()
+        msg.version, msg.end, msg.reason = self.roster_version, bool(end), end
         msg.frame = first_frame
         msg.participants = list(self.roster)
         msg.provides = [",".join(p) for p in self.roster.values()]
@@ -431,4 +518,7 @@ class ClockNode(Node):
         self.result.wall_s = time.monotonic() - (self._wall0 or self._t_start)
         if not ok:
             self._diagnose(DiagnosticStatus.ERROR, reason, [culprit] if culprit else [])
+        # The end, for the participants that outlive the launch (`fspk node`, a user's own):
+        # they exit on it instead of waiting for a frame that never comes.
+        self._publish_roster(self.next_k, end=reason or "ended")
         self.finished_future.set_result(self.result)

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 from fspk_core.runtime import ros
 from fspk_core.runtime.clock import ClockConfig, ClockNode, RunResult
 from fspk_core.contract.protocol import ParticipantSpec, check_acyclic, same_frame_producers
-from fspk_core.runtime.registry import factory, participant_spec
+from fspk_core.runtime.registry import child_pythonpath, factory, participant_spec
 
 
 @dataclass
@@ -39,7 +39,8 @@ class InProcess:
 class Launcher:
     def __init__(self, nodes: list[NodeSpec], clock: ClockConfig, *, namespace: str = "/fspk",
                  composed: bool = False, in_process: list[InProcess] = (),
-                 watchers=(), log_dir: str | None = None, on_start=None, restarts: int = 3):
+                 watchers=(), log_dir: str | None = None, on_start=None, restarts: int = 3,
+                 isolated: bool = False):
         self.nodes = list(nodes)
         self.clock_cfg = clock
         self.ns = namespace
@@ -51,6 +52,7 @@ class Launcher:
         self.procs: dict[str, subprocess.Popen] = {}
         self.restarts = restarts       # policy hold: restarts of a died process, each
         self._stop = False
+        self.isolated = isolated       # a private domain (tests, benchmarks), DESIGN §8
         self.clock: ClockNode | None = None
         self.context = None
         self.executor = None
@@ -68,7 +70,7 @@ class Launcher:
         specs = self.participant_specs()
         self.clock_cfg.roster = {s.name: list(s.outputs) + list(s.lagged_outputs) for s in specs}
         self.clock_cfg.depends = same_frame_producers(specs)
-        ros.isolate_environment()
+        ros.prepare_environment(self.isolated)
         import rclpy
         self.context = rclpy.Context()
         rclpy.init(context=self.context,
@@ -107,8 +109,9 @@ class Launcher:
         if self.log_dir:
             os.makedirs(self.log_dir, exist_ok=True)
             out = open(os.path.join(self.log_dir, f"{n.participant}.log"), "a" if rejoin else "w")
+        env = dict(os.environ, PYTHONPATH=child_pythonpath(os.environ))
         self.procs[n.participant] = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT
-                                                     if out else None, env=os.environ.copy())
+                                                     if out else None, env=env)
 
     def _on_signal(self, signum, _frame):
         self._stop = True

@@ -1,4 +1,5 @@
-"""Entry point of one node process started by the launcher:
+"""One node process: the launcher's children and `fspk node`.
+
 python -m fspk_core.runtime.node_main KIND PARTICIPANT NAMESPACE OPTIONS_JSON [--rejoin]
 (--rejoin: this process replaces a died one and resumes the running frame, policy hold).
 """
@@ -19,29 +20,50 @@ def _die_with_parent():
         pass
 
 
-def main(argv=None):
-    argv = sys.argv[1:] if argv is None else argv
-    kind, participant, namespace, options = argv[0], argv[1], argv[2], json.loads(argv[3])
-    _die_with_parent()
+def serve(kind: str, participant: str, namespace: str, options: dict, *, join=False,
+          rejoin=False, on_joined=None):
+    """Make the node and spin it until SIGTERM/SIGINT or the clock's end of the run;
+    returns (the node, whether a signal stopped it). on_joined(node) is called once the
+    node is on the roster (join)."""
     import rclpy
 
     from fspk_core.runtime import ros
     from fspk_core.runtime.registry import factory
     rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     stop = []
-    signal.signal(signal.SIGTERM, lambda *_: stop.append(1))
-    signal.signal(signal.SIGINT, lambda *_: stop.append(1))
+    old = {s: signal.signal(s, lambda *_: stop.append(1)) for s in (signal.SIGINT,
+                                                                    signal.SIGTERM)}
     node = factory(kind)(namespace, participant, options, None)
-    if "--rejoin" in argv[4:]:
+    if join:
+        node.join()
+    if rejoin:
         node.rejoin()
     executor = ros.make_executor()
     executor.add_node(node)
+    announced = []
+
+    def over():
+        if on_joined and not announced and getattr(node, "ready_sent", False):
+            announced.append(1)
+            on_joined(node)
+        return bool(stop) or getattr(node, "ended", None) is not None or bool(
+            getattr(node, "error", None) and join)
     try:
-        ros.spin_until(executor, lambda: bool(stop))
+        ros.spin_until(executor, over)
     finally:
         executor.remove_node(node)
         node.destroy_node()
         rclpy.try_shutdown()
+        for s, h in old.items():
+            signal.signal(s, h)
+    return node, bool(stop)
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    kind, participant, namespace, options = argv[0], argv[1], argv[2], json.loads(argv[3])
+    _die_with_parent()
+    serve(kind, participant, namespace, options, rejoin="--rejoin" in argv[4:])
 
 
 if __name__ == "__main__":

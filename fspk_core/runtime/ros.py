@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib
+import itertools
 import os
 import random
 
@@ -34,16 +35,37 @@ def msg_class(type_name: str):
     return getattr(importlib.import_module(f"{pkg}.{kind}"), name)
 
 
-def isolate_environment(env: dict | None = None) -> dict:
-    """DESIGN §8: a run gets its own ROS_DOMAIN_ID unless the user set one, and stays on
-    localhost unless the user chose a discovery range or static peers."""
+_DOMAINS = itertools.count(random.SystemRandom().randint(0, 90))
+PRIVATE_DOMAINS = (110, 200)   # FSPK_PRIVATE_DOMAINS=LO-HI narrows it (parallel test workers)
+
+
+def private_domain() -> int:
+    """A ROS_DOMAIN_ID of its own for an isolated run: the next of 110..200 in turn (from a
+    random start), away from the default 0, so no two of 91 runs in one process share a
+    domain and a writer an earlier run left behind cannot feed a later one. Processes that
+    isolate runs side by side give each its own part of the range."""
+    lo, hi = PRIVATE_DOMAINS
+    if os.environ.get("FSPK_PRIVATE_DOMAINS"):
+        lo, hi = (int(v) for v in os.environ["FSPK_PRIVATE_DOMAINS"].split("-"))
+    return lo + next(_DOMAINS) % (hi - lo + 1)
+
+
+def prepare_environment(isolated: bool, env: dict | None = None) -> dict:
+    """DESIGN §8: a run uses the environment's ROS_DOMAIN_ID (ROS's default 0 when unset),
+    an isolated one a private domain; either stays on localhost unless the user chose a
+    discovery range or static peers."""
     env = os.environ if env is None else env
-    if not env.get("ROS_DOMAIN_ID"):
-        # 0..101 and 215..232 are the domains whose ports stay below the ephemeral range.
-        env["ROS_DOMAIN_ID"] = str(random.SystemRandom().randint(1, 101))
+    if isolated:
+        env["ROS_DOMAIN_ID"] = str(private_domain())
     if not env.get("ROS_AUTOMATIC_DISCOVERY_RANGE") and not env.get("ROS_STATIC_PEERS"):
         env["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
     return env
+
+
+def domain_id(env: dict | None = None) -> int:
+    """The domain a node started now joins."""
+    env = os.environ if env is None else env
+    return int(env.get("ROS_DOMAIN_ID") or 0)
 
 
 def make_executor(context=None):

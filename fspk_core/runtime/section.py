@@ -35,8 +35,7 @@ class SectionNode(Node):
 
     def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
                  build=None, model: SectionModel | None = None, participant: str | None = None,
-                 context=None, run_events=(), join: bool = False,
-                 finite_outputs: bool = True):
+                 context=None, run_events=(), finite_outputs: bool = True):
         self.participant = participant or model_cls.name
         # every section's outputs are checked finite; the test kit's scripted neighbours
         # publish what they are told, bad values included (they inject faults)
@@ -52,6 +51,8 @@ class SectionNode(Node):
         self.next_k = 0
         self.ready_sent = False
         self.roster_seen = False      # READY waits for it: it says whether to checkpoint
+        self.roster_version = 0       # a tick computed with a newer roster waits for it
+        self.ended: str | None = None  # the clock announced the end of the run (why)
         self.checkpointing = False
         self.rejected = 0
         self.error: str | None = None
@@ -95,7 +96,7 @@ class SectionNode(Node):
         for svc in getattr(model_cls, "services", ()):
             self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
                                 lambda req, resp, s=svc: self._on_service(s, req, resp))
-        self.joining = join
+        self.joining = False
         self.rejoining = False
         self.computed: list[int] = []
         from fspk_msgs.srv import JoinRoster
@@ -118,6 +119,10 @@ class SectionNode(Node):
 
     def _on_roster(self, msg):
         self.roster_seen = True
+        self.roster_version = max(self.roster_version, int(msg.version))
+        if msg.end:
+            self.ended = msg.reason or "the run ended"
+            return
         self.checkpointing = bool(msg.checkpoint)
         live = {}
         for provides in msg.provides:
@@ -173,6 +178,11 @@ class SectionNode(Node):
             self.gate.first_frame = self.next_k
         self.ready_sent = True
         self._pump()
+
+    def join(self):
+        """Join a running graph (`fspk node`, a node of the user's own): the clock gives
+        the first frame to compute, frame 0 when the run expects this participant."""
+        self.joining = True
 
     def rejoin(self):
         """This process replaces one of the same participant that died (policy hold): it
@@ -237,11 +247,17 @@ class SectionNode(Node):
 
     def _pump(self):
         while (self.ready_sent and self.error is None and self.model is not None
-               and self.gate.ready(self.next_k)):
+               and self.gate.ready(self.next_k) and self._roster_current(self.next_k)):
             self._compute(self.next_k)
             self.computed.append(self.next_k)
             self.next_k += 1
             self._last_progress = time.monotonic()
+
+    def _roster_current(self, k: int) -> bool:
+        """Frame k's tick names the roster it goes with; a join just before it may still be
+        on its way here (another topic), and with it the first frame of an optional input."""
+        needed = self._codec["frame"].values(self.gate.held("frame", k))["roster_version"]
+        return needed <= self.roster_version
 
     def _compute(self, k: int):
         start = time.perf_counter()
@@ -374,6 +390,25 @@ def _plain(v):
     if isinstance(v, (list, tuple)):
         return list(v)
     return v
+
+
+def plugin_node(cls: type[SectionModel]):
+    """make_node of a plug-in (registry: a SectionModel with its options as keyword
+    arguments, built from the aircraft constants when its first parameter is `constants`)."""
+    from fspk_core.data.aircraft import Constants
+    from fspk_core.runtime.registry import build_plugin, needs_constants
+
+    def make_node(namespace, participant, options, context):
+        if not needs_constants(cls):
+            return SectionNode(cls, namespace=namespace, model=build_plugin(cls, options),
+                               participant=participant, context=context)
+
+        def build(msg):
+            return build_plugin(cls, options, Constants.from_lists(msg.aircraft, msg.source,
+                                                                    msg.names, msg.values))
+        return SectionNode(cls, namespace=namespace, build=build, participant=participant,
+                           context=context)
+    return make_node
 
 
 def section_kind(model_cls: type[SectionModel], builder):

@@ -18,14 +18,12 @@ exactly as the real producer would.
 """
 from __future__ import annotations
 
-import os
-import itertools
-import random
 from dataclasses import dataclass
 
 import numpy as np
 
 from fspk_core.recording.bag import deserialize
+from fspk_core.runtime.ros import private_domain
 from fspk_core.runtime.clock import ClockConfig, RunResult
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.model import SectionModel
@@ -46,16 +44,6 @@ class Script:
 
 class TestRunError(RuntimeError):
     pass
-
-
-_DOMAINS = itertools.count(random.SystemRandom().randint(0, 90))
-
-
-def private_domain() -> int:
-    """A ROS_DOMAIN_ID for one test run, away from the default domain 0: the next of
-    110..200 in turn (from a random start), so no two of 91 runs in one process share a
-    domain, and a writer an earlier run left behind cannot feed a later one."""
-    return 110 + next(_DOMAINS) % 91
 
 
 def _scripted_model(script: Script, watched: list[tuple[str, int]]) -> SectionModel:
@@ -126,10 +114,8 @@ class Harness:
         cfg = self.clock or ClockConfig(dt=self.dt)
         cfg.run_frames = frames - init_frames
         cfg.init_frames = init_frames
-        os.environ["ROS_DOMAIN_ID"] = str(private_domain())
-        os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
         launcher = Launcher(nodes, cfg, namespace=self.ns, composed=self.composed,
-                            in_process=in_process, watchers=self.watchers)
+                            in_process=in_process, watchers=self.watchers, isolated=True)
         self._models = models
         self.result = launcher.run()
         rec = collected["rec"]

@@ -11,3 +11,5 @@ float64 dt                # frame period [s] (report: delta t)
 uint8 mode                # MODE_* (report: DRIVE)
 bool fixed_point          # quantize pool variables as the M-70 would (DESIGN §3)
 uint64 run_frame          # frames since the first RUN frame (0 during INIT)
+uint32 roster_version     # the roster this frame is computed with (Roster.version): a
+                          # participant holds the tick until it has seen that roster

@@ -6,3 +6,6 @@ uint64 frame              # first frame this roster applies to
 string[] participants
 string[] provides
 bool checkpoint           # policy hold: send a Checkpoint after every frame
+uint32 version            # 1, 2, ...: each join or leave publishes the next
+bool end                  # the run is over (no frame follows): participants exit
+string reason             # with end: why ("completed", a crash, an error)

@@ -1,0 +1,163 @@
+"""A user's own nodes in the lockstep graph (docs/write-your-own-control-law.md): the three
+ways exactly as the doc prints them, expected participants, refused joins, the join
+timeout, recording and replay without the participant, and the test kit on a law from a
+folder outside the repository. Real processes over Fast DDS, each test on its own domain.
+"""
+import json
+import os
+import re
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+
+from fspk_core.commands.replay import load_recording
+
+REPO = Path(__file__).resolve().parents[1]
+DOC = REPO / "docs" / "write-your-own-control-law.md"
+BIN = Path(sys.executable).parent
+
+
+def doc_commands(section: str) -> list[str]:
+    """The commands of one way ("## 1." ...), as printed, comments cut."""
+    text = DOC.read_text()
+    body = text.split(f"## {section}", 1)[1].split("\n## ", 1)[0]
+    lines = [ln.strip() for ln in body.splitlines() if ln.startswith("    ")]
+    return [re.sub(r"\s+#.*$", "", ln) for ln in lines
+            if ln.split()[0] in ("fspk", "python", "cd")]
+
+
+@pytest.fixture
+def workdir(tmp_path):
+    """A fresh folder with the repository's examples/ in it: commands run as printed and
+    write their runs/ here."""
+    (tmp_path / "examples").symlink_to(REPO / "examples")
+    return tmp_path
+
+
+def shell(cmd: str, cwd: Path) -> subprocess.Popen:
+    env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
+    return subprocess.Popen(["bash", "-c", cmd], cwd=cwd, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+
+
+def wait_for_line(proc: subprocess.Popen, needle: str) -> list[str]:
+    """Read the process's output until a line holds `needle` (no sleeps)."""
+    seen = []
+    for line in proc.stdout:
+        seen.append(line)
+        if needle in line:
+            return seen
+    raise AssertionError(f"never printed {needle!r}:\n{''.join(seen)}")
+
+
+def finish(proc: subprocess.Popen, seen=()) -> tuple[int, str]:
+    out, _ = proc.communicate(timeout=300)
+    return proc.returncode, "".join(seen) + out
+
+
+def the_run(cwd: Path) -> tuple[Path, dict]:
+    (run,) = (cwd / "runs").iterdir()
+    return run, json.loads((run / "summary.json").read_text())
+
+
+def assert_law_flew_every_frame(run: Path, summary: dict, participant: str):
+    assert summary["ok"], summary["reason"]
+    assert summary["checks"][0]["value"] < 3.0        # bank held (6.3 deg without the law)
+    rec = load_recording(run)
+    stamps = sorted(rec.frames["autopilot/scas"])
+    assert stamps == list(range(summary["frames"])), "a frame without the law's command"
+    assert rec.participants[participant] == (0, ["autopilot/scas"])
+
+
+def test_way_1_scenario_plugin_by_import_path(workdir):
+    (cmd,) = doc_commands("1.")
+    code, out = finish(shell(cmd, workdir))
+    assert code == 0, out
+    run, summary = the_run(workdir)
+    assert_law_flew_every_frame(run, summary, "wing_leveler")
+    assert "ROS 2 domain " + os.environ["ROS_DOMAIN_ID"] + ", namespace /fspk" in out
+
+
+def test_way_2_fspk_node_started_after_the_run_expects_it(workdir):
+    """The run waits for the expected law, which starts after it: lockstep from frame 0. A
+    second node nobody expected is refused and named, the run unharmed. The recording then
+    re-flies bit for bit without the law."""
+    run_cmd, node_cmd = doc_commands("2.")
+    run = shell(run_cmd, workdir)
+    seen = wait_for_line(run, "waiting for wing_leveler to join")
+    stranger = shell(node_cmd + " --participant stranger", workdir)
+    code, out = finish(stranger)
+    assert code == 1 and "'stranger' is not expected by this run" in out, out
+    node = shell(node_cmd, workdir)
+    node_code, node_out = finish(node)
+    code, out = finish(run, seen)
+    assert code == 0 and node_code == 0, out + node_out
+    assert "joined at frame 0" in node_out and "the run ended: completed" in node_out
+    bag, summary = the_run(workdir)
+    assert_law_flew_every_frame(bag, summary, "wing_leveler")
+    kinds = [(e["kind"], e["detail"]["participant"]) for e in summary["events"]
+             if e["source"] == "clock"]
+    assert ("join_refused", "stranger") in kinds and ("join", "wing_leveler") in kinds
+    replay = subprocess.run([BIN / "fspk", "replay", str(bag), "--inputs", "--no-plots", "--out",
+                             str(workdir / "replay")], capture_output=True, text=True,
+                            timeout=300)
+    assert replay.returncode == 0 and "identical" in replay.stdout, replay.stdout + replay.stderr
+    played = json.loads((workdir / "replay" / "summary.json").read_text())["replay"]["played"]
+    assert played == ["wing_leveler"]
+
+
+def test_way_3_plain_rclpy_node(workdir):
+    run_cmd, node_cmd = doc_commands("3.")
+    source = (REPO / "examples" / "plain_wing_leveler.py").read_text()
+    imports = {m.split()[1].split(".")[0] for m in re.findall(r"^(?:from|import) \S+", source,
+                                                               re.M)}
+    assert imports <= {"math", "sys", "rclpy", "fspk_msgs"}, imports
+    node = shell(node_cmd, workdir)          # first this time: it waits for the clock
+    run = shell(run_cmd, workdir)
+    code, out = finish(run)
+    node_code, node_out = finish(node)
+    assert code == 0 and node_code == 0, out + node_out
+    bag, summary = the_run(workdir)
+    assert_law_flew_every_frame(bag, summary, "plain_leveler")
+
+
+def test_a_participant_that_never_comes_ends_the_run_naming_it(tmp_path):
+    r = subprocess.run([BIN / "fspk", "run", str(REPO / "examples" / "level_pulse.yaml"),
+                        "--composed", "--expect", "ghost", "--join-timeout", "1", "--out",
+                        str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 1
+    assert "expected participant(s) never joined within 1 s: ghost" in r.stderr
+
+
+def test_the_test_kit_runs_a_law_from_a_folder_outside_the_repository(tmp_path, monkeypatch):
+    repo = tmp_path / "my_repo"
+    (repo / "laws").mkdir(parents=True)
+    (repo / "laws" / "__init__.py").write_text("")
+    (repo / "laws" / "leveler.py").write_text(textwrap.dedent('''
+        import numpy as np
+        from fspk_core.contract import InputSpec, SectionModel
+
+        class Leveler(SectionModel):
+            name = "leveler"
+            inputs = (InputSpec("state", "airframe/state", 0),)
+            outputs = ("autopilot/scas",)
+
+            def __init__(self, n=1, k_phi=6.0):
+                self.n, self.k_phi = n, k_phi
+
+            def step(self, frame, inputs):
+                out = {ch: np.zeros(self.n) for ch in ("wheel_deg", "throttle_pct", "flap",
+                       "spoiler", "stabilizer", "elevator", "aileron", "rudder")}
+                out["wheel_deg"] = -self.k_phi * np.degrees(inputs["state"]["phi"])
+                return {"autopilot/scas": out}
+    '''))
+    monkeypatch.chdir(repo)
+    from fspk_core.testing import Harness, NodeSpec, Script
+    h = Harness(NodeSpec("laws.leveler:Leveler", "leveler", {"k_phi": 2.0}), scripts=[
+        Script("airframe/state", lambda k, seen: {"phi": 0.01 * k})])
+    out = h.run(frames=12)
+    wheel = [m.wheel_deg for m in out["autopilot/scas"]]
+    assert wheel == pytest.approx([-2.0 * 0.57295779513 * k for k in range(12)])
