@@ -161,3 +161,26 @@ def test_the_test_kit_runs_a_law_from_a_folder_outside_the_repository(tmp_path, 
     out = h.run(frames=12)
     wheel = [m.wheel_deg for m in out["autopilot/scas"]]
     assert wheel == pytest.approx([-2.0 * 0.57295779513 * k for k in range(12)])
+
+
+def test_a_topic_that_appears_under_the_namespace_is_recorded_with_its_type():
+    """The recorder discovers a topic nobody declared (a user's node publishing its own
+    debug values) and records it as it comes (it looks every 0.5 s of wall time)."""
+    from rclpy.node import Node
+    from std_msgs.msg import Float64
+
+    from fspk_core.recording.bag import deserialize
+    from fspk_core.testing import Harness, NodeSpec, Script
+
+    class Debug(Node):
+        def __init__(self, ns, ctx):
+            super().__init__("user_debug", context=ctx)
+            pub = self.create_publisher(Float64, f"{ns}/user/bank_error", 10)
+            self.create_timer(0.05, lambda: pub.publish(Float64(data=1.5)))
+
+    h = Harness(NodeSpec("scas", "scas"), watchers=[Debug], scripts=[
+        Script("airframe/state", lambda k, seen: {"p": 0.01})])
+    h.run(frames=500)
+    got = [deserialize(raw, "std_msgs/msg/Float64").data
+           for topic, raw in h.other_messages if topic == "/fspk/user/bank_error"]
+    assert got and set(got) == {1.5}

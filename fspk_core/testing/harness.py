@@ -126,6 +126,9 @@ class Harness:
         self.outputs = out
         self.events = [deserialize(raw, TOPICS["events"]) for topic, _, raw in rec.ungated
                        if topic == full(self.ns, "events")]
+        # what the collector recorded as it came: events, diagnostics, /clock, and any
+        # other topic that appeared under the namespace (topic, raw CDR)
+        self.other_messages = [(topic, raw) for topic, _, raw in rec.ungated]
         if not self.result.ok:
             raise TestRunError(f"run failed: {self.result.reason}")
         return out
