@@ -6,6 +6,7 @@ PY      := $(VENV)/bin/python
 STAMPS  := $(VENV)/.fspk
 SCENARIO ?= config/scenarios/approach_engine_failure.yaml
 MSG_SRC := fspk_msgs/CMakeLists.txt fspk_msgs/package.xml $(wildcard fspk_msgs/msg/*.msg fspk_msgs/srv/*.srv)
+TF2_SRC := $(wildcard tools/interfaces/tf2_msgs/* tools/interfaces/tf2_msgs/msg/*.msg)
 
 .PHONY: setup run test bench clean-venv
 setup: $(STAMPS)/project
@@ -18,7 +19,11 @@ $(STAMPS)/deps: tools/requirements.txt tools/requirements-ros.txt tools/fix_ros_
 	$(PY) tools/fix_ros_cmake.py
 	@mkdir -p $(STAMPS) && touch $@
 
-$(STAMPS)/msgs: $(STAMPS)/deps $(MSG_SRC) tools/build_msgs.sh
+$(STAMPS)/tf2: $(STAMPS)/deps $(TF2_SRC) tools/build_msgs.sh
+	tools/build_msgs.sh $(VENV) tools/interfaces/tf2_msgs
+	@touch $@
+
+$(STAMPS)/msgs: $(STAMPS)/tf2 $(MSG_SRC) tools/build_msgs.sh
 	tools/build_msgs.sh $(VENV)
 	@touch $@
 

@@ -7,15 +7,16 @@ from rclpy.node import Node
 from fspk_core.runtime import ros
 from fspk_core.data.aircraft import load_constants
 from fspk_core.contract.protocol import ParticipantSpec
-from fspk_core.runtime.topics import full
+from fspk_core.runtime.topics import full, topic_frame
 
 
 class ConstantsNode(Node):
     def __init__(self, aircraft: str, namespace: str = "/fspk", context=None):
-        super().__init__("constants", context=context)
+        super().__init__("constants", context=context, **ros.node_options(namespace))
         from fspk_msgs.msg import AircraftConstants
         c = load_constants(aircraft)
         msg = AircraftConstants()
+        msg.header.frame_id = topic_frame(namespace, "constants")
         msg.aircraft, msg.source = c.aircraft, c.source
         msg.names, msg.values = c.to_lists()
         self.pub = self.create_publisher(AircraftConstants, full(namespace, "constants"),

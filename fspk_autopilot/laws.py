@@ -90,6 +90,15 @@ class DcsModel(SectionModel):
         self.flaring = np.zeros(n, dtype=bool)
         self.touched = np.zeros(n, dtype=bool)
 
+    def tunable_options(self, options: dict) -> set[str]:
+        return {name for name in options if name in self.k} | super().tunable_options(options)
+
+    def set_option(self, name: str, value) -> None:
+        if name in self.k:
+            self.k[name] = value
+        else:
+            super().set_option(name, value)
+
     def step(self, frame: FrameInfo, inputs):
         s, air, trim = inputs["state"], inputs["air"], inputs["trim"]
         ins, gear = inputs["instruments"], inputs["gear"]

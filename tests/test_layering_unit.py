@@ -17,7 +17,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 SECTION_PACKAGES = ("fspk_airframe", "fspk_gear", "fspk_aero", "fspk_engine", "fspk_cockpit",
-                    "fspk_instruments", "fspk_visual", "fspk_autopilot")
+                    "fspk_instruments", "fspk_visual", "fspk_autopilot", "fspk_ros")
 # layer -> rank; lowest first (docs/architecture.md draws the same order)
 RANKS = {"base": 0, "numerics": 1, "contract": 2, "data": 3, "section model": 4, "runtime": 5,
          "section node": 6, "recording": 6, "testing": 7, "commands": 8}

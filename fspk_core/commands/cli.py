@@ -85,6 +85,9 @@ def cmd_run(args):
     from fspk_core.numerics.units import RAD2DEG
     try:
         scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration)
+        if args.params:
+            from fspk_core.commands.params import apply_params_file
+            apply_params_file(scn, args.params, args.namespace)
     except ScenarioError as e:
         raise InputError(str(e)) from None
     rate = 1.0 if args.realtime else (args.rate or 0.0)
@@ -94,13 +97,15 @@ def cmd_run(args):
           f"{1 / scn.dt:g} Hz, {'one process' if args.composed else 'separate processes'}"
           f"{', fixed point' if args.fixed_point else ''}) -> {out}", flush=True)
     _check_join_timeout(args)
+    _check_namespace(args.namespace)
     try:
         status, summary = execute(scn, out, composed=args.composed, rate=rate,
                                   fixed_point=args.fixed_point, policy=args.policy,
                                   deadline_s=args.deadline, expect=args.expect or (),
                                   join_timeout_s=args.join_timeout,
                                   allow_join=args.allow_late_join, isolated=args.isolated,
-                                  log=lambda m: print(m, flush=True), plots=not args.no_plots)
+                                  log=lambda m: print(m, flush=True), plots=not args.no_plots,
+                                  namespace=args.namespace)
     except (ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     tr = summary.get("trim", {})
@@ -126,6 +131,13 @@ def cmd_run(args):
     return status
 
 
+def _check_namespace(ns: str):
+    import re
+    if not re.fullmatch(r"(/[A-Za-z][A-Za-z0-9_]*)+", ns or ""):
+        raise InputError(f"--namespace: an absolute ROS name such as /ac1 (letters, digits, "
+                         f"_), got {ns!r}")
+
+
 def _check_join_timeout(args):
     if not args.join_timeout > 0:
         raise InputError(f"--join-timeout must be > 0 s, got {args.join_timeout}")
@@ -137,8 +149,7 @@ def cmd_node(args):
         options = json.loads(args.options)
     except json.JSONDecodeError as e:
         raise InputError(f"--options: not JSON: {e}") from None
-    if not args.namespace.startswith("/"):
-        raise InputError(f"--namespace must be absolute (/fspk), got {args.namespace!r}")
+    _check_namespace(args.namespace)
     try:
         participant = resolve(args.kind, args.participant, options)
     except NodeError as e:
@@ -240,6 +251,10 @@ def build_parser():
                    help="let participants nobody expected join the running graph")
     r.add_argument("--isolated", action="store_true",
                    help="a private ROS_DOMAIN_ID, unseen by other nodes")
+    r.add_argument("--namespace", default="/fspk",
+                   help="the aircraft's namespace: its nodes, topics, frames (default /fspk)")
+    r.add_argument("--params", metavar="FILE",
+                   help="plug-in options in ROS 2's parameters-file format")
     r.add_argument("--no-plots", action="store_true",
                    help="skip the plot sheets (bag and summary only)")
     r.set_defaults(func=cmd_run)

@@ -31,18 +31,30 @@ class ReplayError(ValueError):
 @dataclass
 class Recording:
     config: dict
+    namespace: str = "/fspk"
     frames: dict[str, dict[int, bytes]] = field(default_factory=dict)   # topic -> stamp -> raw
     events: list[dict] = field(default_factory=list)
     # participant -> (first frame, topics it provided), from the recorded rosters
     participants: dict[str, tuple[int, list[str]]] = field(default_factory=dict)
 
 
-def load_recording(bag_dir: Path, namespace: str = "/fspk") -> Recording:
+def recorded_namespace(bag_dir: Path) -> str:
+    """The namespace the recorded aircraft flew in (its run_config topic's)."""
+    from rosbags.rosbag2 import Reader
+    with Reader(Path(bag_dir)) as reader:
+        for c in reader.connections:
+            if c.topic.endswith("/" + CONFIG_TOPIC):
+                return c.topic[:-len(CONFIG_TOPIC) - 1]
+    raise ReplayError(f"{bag_dir}: no {CONFIG_TOPIC} in the recording (not made by fspk run)")
+
+
+def load_recording(bag_dir: Path) -> Recording:
     bag_dir = Path(bag_dir)
     if not (bag_dir / "metadata.yaml").exists():
         raise ReplayError(f"{bag_dir}: not a bag folder (no metadata.yaml; a killed run's "
                           f"recording needs `fspk bag recover` first)")
-    rec = Recording(config={})
+    namespace = recorded_namespace(bag_dir)
+    rec = Recording(config={}, namespace=namespace)
     prefix = namespace.rstrip("/") + "/"
     for topic, _, raw in read_messages(bag_dir):
         if not topic.startswith(prefix):
@@ -154,6 +166,9 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     rec = load_recording(bag_dir)
     cfg = rec.config
     out.mkdir(parents=True, exist_ok=True)
+    from fspk_core.runtime.registry import add_import_path
+    for folder in cfg.get("import_paths", ()):         # where its plug-ins were found
+        add_import_path(folder)
     scenario_file = out / "scenario.yaml"
     scenario_file.write_text(cfg["scenario_yaml"])
     scn = load_scenario(scenario_file, seed=cfg["seed"], duration_s=cfg["duration_s"])
@@ -185,7 +200,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
                               else composed, fixed_point=cfg["fixed_point"],
                               policy=cfg["policy"], deadline_s=cfg["deadline_s"], replay=plan,
                               expect=expect, join_timeout_s=join_timeout_s, log=log,
-                              plots=plots)
+                              plots=plots, namespace=rec.namespace)
     result = compare(rec, load_recording(out))
     summary["replay"] = {"of": str(bag_dir), "played": played, **result}
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str) + "\n")

@@ -12,12 +12,13 @@ from fspk_core.data.aircraft import load_constants
 from fspk_core.commands.analysis import load_series, metrics
 from fspk_core.runtime import ros
 from fspk_core.runtime.clock import ClockConfig
+from fspk_core.runtime.topics import DEFAULT_NAMESPACE
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
 from fspk_core.runtime.registry import (SECTIONS, PluginError, available, build_plugin,
-                                        plugin_class)
+                                        import_paths, plugin_class)
 from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m, plugins_of
 
 
@@ -67,9 +68,10 @@ def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
         "cockpit": {"flags": scn.flags},
         "gear": {"runway": scn.runway},
         "instruments": dict(scn.instruments),
+        "ros": {"site": scn.site},
     }
     nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft}, on_roster=False)]
-    for s in SECTIONS:
+    for s in (*SECTIONS, "ros"):
         if available(s) and s not in played:
             opts = dict(options.get(s, {}))
             if s in events:
@@ -79,7 +81,10 @@ def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
             nodes.append(NodeSpec(s, s, opts))
     for p in plugins_of(scn):
         if p["name"] not in played:
-            nodes.append(NodeSpec(p["kind"], p["name"], dict(p["options"])))
+            opts = dict(p["options"])
+            if p["name"] in frame_events:
+                opts["frame_events"] = frame_events[p["name"]]
+            nodes.append(NodeSpec(p["kind"], p["name"], opts))
     return nodes
 
 
@@ -103,7 +108,7 @@ def expected_participants(scn: Scenario, expect=(), replay=None) -> dict:
 def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
             policy="abort", deadline_s=1.0, log=print, replay=None, expect=(),
             join_timeout_s=60.0, allow_join=False, isolated=False,
-            plots=True) -> tuple[int, dict]:
+            plots=True, namespace=DEFAULT_NAMESPACE) -> tuple[int, dict]:
     """Fly the scenario (or replay a recording of it: `replay` is a ReplayPlan); returns
     (exit status, summary)."""
     validate(scn)
@@ -113,7 +118,8 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     bag_dir = out / BAG_NAME
     if bag_dir.exists():
         shutil.rmtree(bag_dir)
-    launcher = Launcher(nodes, ClockConfig(), composed=composed, log_dir=str(out / "logs"),
+    launcher = Launcher(nodes, ClockConfig(), namespace=namespace, composed=composed,
+                        log_dir=str(out / "logs"),
                         in_process=replay.players() if replay is not None else (),
                         isolated=isolated)
     specs = launcher.participant_specs()
@@ -123,7 +129,8 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     config = {"scenario_path": scn.path, "scenario_yaml": Path(scn.path).read_text(),
               "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
               "fixed_point": fixed_point, "rate": rate, "policy": policy,
-              "deadline_s": deadline_s, "expect": sorted(expected)}
+              "deadline_s": deadline_s, "expect": sorted(expected), "namespace": namespace,
+              "import_paths": import_paths()}
 
     def make_recorder(ns, ctx):
         box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
@@ -154,8 +161,9 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
             box["rec"].close()
     wall = time.monotonic() - t0
     _flatten_bag(bag_dir, out)
-    series, events = load_series(out)
+    series, events = load_series(out, namespace)
     summary = summarize(scn, result, series, events, wall, fixed_point, composed)
+    summary["namespace"] = namespace
     if plots and result.first_run_frame is not None and "frame" in series:
         from fspk_core.commands.plots import write_plots
         paths = write_plots(series, events, out / "plots", scn.name, scn.dt,

@@ -14,7 +14,7 @@ from fspk_core.contract.model import CommandError
 
 KNOWN = {"name", "description", "aircraft", "dt", "duration_s", "seed", "seeds", "initial",
          "flags", "wind", "pilot", "plugins", "events", "checks", "runway", "instruments",
-         "max_trim_frames", "external"}
+         "max_trim_frames", "external", "site"}
 EVENT_KINDS = {  # key in the file -> (section, command kind)
     "engine_failure": ("engine", "engine_failure"),
     "flags": ("cockpit", "flags"),
@@ -96,6 +96,7 @@ class Scenario:
     instruments: dict = field(default_factory=dict)
     max_trim_frames: int = 3000
     external: list[dict] = field(default_factory=list)   # {name, provides or None}
+    site: dict = field(default_factory=dict)     # overrides of config/ros.yaml's site
 
     @property
     def run_frames(self) -> int:
@@ -221,7 +222,8 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
                     float(duration), seeds, s, dict(initial), dict(flags), wind, pilot,
                     plugins, sorted((ev for ev in events if ev.t <= duration),
                                     key=lambda ev: ev.t), checks, runway, instruments,
-                    int(doc.get("max_trim_frames", 3000)), external)
+                    int(doc.get("max_trim_frames", 3000)), external,
+                    _site(where, doc.get("site", {}) or {}))
 
 
 def _finite(v) -> bool:
@@ -240,6 +242,24 @@ def _runway(where, rw) -> dict:
             raise ScenarioError(f"{where}: runway.{key}: expected a number in [{lo:g}, {hi:g}] "
                                 f"m, got {rw[key]!r}")
     return {k: float(v) for k, v in rw.items()}
+
+
+SITE_RANGES = {"latitude_deg": (-89.0, 89.0), "longitude_deg": (-180.0, 180.0),
+               "elevation_m": (-500.0, 9000.0), "heading_deg": (0.0, 360.0)}
+
+
+def _site(where, site) -> dict:
+    """site: the runway threshold's geographic reference (docs/visualise.md)."""
+    if not isinstance(site, dict):
+        raise ScenarioError(f"{where}: site: a mapping of {', '.join(SITE_RANGES)}")
+    for key, v in site.items():
+        if key not in SITE_RANGES:
+            raise ScenarioError(f"{where}: site.{key}: unknown (known: {', '.join(SITE_RANGES)})")
+        lo, hi = SITE_RANGES[key]
+        if not _finite(v) or not lo <= v <= hi:
+            raise ScenarioError(f"{where}: site.{key}: expected a number in [{lo:g}, {hi:g}], "
+                                f"got {v!r}")
+    return {k: float(v) for k, v in site.items()}
 
 
 def _instruments(where, overrides) -> dict:

@@ -92,6 +92,14 @@ class SectionModel(abc.ABC):
     def apply_command(self, kind: str, args: dict) -> None:
         raise CommandError(f"{self.name}: unknown command {kind!r}")
 
+    def tunable_options(self, options: dict) -> set[str]:
+        """Which of its options may change during a run (ROS parameters, `set_parameters`,
+        applied at the next frame): by default those it keeps as attributes of that name."""
+        return {name for name in options if name in vars(self)}
+
+    def set_option(self, name: str, value) -> None:
+        setattr(self, name, value)
+
     def snapshot(self) -> bytes:
         """Everything a later frame depends on (integrators, filters, delay lines, latched
         commands), pickled: with `restore` it makes a model built afresh from the same

@@ -9,7 +9,8 @@ from functools import lru_cache
 from pathlib import Path
 
 from fspk_core.runtime.msgdefs import all_msg_names, msg_text
-from fspk_core.runtime.topics import GLOBAL_TOPICS, TOPICS, full
+from fspk_core.runtime.topics import (GLOBAL_TOPICS, PROFILES, TOPICS, clock_topic, full,
+                                      profile_of)
 
 BAG_VERSION = 9
 BAG_NAME = "run"  # a run folder holds run.mcap (and run/ while it records)
@@ -26,10 +27,26 @@ def typestore():
     return ts
 
 
+# rosbag2's "infinite" duration (deadline, lifespan, lease), as Jazzy writes it
+_INFINITE = (9223372036, 854775807)
+
+
+def offered_qos(depth: int, durability: str, reliable: bool = True):
+    """A writer's QoS as rosbag2 records it in metadata.yaml (`ros2 bag play` republishes
+    each topic with it, so transient-local readers still match)."""
+    from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness,
+                                    QosReliability, QosTime)
+    return Qos(QosHistory.KEEP_LAST, depth,
+               QosReliability.RELIABLE if reliable else QosReliability.BEST_EFFORT,
+               QosDurability[durability.upper()], QosTime(*_INFINITE), QosTime(*_INFINITE),
+               QosLiveliness.AUTOMATIC, QosTime(*_INFINITE), False)
+
+
 def topic_types(namespace: str) -> dict[str, str]:
     """Every recordable topic (absolute name) -> message type."""
     out = {full(namespace, t): typ for t, typ in TOPICS.items()}
     out.update(GLOBAL_TOPICS)
+    out[clock_topic(namespace)] = GLOBAL_TOPICS["/clock"]
     return out
 
 
@@ -42,14 +59,20 @@ class BagWriter:
         self.path = Path(path)
         self.writer = Writer(self.path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
         self.writer.open()
+        self.ns = namespace
         self.types = topic_types(namespace)
+        self.qos = {}              # topic -> offered QoS where not the graph's own profile
         self.connections = {}
         self.count = 0
 
     def connection(self, topic: str):
         conn = self.connections.get(topic)
         if conn is None:
-            conn = self.writer.add_connection(topic, self.types[topic], typestore=typestore())
+            prefix = self.ns.rstrip("/") + "/"
+            qos = self.qos.get(topic) or offered_qos(*PROFILES[profile_of(
+                topic[len(prefix):] if topic.startswith(prefix) else topic)])
+            conn = self.writer.add_connection(topic, self.types[topic], typestore=typestore(),
+                                              offered_qos_profiles=[qos])
             self.connections[topic] = conn
         return conn
 

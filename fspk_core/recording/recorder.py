@@ -13,15 +13,16 @@ from __future__ import annotations
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from fspk_core.runtime import ros
 from fspk_core.recording.bag import BagWriter, topic_types
 from fspk_core.runtime.cdr import codec, done, frame_of
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
-from fspk_core.runtime.topics import TOPICS, full
+from fspk_core.runtime.topics import (TOPICS, clock_topic, full, profile_of, scoped,
+                                      topic_frame, topic_type)
 
-UNGATED = ("events", "done", "roster", "constants", "/clock", "/diagnostics")
+UNGATED = ("events", "done", "roster", "constants", "/diagnostics")   # and the graph's clock
 PARTICIPANT = "recorder"
 
 
@@ -32,8 +33,8 @@ def recorded_topics(specs):
     gated, foreign = [], []
     for sp in specs:
         for topic, lag in [(t, 0) for t in sp.outputs] + [(t, 1) for t in sp.lagged_outputs]:
-            (gated if TOPICS[topic].startswith("fspk_msgs/") else foreign).append(
-                (topic, lag) if TOPICS[topic].startswith("fspk_msgs/") else topic)
+            (gated if topic_type(topic).startswith("fspk_msgs/") else foreign).append(
+                (topic, lag) if topic_type(topic).startswith("fspk_msgs/") else topic)
     return gated, foreign
 
 
@@ -46,7 +47,7 @@ class RecorderNode(Node):
     def __init__(self, gated: list[tuple[str, int]], *, namespace: str = "/fspk",
                  bag_path=None, flush_every: int = 50, context=None, extra: tuple = (),
                  launched=None):
-        super().__init__("recorder", context=context)
+        super().__init__("recorder", context=context, **ros.node_options(namespace))
         from fspk_msgs.msg import Done, Roster
         self.ns = namespace
         self.spec = recorder_spec(gated)
@@ -67,12 +68,11 @@ class RecorderNode(Node):
         types = topic_types(namespace)
         for inp in self.spec.inputs:
             self._subscribe_gated(inp.topic)
-        self.subscribed = {full(namespace, t) for t in (*self.order, *UNGATED, *extra)}
-        for topic in (*UNGATED, *extra):
+        ungated = (*UNGATED, clock_topic(namespace), *extra)
+        self.subscribed = {full(namespace, t) for t in (*self.order, *ungated)}
+        for topic in ungated:
             name = full(namespace, topic)
-            qos = {"events": ros.EVENT_QOS, "done": ros.PROTOCOL_QOS, "roster": ros.LATCHED_QOS,
-                   "constants": ros.LATCHED_QOS}.get(topic, ros.VOLATILE_QOS
-                                                     if topic.startswith("/") else ros.DATA_QOS)
+            qos = ros.QOS[profile_of(topic)]
             self.create_subscription(ros.msg_class(types[name]), name,
                                      lambda raw, n=name: self._on_ungated(n, raw), qos, raw=True)
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
@@ -80,9 +80,9 @@ class RecorderNode(Node):
                                                ros.VOLATILE_QOS)
         self.create_subscription(Roster, full(namespace, "roster"), self._on_roster,
                                  ros.LATCHED_QOS)
-        self._ready_timer = self.create_timer(0.02, self._announce)
+        self._ready_timer = ros.wall_timer(self, 0.02, self._announce)
         self.skipped: dict[str, str] = {}     # discovered topics it cannot record: why
-        self.create_timer(0.5, self._discover)
+        ros.wall_timer(self, 0.5, self._discover)
 
     def _subscribe_gated(self, topic: str):
         self.create_subscription(ros.msg_class(TOPICS[topic]), full(self.ns, topic),
@@ -134,7 +134,14 @@ class RecorderNode(Node):
                              reliability=info[0].qos_profile.reliability if info
                              else ros.DATA_QOS.reliability)
             if self.bag:
+                from fspk_core.recording.bag import offered_qos
                 self.bag.types[name] = type_names[0]
+                if info:
+                    q = info[0].qos_profile
+                    self.bag.qos[name] = offered_qos(
+                        q.depth or 1, "transient_local" if q.durability ==
+                        DurabilityPolicy.TRANSIENT_LOCAL else "volatile",
+                        q.reliability == ReliabilityPolicy.RELIABLE)
             self.subscribed.add(name)
             self.create_subscription(ros.msg_class(type_names[0]), name,
                                      lambda raw, n=name: self._on_ungated(n, raw), qos,
@@ -156,7 +163,7 @@ class RecorderNode(Node):
     def _warn(self, text: str, topic: str):
         self.get_logger().warning(text)
         arr = DiagnosticArray()
-        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name="fspk/recorder", message=text,
+        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name=scoped(self.ns, "recorder"), message=text,
                               hardware_id="fspk")
         st.values = [KeyValue(key="topic", value=topic)]
         arr.status = [st]
@@ -167,7 +174,8 @@ class RecorderNode(Node):
         self._send_done(READY)
 
     def _send_done(self, k: int):
-        self._done_pub.publish(done(k, PARTICIPANT))
+        self._done_pub.publish(done(k, PARTICIPANT, stamp_ns=self.last_t_ns,
+                                    frame_id=topic_frame(self.ns, "done")))
 
     def _on_gated(self, topic: str | None, raw: bytes | None):
         if topic is not None:

@@ -316,11 +316,12 @@ def codec(type_name: str) -> Codec:
 
 
 def done(frame: int, participant: str, compute_s: float = 0.0, overflows: int = 0,
-         error: str = "", end: str = "") -> bytes:
+         error: str = "", end: str = "", *, stamp_ns: int = 0, frame_id: str = "") -> bytes:
     """A participant's Done of a frame (DESIGN §2), encoded."""
     c = codec("fspk_msgs/msg/Done")
-    return c.encode(c.plain(frame, 0, {"participant": participant, "compute_s": compute_s,
-                                       "overflows": overflows, "error": error, "end": end}))
+    return c.encode(c.plain(frame, stamp_ns, {"participant": participant,
+                                              "compute_s": compute_s, "overflows": overflows,
+                                              "error": error, "end": end}, frame_id))
 
 
 def _zero(typ: str):

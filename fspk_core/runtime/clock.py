@@ -23,7 +23,7 @@ from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
 from fspk_core.contract.protocol import (DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
                        READY, ProtocolError)
-from fspk_core.runtime.topics import full
+from fspk_core.runtime.topics import clock_topic, full, scoped, topic_frame
 
 
 @dataclass
@@ -64,6 +64,8 @@ class ClockConfig:
         if clash:
             raise ProtocolError(f"clock: expected participant(s) {', '.join(clash)} are "
                                 f"already on the roster (names must be unique)")
+        if self.run_frames is not None and self.run_frames < 1:
+            raise ProtocolError(f"clock: run_frames must be >= 1, got {self.run_frames}")
         if not self.join_timeout_s > 0:
             raise ProtocolError(f"clock: join timeout must be > 0 s, got {self.join_timeout_s}")
 
@@ -87,7 +89,7 @@ class RunResult:
 class ClockNode(Node):
     def __init__(self, config: ClockConfig, *, namespace: str = "/fspk", context=None):
         config.check()
-        super().__init__("clock", context=context)
+        super().__init__("clock", context=context, **ros.node_options(namespace))
         from fspk_msgs.msg import Checkpoint, Done, Event, Frame, Roster, TrimValues
         from fspk_msgs.srv import ClockControl, JoinRoster
         self.cfg = config
@@ -103,6 +105,9 @@ class ClockNode(Node):
         self.next_k = 0
         self.mode = MODE_INIT
         self.run_frame = 0
+        self._final_k: int | None = None     # the frame of the last RUN frame to fly
+        self._next_t_ns = 0                  # simulated time: it stands still in HOLD
+        self._last_t_ns = 0
         self.hold = False
         self.step_left: int | None = None
         self.force_run = False
@@ -118,14 +123,20 @@ class ClockNode(Node):
         self._last_late_report = 0.0
         self._t_start = time.monotonic()
         self._roster_cls = Roster
+        self._world = topic_frame(namespace, "frame")
         self.roster_version = 0
         self._waiting_report = 0.0
+        # the 1 Hz heartbeat on /diagnostics: per participant, since the last one
+        self._beat_every = max(1, int(round(1.0 / config.dt)))
+        self._next_beat = self._beat_every - 1
+        self._beat_wall = time.monotonic()
+        self._compute: dict[str, list[float]] = {}
         self._event_cls = Event
         self.event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
         self.frame_pub = self.create_publisher(Frame, full(namespace, "frame"), ros.PROTOCOL_QOS)
         self.roster_pub = self.create_publisher(Roster, full(namespace, "roster"),
                                                 ros.LATCHED_QOS)
-        self.clock_pub = self.create_publisher(Clock, "/clock", ros.VOLATILE_QOS)
+        self.clock_pub = self.create_publisher(Clock, clock_topic(namespace), ros.VOLATILE_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
         self._done_codec, self._frame_codec = codec("fspk_msgs/msg/Done"), codec(
             "fspk_msgs/msg/Frame")
@@ -149,7 +160,7 @@ class ClockNode(Node):
         """Pacing needs a fine tick; free-running only deadline checks."""
         if self._timer is not None:
             self.destroy_timer(self._timer)
-        self._timer = self.create_timer(0.001 if self.cfg.rate > 0 else 0.02, self.poll)
+        self._timer = ros.wall_timer(self, 0.001 if self.cfg.rate > 0 else 0.02, self.poll)
 
     # ---- inputs ---------------------------------------------------------------------
     def _on_done(self, raw):
@@ -175,6 +186,7 @@ class ClockNode(Node):
             while self.done_upto[name] + 1 in done:
                 done.discard(self.done_upto[name] + 1)
                 self.done_upto[name] += 1
+            self._compute.setdefault(name, []).append(msg["compute_s"])
             if msg["overflows"]:
                 self.result.overflows[name] = (self.result.overflows.get(name, 0)
                                                + msg["overflows"])
@@ -295,6 +307,7 @@ class ClockNode(Node):
         """A join, a refused join or a leave: on `events` (so the bag has it) and
         /diagnostics, and in the log."""
         ev = self._event_cls()
+        self._stamp(ev.header)
         ev.frame, ev.source, ev.kind = self.next_k, "clock", kind
         ev.detail = json.dumps({"participant": name, "message": text, **detail},
                                sort_keys=True)
@@ -347,6 +360,8 @@ class ClockNode(Node):
                 self._wall0 = time.monotonic()
             completed = min(self.done_upto.values())
             self.result.frames = completed + 1
+            if completed >= self._next_beat:
+                self._heartbeat(completed)
             if self.end_frame is not None and completed >= self.end_frame:
                 self._finish(False, self.result.crash, self._end_culprit)
                 break
@@ -395,8 +410,7 @@ class ClockNode(Node):
     def _end_reached(self, completed: int) -> bool:
         if self.stop_requested and completed == self.next_k - 1:
             return True
-        return (self.cfg.run_frames is not None and self.result.first_run_frame is not None
-                and completed >= self.result.first_run_frame + self.cfg.run_frames - 1)
+        return self._final_k is not None and completed >= self._final_k
 
     def _due(self, k: int):
         rate = self.cfg.rate if not self.hold else max(self.cfg.rate, 1.0)
@@ -411,8 +425,7 @@ class ClockNode(Node):
     def _mode_for(self, k: int):
         """The mode of frame k, or None if it cannot be decided yet."""
         cfg = self.cfg
-        if self.cfg.run_frames is not None and self.result.first_run_frame is not None \
-                and k >= self.result.first_run_frame + cfg.run_frames:
+        if self._final_k is not None:      # run_frames RUN frames ticked (HOLD ones not counted)
             return None
         if self.stop_requested or (self.end_frame is not None and k > self.end_frame):
             return None
@@ -448,15 +461,24 @@ class ClockNode(Node):
         return MODE_RUN
 
     def _publish_frame(self, k: int, mode: int):
-        t_ns = k * self.dt_ns
+        # Simulated time advances by dt with every frame but a HOLD one: paused, the graph
+        # still ticks (its nodes republish), while /clock and the stamps stand still.
+        if mode == MODE_HOLD and k > 0:
+            t_ns = self._last_t_ns
+        else:
+            t_ns, self._next_t_ns = self._next_t_ns, self._next_t_ns + self.dt_ns
+        self._last_t_ns = t_ns
         c = self._frame_codec
         raw = c.encode(c.plain(k, t_ns, {"t": t_ns * 1e-9, "dt": self.cfg.dt, "mode": mode,
                                          "fixed_point": self.cfg.fixed_point,
                                          "run_frame": self.run_frame if mode == MODE_RUN else 0,
-                                         "roster_version": self.roster_version}))
+                                         "roster_version": self.roster_version},
+                               self._world))
         if mode == MODE_RUN:
             self.run_frame += 1
             self.result.run_frames = self.run_frame
+            if self.cfg.run_frames is not None and self.run_frame >= self.cfg.run_frames:
+                self._final_k = k
         self.published_at[k] = time.monotonic()
         self.published_at.pop(k - 64, None)
         self.frame_pub.publish(raw)
@@ -467,6 +489,7 @@ class ClockNode(Node):
     def _publish_roster(self, first_frame: int, end: str = ""):
         self.roster_version += 1
         msg = self._roster_cls()
+        self._stamp(msg.header)
         msg.version, msg.end, msg.reason = self.roster_version, bool(end), end
         msg.frame = first_frame
         msg.participants = list(self.roster)
@@ -499,10 +522,36 @@ class ClockNode(Node):
         if self.cfg.policy == "abort":
             self._finish(False, f"{text} (policy abort)", late[0])
 
+    def _stamp(self, header):
+        """Simulated time, as every stamp of the graph, in the aircraft's earth frame."""
+        header.stamp.sec, header.stamp.nanosec = divmod(self._last_t_ns, 1_000_000_000)
+        header.frame_id = self._world
+
+    def _heartbeat(self, completed: int):
+        """Every second of simulated time: each participant OK, with its frame rate (per
+        second of wall time), compute time and the frames that ran late."""
+        now = time.monotonic()
+        rate = self._beat_every / max(now - self._beat_wall, 1e-9)
+        self._beat_wall, self._next_beat = now, completed + self._beat_every
+        arr = DiagnosticArray()
+        self._stamp(arr.header)
+        for name in self.roster:
+            times = self._compute.pop(name, []) or [0.0]
+            st = DiagnosticStatus(level=DiagnosticStatus.OK, name=scoped(self.ns, name),
+                                  message="ok", hardware_id="fspk")
+            st.values = [KeyValue(key="frame", value=str(self.done_upto[name])),
+                         KeyValue(key="frames_per_s", value=f"{rate:.1f}"),
+                         KeyValue(key="compute_ms_mean",
+                                  value=f"{1e3 * sum(times) / len(times):.3f}"),
+                         KeyValue(key="compute_ms_max", value=f"{1e3 * max(times):.3f}"),
+                         KeyValue(key="late_frames", value=str(self.result.overruns))]
+            arr.status.append(st)
+        self.diag_pub.publish(arr)
+
     def _diagnose(self, level, text, names=()):
         arr = DiagnosticArray()
-        arr.header.stamp = self.get_clock().now().to_msg()
-        st = DiagnosticStatus(level=level, name="fspk/clock", message=text,
+        self._stamp(arr.header)
+        st = DiagnosticStatus(level=level, name=scoped(self.ns, "clock"), message=text,
                               hardware_id="fspk")
         st.values = [KeyValue(key="late", value=",".join(names)),
                      KeyValue(key="frame", value=str(self.next_k)),

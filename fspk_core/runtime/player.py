@@ -8,7 +8,7 @@ from rclpy.node import Node
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import done, frame_of
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
-from fspk_core.runtime.topics import TOPICS, full
+from fspk_core.runtime.topics import TOPICS, full, topic_frame
 
 
 def player_spec(participant: str, outputs, lagged_outputs=()) -> ParticipantSpec:
@@ -19,9 +19,11 @@ def player_spec(participant: str, outputs, lagged_outputs=()) -> ParticipantSpec
 class PlayerNode(Node):
     def __init__(self, participant: str, recorded: dict[str, dict[int, bytes]],
                  lagged=(), *, namespace: str = "/fspk", context=None):
-        super().__init__(participant.replace("/", "_"), context=context)
+        super().__init__(participant.replace("/", "_"), context=context,
+                         **ros.node_options(namespace))
         from fspk_msgs.msg import Done, Frame
         self.participant = participant
+        self.ns = namespace
         self.recorded = recorded
         self.lagged = set(lagged)
         self.gate = InputGate((InputSpec("frame", "frame", 0),))
@@ -32,7 +34,7 @@ class PlayerNode(Node):
         self.create_subscription(Frame, full(namespace, "frame"), self._on_frame,
                                  ros.PROTOCOL_QOS, raw=True)
         self.missing: list[tuple[str, int]] = []
-        self._timer = self.create_timer(0.02, self._announce)
+        self._timer = ros.wall_timer(self, 0.02, self._announce)
 
     def _announce(self):
         self._timer.cancel()
@@ -43,7 +45,8 @@ class PlayerNode(Node):
         if self.missing:
             topic, stamp = self.missing[0]
             error = f"{self.participant}: the recording has no {topic} stamped {stamp}"
-        self._done.publish(done(k, self.participant, error=error))
+        self._done.publish(done(k, self.participant, error=error,
+                                frame_id=topic_frame(self.ns, "done")))
 
     def _on_frame(self, raw):
         self.gate.put("frame", frame_of(raw), raw)

@@ -30,6 +30,7 @@ SECTION_KINDS = {
     "cockpit": "fspk_cockpit.node",
     "instruments": "fspk_instruments.node",
     "visual": "fspk_visual.node",
+    "ros": "fspk_ros.node",
     "relay": "fspk_core.runtime.relay",
     "joystick": "fspk_cockpit.joystick_node",
 }
@@ -61,10 +62,15 @@ def add_import_path(folder) -> None:
         sys.path.append(folder)
 
 
+def import_paths() -> list[str]:
+    """Where plug-ins are looked up besides the Python path (a run records them, so that
+    its replay finds the same plug-ins)."""
+    return list(dict.fromkeys([os.getcwd(), *_import_paths]))
+
+
 def child_pythonpath(env: dict) -> str:
     """PYTHONPATH for a node process: the import paths plug-ins were resolved with."""
-    parts = [os.getcwd(), *_import_paths] + [p for p in env.get("PYTHONPATH", "").split(
-        os.pathsep) if p]
+    parts = import_paths() + [p for p in env.get("PYTHONPATH", "").split(os.pathsep) if p]
     return os.pathsep.join(dict.fromkeys(parts))
 
 

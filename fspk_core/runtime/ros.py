@@ -8,25 +8,43 @@ import random
 
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 
+from fspk_core.runtime.topics import PROFILES, clock_topic
+
+def _profile(name: str) -> QoSProfile:
+    depth, durability = PROFILES[name]
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.TRANSIENT_LOCAL
+                      if durability == "transient_local" else DurabilityPolicy.VOLATILE)
+
+
 # Frame data: reliable and transient-local, so a message published before a subscriber
 # matched is still delivered to it (start-up races, DESIGN §2). Depth covers the pipelining
-# window with room to spare; readers keep more, since one keyless topic may have several
-# writers (done).
-DATA_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=16,
-                      reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
-PROTOCOL_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=256,
-                          reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.TRANSIENT_LOCAL)
-LATCHED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
-                         reliability=ReliabilityPolicy.RELIABLE,
-                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
-EVENT_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
-                       reliability=ReliabilityPolicy.RELIABLE,
-                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
-VOLATILE_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=64,
-                          reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.VOLATILE)
+# window with room to spare; protocol readers keep more, since one keyless topic may have
+# several writers (done).
+DATA_QOS = _profile("data")
+PROTOCOL_QOS = _profile("protocol")
+LATCHED_QOS = _profile("latched")
+EVENT_QOS = _profile("events")
+VOLATILE_QOS = _profile("volatile")
+QOS = {name: _profile(name) for name in PROFILES}
+
+
+def node_options(namespace: str) -> dict:
+    """Keyword arguments of every fspk node: named inside the aircraft's namespace, on
+    simulated time (use_sim_time, following its own graph's clock topic)."""
+    from rclpy.parameter import Parameter
+    clock = clock_topic(namespace)
+    return {"namespace": namespace,
+            "parameter_overrides": [Parameter("use_sim_time", Parameter.Type.BOOL, True)],
+            "cli_args": [] if clock == "/clock" else ["--ros-args", "-r", f"/clock:={clock}"]}
+
+
+def wall_timer(node, period_s: float, callback):
+    """A timer on wall time: the nodes' own clocks follow /clock, which stands still before
+    the first frame and in HOLD, while start-up, deadlines and pacing must not."""
+    from rclpy.clock import Clock, ClockType
+    return node.create_timer(period_s, callback, clock=Clock(clock_type=ClockType.STEADY_TIME))
 
 
 def msg_class(type_name: str):

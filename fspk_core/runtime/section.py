@@ -15,6 +15,7 @@ import pickle
 import time
 import traceback
 
+import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
@@ -24,7 +25,7 @@ from fspk_core.numerics.fixed_point import FieldQuantizer
 from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, drain,
                                       non_finite)
 from fspk_core.contract.protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, InputSpec
-from fspk_core.runtime.topics import TOPICS, full
+from fspk_core.runtime.topics import TOPICS, full, scoped, topic_frame
 
 FRAME_INPUT = InputSpec("frame", "frame", 0)
 
@@ -40,7 +41,8 @@ class SectionNode(Node):
         # every section's outputs are checked finite; the test kit's scripted neighbours
         # publish what they are told, bad values included (they inject faults)
         self.finite_outputs = finite_outputs
-        super().__init__(self.participant.replace("/", "_"), context=context)
+        super().__init__(self.participant.replace("/", "_"), context=context,
+                         **ros.node_options(namespace))
         self.ns = namespace
         self.model_cls = model_cls
         self.model = model
@@ -75,6 +77,10 @@ class SectionNode(Node):
                                      ros.DATA_QOS if inp.topic != "frame" else ros.PROTOCOL_QOS,
                                      raw=True)
         self._pub, self._quant = {}, {}
+        self._frame_ids = {t: topic_frame(namespace, t) for t in (*model_cls.outputs,
+                                                                   *model_cls.lagged_outputs)}
+        self._world = topic_frame(namespace, "events")
+        self._t_ns = 0                # simulated time of the frame last computed
         for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
             cls = ros.msg_class(TOPICS[topic])
             self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
@@ -102,9 +108,9 @@ class SectionNode(Node):
         from fspk_msgs.srv import JoinRoster
         self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
         self._join_cls = JoinRoster
-        self._ready_timer = self.create_timer(0.02, self._announce)
+        self._ready_timer = ros.wall_timer(self, 0.02, self._announce)
         self._last_progress = time.monotonic()
-        self.create_timer(0.5, self._report_waiting)
+        ros.wall_timer(self, 0.5, self._report_waiting)
 
     # ---- start-up -------------------------------------------------------------------
     def _on_constants(self, msg):
@@ -267,13 +273,18 @@ class SectionNode(Node):
         frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
                           fixed_point=f["fixed_point"], run_frame=f["run_frame"])
         t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
+        self._t_ns = t_ns
         overflows, encoded, end = 0, [], ""
         try:
             due = list(self._scheduled.pop(k, ()))
             if frame.mode == MODE_RUN:
                 due += self._run_scheduled.pop(frame.run_frame, [])
             for kind, args in due:
-                self.model.apply_command(kind, args)
+                if kind == "parameter":          # a tunable option (declare_options)
+                    for name, value in args.items():
+                        self.model.set_option(name, value)
+                else:
+                    self.model.apply_command(kind, args)
                 self._event(k, kind, args)
             if frame.hold and self._last_outputs is not None:
                 outputs = self._last_outputs
@@ -294,7 +305,7 @@ class SectionNode(Node):
                     raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
                 stamp = k - 1 if topic in self.lagged else k
                 plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * dt_ns,
-                                                 values)
+                                                 values, self._frame_ids[topic])
                 if frame.fixed_point:
                     overflows += self._quant[topic].apply(plain)
                 encoded.append((topic, self._codec[topic].encode(plain)))
@@ -305,11 +316,16 @@ class SectionNode(Node):
             return
         for topic, raw in encoded:
             self._pub[topic].publish(raw)
+        self.after_frame(k, t_ns)
         if self.checkpointing:
             self._recent[k] = encoded
             self._recent.pop(k - MAX_WINDOW - 1, None)
             self._checkpoint(k)
         self._send_done(k, time.perf_counter() - start, overflows, end)
+
+    def after_frame(self, k: int, t_ns: int):
+        """Called once frame k's outputs are out, before its Done: a node that publishes
+        more than its model's topics (fspk_ros: standard messages) does it here."""
 
     def _input_values(self, inp: InputSpec, raw, k: int):
         if raw is None:
@@ -333,7 +349,54 @@ class SectionNode(Node):
 
     def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0, end: str = ""):
         self._done_pub.publish(done(k, self.participant, compute_s, overflows,
-                                    self.error or "", end))
+                                    self.error or "", end, stamp_ns=self._t_ns,
+                                    frame_id=self._world))
+
+    # ---- parameters -----------------------------------------------------------------
+    def declare_options(self, options: dict, tunable=()):
+        """The node's options as ROS parameters with descriptors: numbers and switches typed,
+        structured ones as JSON text; read-only but the `tunable` ones, which a running
+        graph may change (`ros2 param set`, set_parameters): applied at the next frame and
+        published on `events`, so `fspk replay` applies them again at the same frame."""
+        from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+        self._tunable = set(tunable)
+        for name, value in options.items():
+            if isinstance(value, bool):
+                kind = ParameterType.PARAMETER_BOOL
+            elif isinstance(value, int):
+                kind = ParameterType.PARAMETER_INTEGER
+            elif isinstance(value, float):
+                kind = ParameterType.PARAMETER_DOUBLE
+            else:
+                kind, value = ParameterType.PARAMETER_STRING, json.dumps(value, sort_keys=True)
+            ro = name not in self._tunable
+            self.declare_parameter(name, value, ParameterDescriptor(
+                type=kind, read_only=ro, description=f"{self.model_cls.__name__} option "
+                f"{name}" + (" (fixed for the run)" if ro else " (changes at the next frame)")))
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+    def _on_set_parameters(self, params):
+        from rcl_interfaces.msg import SetParametersResult
+        changes = {}
+        for p in params:
+            if p.name == "use_sim_time":
+                continue
+            why = self._parameter_refusal(p)
+            if why:
+                self.get_logger().warning(f"parameter {p.name} = {p.value!r} refused: {why}")
+                return SetParametersResult(successful=False, reason=why)
+            changes[p.name] = p.value
+        if changes:
+            self.schedule(self.next_k, "parameter", changes)
+        return SetParametersResult(successful=True)
+
+    def _parameter_refusal(self, p) -> str:
+        if p.name not in getattr(self, "_tunable", ()):
+            return f"{p.name} cannot change during a run"
+        # (the type: rclpy refuses another than the descriptor's, naming both)
+        if isinstance(p.value, float) and not np.isfinite(p.value):
+            return f"{p.name} must be finite, got {p.value}"
+        return ""
 
     # ---- commands -------------------------------------------------------------------
     def _on_service(self, svc: ServiceSpec, req, resp):
@@ -361,6 +424,8 @@ class SectionNode(Node):
 
     def _event(self, k: int, kind: str, args: dict):
         ev = self._event_cls()
+        ev.header.stamp.sec, ev.header.stamp.nanosec = divmod(self._t_ns, 1_000_000_000)
+        ev.header.frame_id = self._world
         ev.frame, ev.source, ev.kind = k, self.participant, kind
         ev.detail = json.dumps(args, sort_keys=True)
         self._event_pub.publish(ev)
@@ -375,7 +440,9 @@ class SectionNode(Node):
 
     def _diagnose(self, level, text: str, topics, field: str = ""):
         arr = DiagnosticArray()
-        st = DiagnosticStatus(level=level, name=f"fspk/{self.participant}", message=text,
+        arr.header.stamp.sec, arr.header.stamp.nanosec = divmod(self._t_ns, 1_000_000_000)
+        arr.header.frame_id = self._world
+        st = DiagnosticStatus(level=level, name=scoped(self.ns, self.participant), message=text,
                               hardware_id="fspk")
         st.values = [KeyValue(key="topic", value=",".join(topics)),
                      KeyValue(key="field", value=field),
@@ -396,18 +463,28 @@ def plugin_node(cls: type[SectionModel]):
     """make_node of a plug-in (registry: a SectionModel with its options as keyword
     arguments, built from the aircraft constants when its first parameter is `constants`)."""
     from fspk_core.data.aircraft import Constants
-    from fspk_core.runtime.registry import build_plugin, needs_constants
+    from fspk_core.runtime.registry import build_plugin, needs_constants, plugin_options
 
     def make_node(namespace, participant, options, context):
+        options = dict(options)
+        replayed = options.pop("frame_events", ())         # fspk replay's commands
+        declared = {**plugin_options(cls), **options}
         if not needs_constants(cls):
-            return SectionNode(cls, namespace=namespace, model=build_plugin(cls, options),
-                               participant=participant, context=context)
-
-        def build(msg):
-            return build_plugin(cls, options, Constants.from_lists(msg.aircraft, msg.source,
-                                                                    msg.names, msg.values))
-        return SectionNode(cls, namespace=namespace, build=build, participant=participant,
-                           context=context)
+            model = build_plugin(cls, options)
+            node = SectionNode(cls, namespace=namespace, model=model, participant=participant,
+                               context=context)
+            tunable = model.tunable_options(declared)
+        else:
+            def build(msg):
+                return build_plugin(cls, options, Constants.from_lists(
+                    msg.aircraft, msg.source, msg.names, msg.values))
+            node = SectionNode(cls, namespace=namespace, build=build, participant=participant,
+                               context=context)
+            tunable = ()
+        node.declare_options({k: v for k, v in declared.items() if v is not None}, tunable)
+        for frame, kind, args in replayed:
+            node.schedule(int(frame), kind, args)
+        return node
     return make_node
 
 
@@ -426,6 +503,8 @@ def section_kind(model_cls: type[SectionModel], builder):
                            run_events=options.get("events", ()))
         for frame, kind, args in options.get("frame_events", ()):   # replayed commands
             node.schedule(int(frame), kind, args)
+        node.declare_options({k: v for k, v in options.items()
+                              if k not in ("events", "frame_events")})
         return node
 
     def participant_spec(participant, options):
