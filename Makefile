@@ -35,7 +35,7 @@ run: setup
 	$(VENV)/bin/fspk run $(SCENARIO)
 
 test: setup
-	$(PY) -m pytest -q -n 2 --dist loadfile tests
+	$(PY) -m pytest -q -n 2 --dist loadgroup tests
 
 bench: setup
 	$(VENV)/bin/fspk bench

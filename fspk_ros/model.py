@@ -66,12 +66,19 @@ class EcosystemModel(SectionModel):
               InputSpec("controls", "cockpit/controls", 0),
               InputSpec("gear", "gear/loads", 0))
 
-    def __init__(self, constants: Constants, n: int = 1, site: dict | None = None):
+    def __init__(self, constants: Constants, n: int = 1, site: dict | None = None,
+                 instruments: dict | None = None):
+        from fspk_instruments.model import load_settings as instrument_settings
         self.c = constants
         self.n = n
         self.s = load_settings(site)
+        ils = {**instrument_settings(), **(instruments or {})}
+        # the ground antennas of the ILS (9.2.3)-(9.2.5), on the centre line
+        self.antennas = {"gs_antenna": float(ils["glide_slope_x_m"]),
+                         "loc_antenna": float(ils["localizer_x_m"])}
         self.r_enu_ned = ned_to_enu(self.s["site"]["heading_deg"])
         self.view: dict = {}
+        self.static_attrs = ("c", "s", "antennas", "r_enu_ned")
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         st, ct, gr = inputs["state"], inputs["controls"], inputs["gear"]

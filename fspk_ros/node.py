@@ -29,7 +29,8 @@ class EcosystemNode(SectionNode):
 
         def build(msg):
             c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
-            return EcosystemModel(c, site=options.get("site"))
+            return EcosystemModel(c, site=options.get("site"),
+                                  instruments=options.get("instruments"))
         super().__init__(EcosystemModel, namespace=namespace, build=build,
                          participant=participant, context=context)
         self._msgs = (TransformStamped, Odometry, JointState, NavSatFix, String, TFMessage)
@@ -56,6 +57,9 @@ class EcosystemNode(SectionNode):
                                   quaternion(m.r_enu_ned)),
                   self._transform(0, self.f["map"], self.f["odom"], np.zeros(3),
                                   np.array([0.0, 0.0, 0.0, 1.0]))]
+        for name, x in m.antennas.items():       # the ILS on the ground (§9.2), in runway_ned
+            static.append(self._transform(0, self.f["runway_ned"], self._prefix + name,
+                                          np.array([x, 0.0, 0.0]), np.array([0, 0, 0, 1.0])))
         for j in all_joints:
             if j.kind == "fixed":
                 t, r = joint_transform(j)

@@ -73,7 +73,8 @@ def test_stalled_participant_is_named_and_abort_ends_the_run():
     def listener(ns, ctx):
         box["l"] = DiagnosticsListener(ns, ctx)
         return box["l"]
-    cfg = ClockConfig(dt=0.02, run_frames=200, deadline_s=2.0, policy="abort")
+    # (4 s: on two busy test workers a process can be starved of a second or two)
+    cfg = ClockConfig(dt=0.02, run_frames=200, deadline_s=4.0, policy="abort")
     t0 = time.monotonic()
     result, frames = run_relays(False, edit=stall_gear(10, 3600.0), clock=cfg,
                                 watchers=[listener])

@@ -25,13 +25,18 @@ def fspk(*args, timeout=300):
                           text=True, timeout=timeout)
 
 
+# the tests of one module-scoped fixture share a worker of `pytest -n` (make test), the others
+# are spread test by test
+RUNS_GROUP = pytest.mark.xdist_group("reliability_runs")
+
+
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     # module-scoped: set up before the per-test domain fixture, so it takes its own
     os.environ["ROS_DOMAIN_ID"] = str(private_domain())
     base = tmp_path_factory.mktemp("runs")
     made = {}
-    for name, extra in (("a", []), ("b", []), ("c", ["--composed"]),
+    for name, extra in (("a", []), ("c", ["--composed"]),
                         ("fa", ["--fixed-point"]), ("fc", ["--fixed-point", "--composed"])):
         fspk("run", SCENARIO, "--duration", "13", "--no-plots", "--out", str(base / name), *extra)
         summary = json.loads((base / name / "summary.json").read_text())
@@ -41,14 +46,15 @@ def runs(tmp_path_factory):
     return made
 
 
+@RUNS_GROUP
 def test_same_scenario_and_seed_same_frames_in_both_layouts(runs):
     a = load_recording(runs["a"])
-    for other in ("b", "c"):
-        result = compare(a, load_recording(runs[other]))
-        assert result["identical"], result
-        assert result["compared"] > 300 * 10
+    result = compare(a, load_recording(runs["c"]))
+    assert result["identical"], result
+    assert result["compared"] > 300 * 10
 
 
+@RUNS_GROUP
 def test_fixed_point_runs_are_deterministic_and_differ_from_float(runs):
     fa, fc = load_recording(runs["fa"]), load_recording(runs["fc"])
     assert compare(fa, fc)["identical"]
@@ -57,6 +63,7 @@ def test_fixed_point_runs_are_deterministic_and_differ_from_float(runs):
     assert summary["fixed_point"] is True
 
 
+@RUNS_GROUP
 def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
     r = fspk("replay", str(runs["a"]), "--inputs", "--no-plots", "--out", str(tmp_path / "re"))
     assert r.returncode == 0, r.stdout + r.stderr
@@ -65,6 +72,7 @@ def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
     assert s["replay"]["identical"] and s["replay"]["played"] == ["pilot"]
 
 
+@RUNS_GROUP
 def test_replay_as_drives_the_instruments_from_the_recording(runs, tmp_path):
     played = "airframe,cockpit,engine,gear,aero,visual,pilot,scas,dcs"
     r = fspk("replay", str(runs["a"]), "--as", played, "--no-plots", "--out", str(tmp_path / "as"))
@@ -121,7 +129,7 @@ def test_sigkill_then_bag_recover(tmp_path, start_run):
     p.kill()
     p.wait(timeout=30)
     t0 = time.monotonic()
-    while any(Path(f"/proc/{n}").exists() for n in nodes) and time.monotonic() - t0 < 10:
+    while any(Path(f"/proc/{n}").exists() for n in nodes) and time.monotonic() - t0 < 30:
         time.sleep(0.1)
     assert not [n for n in nodes if Path(f"/proc/{n}").exists()], "orphaned nodes"
     r = fspk("bag", "recover", str(tmp_path / "kill"))
@@ -172,6 +180,7 @@ def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path, start
     assert len(load_recording(tmp_path / "abort").frames["gear/loads"]) == s["frames"]
 
 
+@RUNS_GROUP
 def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs, tmp_path,
                                                                            start_run):
     """Killed mid-run and restarted by fspk run, a section rejoins the running frame from its

@@ -35,6 +35,10 @@ def bag_types(bag: Path) -> dict:
             for t in md["topics_with_message_count"]}
 
 
+# the tests of the module-scoped run share a worker of `pytest -n` (make test)
+TUNED_GROUP = pytest.mark.xdist_group("tuned_run")
+
+
 @pytest.fixture(scope="module")
 def tuned_run(tmp_path_factory):
     """A run whose law's gains are set to zero by a ROS client while it flies; then what a
@@ -84,6 +88,7 @@ def tuned_run(tmp_path_factory):
     return out, answers, json.loads((out / "summary.json").read_text())
 
 
+@TUNED_GROUP
 def test_parameters_are_listed_set_in_a_run_refused_and_replayed(tuned_run, tmp_path):
     out, answers, summary = tuned_run
     assert {"k_phi", "k_p", "use_sim_time"} <= set(answers["list"].result.names)
@@ -109,6 +114,7 @@ def test_parameters_are_listed_set_in_a_run_refused_and_replayed(tuned_run, tmp_
     assert r.returncode == 0 and "identical" in r.stdout, r.stdout + r.stderr
 
 
+@TUNED_GROUP
 def test_tf_odometry_and_frame_ids_agree_with_the_state(tuned_run):
     """A point through TF equals the state's earth position; Odometry is the same pose; no
     stamped message has an empty frame_id; the URDF is recorded."""
@@ -134,7 +140,8 @@ def test_tf_odometry_and_frame_ids_agree_with_the_state(tuned_run):
             odoms[stamp_of(msg)] = msg
     assert not empty, empty
     assert {"fspk/runway_ned", "fspk/odom", "fspk/base_link_frd", "fspk/eye_point",
-            "fspk/wing_tip_left"} <= set(static)
+            "fspk/wing_tip_left", "fspk/gs_antenna", "fspk/loc_antenna"} <= set(static)
+    assert static["fspk/loc_antenna"].transform.translation.x == 3652.0
     assert static["fspk/runway_ned"].header.frame_id == "map"
     stamp = sorted(states)[300]
     s, tf, od = states[stamp], tfs[stamp]["fspk/base_link"], odoms[stamp]
@@ -163,6 +170,24 @@ def test_tf_odometry_and_frame_ids_agree_with_the_state(tuned_run):
         od.twist.twist.linear.z == pytest.approx(-s.w)
 
 
+@TUNED_GROUP
+def test_a_heartbeat_per_participant_in_simulated_time(tuned_run):
+    out, _, summary = tuned_run
+    beats = [deserialize(raw, "diagnostic_msgs/msg/DiagnosticArray")
+             for _, _, raw in read_messages(out, ["/diagnostics"])]
+    beats = [b for b in beats if any(s.name == "fspk/airframe" and s.level in (0, b"\x00")
+                                     for s in b.status)]
+    assert len(beats) >= int(summary["frames"] * 0.02) - 1          # one a simulated second
+    status = {s.name: {kv.key: kv.value for kv in s.values} for s in beats[-1].status}
+    assert {"fspk/airframe", "fspk/wing_leveler", "fspk/recorder", "fspk/ros"} <= set(status)
+    assert float(status["fspk/airframe"]["frames_per_s"]) > 0
+    assert float(status["fspk/airframe"]["compute_ms_max"]) > 0
+    assert beats[-1].header.frame_id == "fspk/runway_ned"
+    stamps = [b.header.stamp.sec + 1e-9 * b.header.stamp.nanosec for b in beats]
+    assert stamps == sorted(stamps) and stamps[-1] <= summary["frames"] * 0.02
+
+
+@TUNED_GROUP
 def test_the_bag_offers_each_topics_qos_as_rosbag2_writes_it(tuned_run):
     from rosbags.interfaces import QosDurability
     from rosbags.rosbag2 import Reader
@@ -249,3 +274,40 @@ def test_hold_stops_the_clock_and_step_advances_exactly_n_frames():
     seconds = [c.sec + 1e-9 * c.nanosec for c in clock]
     assert seconds == sorted(seconds) and max(seconds) == pytest.approx(t[-1])
     assert max(seconds) == pytest.approx(0.02 * 40)
+
+
+@TUNED_GROUP
+def test_the_shipped_foxglove_layout_and_rviz_config_name_what_the_bag_has(tuned_run):
+    """Every topic, field path and frame config/viz/ refers to is in a run's bag (no GUI
+    here to open them: docs/visualise.md)."""
+    out, _, _ = tuned_run
+    topics = set(bag_types(out))
+    layout = json.loads((REPO / "config" / "viz" / "foxglove_layout.json").read_text())
+    referred, frames = set(), set()
+    for panel in layout["configById"].values():
+        for path in panel.get("paths", []):
+            referred.add(path["value"].split(".")[0])
+        referred.update(panel.get("topics", {}))
+        for layer in panel.get("layers", {}).values():
+            if "topic" in layer:
+                referred.add(layer["topic"])
+            if "frameId" in layer:
+                frames.add(layer["frameId"])
+        if "followTf" in panel:
+            frames.add(panel["followTf"])
+        if "topicToRender" in panel:
+            referred.add(panel["topicToRender"])
+    rviz = yaml.safe_load((REPO / "config" / "viz" / "fspk.rviz").read_text())
+    manager = rviz["Visualization Manager"]
+    frames.add(manager["Global Options"]["Fixed Frame"])
+    frames.add(manager["Views"]["Current"]["Target Frame"])
+    for display in manager["Displays"]:
+        for key in ("Description Topic", "Topic"):
+            if key in display:
+                referred.add(display[key]["Value"])
+    assert referred and referred <= topics, referred - topics
+    tf_frames = {"map"}
+    for _, _, raw in read_messages(out, ["/tf", "/tf_static"]):
+        for tf in deserialize(raw, "tf2_msgs/msg/TFMessage").transforms:
+            tf_frames |= {tf.header.frame_id, tf.child_frame_id}
+    assert frames <= tf_frames, frames - tf_frames

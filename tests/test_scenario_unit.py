@@ -111,3 +111,24 @@ def test_fspk_batch_flies_a_plugin_by_import_path(tmp_path):
     validate(scn)
     summary = run_batch(scn, 2, {}, tmp_path)
     assert summary["members_passing"] == 2, summary
+
+
+def test_a_params_file_sets_plugin_options_and_refuses_what_it_cannot(tmp_path):
+    from fspk_core.commands.params import apply_params_file
+    scn = load_scenario("config/scenarios/approach_engine_failure.yaml")
+    good = tmp_path / "good.yaml"
+    good.write_text("/fspk/scas:\n  ros__parameters: {k_q: 0.8, use_sim_time: true}\n"
+                    "dcs:\n  ros__parameters: {k_phi: 2.0}\n")
+    apply_params_file(scn, good, "/fspk")
+    options = {p["name"]: p["options"] for p in scn.plugins}
+    assert options["scas"]["k_q"] == 0.8 and options["dcs"]["k_phi"] == 2.0
+    for text, expected in [
+            ("gear:\n  ros__parameters: {x: 1}\n", "a section's options are fixed"),
+            ("ghost:\n  ros__parameters: {x: 1}\n", "no such node in this run"),
+            ("scas:\n  ros__parameters: {k_q: fast}\n", "k_q: expected a finite number"),
+            ("scas:\n  k_q: 1\n", "needs exactly ros__parameters")]:
+        bad = tmp_path / "bad.yaml"
+        bad.write_text(text)
+        with pytest.raises(ScenarioError, match=expected):
+            apply_params_file(load_scenario("config/scenarios/approach_engine_failure.yaml"),
+                              bad, "/fspk")

@@ -56,8 +56,9 @@ def test_approach_engine_failure_multiprocess(tmp_path):
 
 @pytest.mark.parametrize("scenario, duration", [("takeoff", "32"), ("checkout_pulses", "26")])
 def test_other_scenarios_composed(tmp_path, scenario, duration):
-    r, s = run(scenario, tmp_path, "--composed", "--duration", duration)
+    r, s = run(scenario, tmp_path, "--composed", "--duration", duration, "--no-plots")
     assert r.returncode == 0, r.stdout + r.stderr
+    assert "plots" not in s and not (tmp_path / "plots").exists()
     assert s["ok"] and s["layout"] == "composed"
 
 
@@ -68,7 +69,8 @@ def test_a_batch_member_flies_what_the_graph_flies(tmp_path):
     from fspk_core.commands.analysis import load_series
     from fspk_core.commands.batch import build, fly
     from fspk_core.commands.scenario import load_scenario
-    r, s = run("approach_engine_failure", tmp_path, "--composed", "--duration", "14")
+    r, s = run("approach_engine_failure", tmp_path, "--composed", "--duration", "14",
+               "--no-plots")
     graph, _ = load_series(tmp_path)
     scn = load_scenario("config/scenarios/approach_engine_failure.yaml", duration_s=14)
     loop, _, _ = build(scn, 3)

@@ -162,7 +162,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     from fspk_core.commands.run import execute
     from fspk_core.commands.scenario import load_scenario
     from fspk_core.commands.scenario import plugins_of
-    from fspk_core.runtime.registry import SECTIONS
+    from fspk_core.runtime.registry import LAUNCHED, SECTIONS
     rec = load_recording(bag_dir)
     cfg = rec.config
     out.mkdir(parents=True, exist_ok=True)
@@ -175,7 +175,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     scn.path = cfg["scenario_path"]
     plugins = {p["name"]: p["kind"] for p in plugins_of(scn)}
     external = {n: topics for n, (first, topics) in rec.participants.items()
-                if n not in SECTIONS and n not in plugins and n != "recorder"}
+                if n not in LAUNCHED and n not in plugins and n != "recorder"}
     late = {n: rec.participants[n][0] for n in external if rec.participants[n][0] > 0}
     if late:
         raise ReplayError("participants that joined after frame 0 cannot be replayed: "

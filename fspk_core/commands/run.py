@@ -17,8 +17,8 @@ from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
-from fspk_core.runtime.registry import (SECTIONS, PluginError, available, build_plugin,
-                                        import_paths, plugin_class)
+from fspk_core.runtime.registry import (LAUNCHED, SECTIONS, PluginError, available,
+                                        build_plugin, import_paths, plugin_class)
 from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m, plugins_of
 
 
@@ -68,10 +68,10 @@ def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
         "cockpit": {"flags": scn.flags},
         "gear": {"runway": scn.runway},
         "instruments": dict(scn.instruments),
-        "ros": {"site": scn.site},
+        "ros": {"site": scn.site, "instruments": dict(scn.instruments)},
     }
     nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft}, on_roster=False)]
-    for s in (*SECTIONS, "ros"):
+    for s in LAUNCHED:
         if available(s) and s not in played:
             opts = dict(options.get(s, {}))
             if s in events:

@@ -64,8 +64,8 @@ class ClockConfig:
         if clash:
             raise ProtocolError(f"clock: expected participant(s) {', '.join(clash)} are "
                                 f"already on the roster (names must be unique)")
-        if self.run_frames is not None and self.run_frames < 1:
-            raise ProtocolError(f"clock: run_frames must be >= 1, got {self.run_frames}")
+        if self.run_frames is not None and self.run_frames < 0:
+            raise ProtocolError(f"clock: run_frames must be >= 0, got {self.run_frames}")
         if not self.join_timeout_s > 0:
             raise ProtocolError(f"clock: join timeout must be > 0 s, got {self.join_timeout_s}")
 
@@ -451,6 +451,9 @@ class ClockNode(Node):
                     return MODE_INIT
             if self.mode == MODE_RUN and self.result.first_run_frame is None:
                 self.result.first_run_frame = k
+                if cfg.run_frames == 0:        # INIT only (a component test of the trim)
+                    self._final_k = k - 1
+                    return None
         if self.hold:
             return MODE_HOLD
         if self.step_left is not None:

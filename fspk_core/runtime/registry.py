@@ -45,6 +45,8 @@ ENTRY_POINT_GROUP = "fspk.plugins"
 
 # The seven sections of the report in the order of Table 3.2.
 SECTIONS = ("airframe", "cockpit", "engine", "gear", "aero", "instruments", "visual")
+# What `fspk run` starts for every scenario: the sections and the ROS view (fspk_ros).
+LAUNCHED = (*SECTIONS, "ros")
 
 _import_paths: list[str] = []
 

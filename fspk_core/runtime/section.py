@@ -358,7 +358,7 @@ class SectionNode(Node):
         structured ones as JSON text; read-only but the `tunable` ones, which a running
         graph may change (`ros2 param set`, set_parameters): applied at the next frame and
         published on `events`, so `fspk replay` applies them again at the same frame."""
-        from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+        from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, ParameterType
         self._tunable = set(tunable)
         for name, value in options.items():
             if isinstance(value, bool):
@@ -370,9 +370,14 @@ class SectionNode(Node):
             else:
                 kind, value = ParameterType.PARAMETER_STRING, json.dumps(value, sort_keys=True)
             ro = name not in self._tunable
-            self.declare_parameter(name, value, ParameterDescriptor(
+            desc = ParameterDescriptor(
                 type=kind, read_only=ro, description=f"{self.model_cls.__name__} option "
-                f"{name}" + (" (fixed for the run)" if ro else " (changes at the next frame)")))
+                f"{name}" + (" (fixed for the run)" if ro else " (changes at the next frame)"))
+            if kind == ParameterType.PARAMETER_DOUBLE and name.endswith("_s"):
+                # seconds: >= 0, as the scenario's options (check_options)
+                desc.floating_point_range = [FloatingPointRange(from_value=0.0,
+                                                                to_value=1.0e9)]
+            self.declare_parameter(name, value, desc)
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
     def _on_set_parameters(self, params):
