@@ -12,7 +12,8 @@ import numpy as np
 
 from fspk_core.data.aircraft import Constants
 from fspk_core.numerics.integrators import AB2
-from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec, flag_values
+from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, flag_values,
+                                      number, switch)
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import KT
 
@@ -57,11 +58,12 @@ class AirframeModel(SectionModel):
     def check_command(self, kind, args):
         super().check_command(kind, args)
         if kind == "wind":
-            for key in ("north_kt", "west_kt", "down_kt", "gust_kt", "sigma_u"):
-                if not np.isfinite(args.get(key, 0.0)):
-                    raise CommandError(f"wind: {key} must be finite, got {args[key]}")
-            if args.get("sigma_u", 0.0) < 0 or args.get("sigma_u", 0.0) > 20:
-                raise CommandError(f"wind: sigma_u must be in [0, 20] m/s, got {args['sigma_u']}")
+            for key, most in (("north_kt", 200.0), ("west_kt", 200.0), ("down_kt", 50.0),
+                              ("gust_kt", 100.0)):
+                number(f"wind: {key}", args.get(key, 0.0), -most, most)
+            number("wind: sigma_u [m/s]", args.get("sigma_u", 0.0), 0.0, 20.0)
+            for key in ("gust_x", "gust_y", "gust_z"):
+                switch(f"wind: {key}", args.get(key, False))
         elif kind == "trim":
             InitialValues.from_request(args)       # raises CommandError naming the field
 

@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from fspk_core.data.aircraft import Constants, load_tables
-from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, number,
+                                      switch)
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import DEG
 
@@ -23,6 +24,9 @@ PULSE_UNITS = {"column": "deg", "wheel": "deg", "pedal": "cm", "throttle": "%", 
                "speedbrake": "deg", "flap": "deg", "stabilizer": "deg", "elevator": "deg",
                "aileron": "deg", "rudder": "deg"}
 STEP_WIDTH_S = 10.0               # T:PLS above this makes a step (§8.4)
+# the largest pulse a command may ask for, by unit (a full control travel and more)
+PULSE_LIMITS = {"deg": 90.0, "cm": 20.0, "%": 100.0}
+PULSE_MAX_WIDTH_S = 600.0
 LAMP_THROTTLE_PCT, LAMP_ELEVATOR, LAMP_STABILIZER = 2.0, 0.5 * DEG, 0.2 * DEG  # (§8.5 (vi))
 CHANNELS = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator",
             "aileron", "rudder")
@@ -68,15 +72,26 @@ class CockpitModel(SectionModel):
     def check_command(self, kind, args):
         super().check_command(kind, args)
         if kind == "flags":
-            self.flags.check(list(args.get("names", [])), list(args.get("values", [])))
+            names, values = args.get("names", []), args.get("values", [])
+            if not isinstance(names, (list, tuple)) or not isinstance(values, (list, tuple)) \
+                    or not all(isinstance(n, str) for n in names):
+                raise CommandError(f"flags: names (text) and values: two lists, got {names!r}, "
+                                   f"{values!r}")
+            self.flags.check(list(names), list(values))
         elif kind == "pulse":
             k = args.get("kind")
-            if k not in PULSE_KINDS:
+            if isinstance(k, bool) or not isinstance(k, int) or k not in PULSE_KINDS:
                 raise CommandError(f"pulse: kind (K:PLS) must be 1..11 {PULSE_KINDS}, got {k!r}")
-            a, w = args.get("amplitude"), args.get("width_s")
-            if not np.isfinite(a) or not np.isfinite(w) or w <= 0:
-                raise CommandError(f"pulse: amplitude must be finite and width_s > 0, got "
-                                   f"{a!r}, {w!r}")
+            unit = PULSE_UNITS[PULSE_KINDS[k]]
+            limit = PULSE_LIMITS[unit]
+            number(f"pulse: amplitude [{unit}] for kind {k} ({PULSE_KINDS[k]})",
+                   args.get("amplitude"), -limit, limit)
+            w = number("pulse: width_s", args.get("width_s"), 0.0, PULSE_MAX_WIDTH_S)
+            if w <= 0:
+                raise CommandError(f"pulse: width_s must be > 0, got {w!r}")
+        elif kind == "engage":
+            for key in ("scas", "dcs"):
+                switch(f"engage: {key}", args.get(key, False))
 
     def apply_command(self, kind, args):
         if kind == "flags":

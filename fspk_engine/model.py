@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from fspk_core.data.aircraft import Constants, load_tables
-from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
+from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec, switch
 from fspk_core.contract.protocol import InputSpec
 
 MAX_ENGINES = 4
@@ -61,7 +61,8 @@ class EngineModel(SectionModel):
         e = args.get("engine")
         if isinstance(e, bool) or not isinstance(e, int) or not 1 <= e <= self.n_e:
             raise CommandError(f"engine_failure: engine must be 1..{self.n_e}, got {e!r}")
-        if args.get("fail", True) and np.any((self.failed != 0) & (self.failed != e)):
+        if switch("engine_failure: fail", args.get("fail", True)) and np.any(
+                (self.failed != 0) & (self.failed != e)):
             raise CommandError("engine_failure: one engine out at a time (the aero data "
                                "describe one engine inoperative); relight the other first")
 

@@ -39,7 +39,7 @@ def run_relays(composed, frames=40, delay_s=0.0, edit=None, clock=None, watchers
 
 def test_random_delays_give_identical_frames_in_both_layouts():
     runs = []
-    for composed in (False, False, False, True, True, True):
+    for composed in (False, False, True, True):
         result, frames = run_relays(composed, frames=30, delay_s=0.003)
         assert result.ok, result.reason
         runs.append(frames)

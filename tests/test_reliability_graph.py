@@ -36,12 +36,16 @@ def runs(tmp_path_factory):
     os.environ["ROS_DOMAIN_ID"] = str(private_domain())
     base = tmp_path_factory.mktemp("runs")
     made = {}
-    for name, extra in (("a", []), ("c", ["--composed"]),
-                        ("fa", ["--fixed-point"]), ("fc", ["--fixed-point", "--composed"])):
-        fspk("run", SCENARIO, "--duration", "13", "--no-plots", "--out", str(base / name), *extra)
+    # 13 s (the engine fails at 12 s) end before the landing: the run completes, its landing
+    # checks cannot pass; the fixed-point pair flies 6 s
+    for name, seconds, extra in (("a", 13, []), ("c", 13, ["--composed"]),
+                                 ("fa", 6, ["--fixed-point"]),
+                                 ("fc", 6, ["--fixed-point", "--composed"])):
+        fspk("run", SCENARIO, "--duration", str(seconds), "--no-plots", "--out",
+             str(base / name), *extra)
         summary = json.loads((base / name / "summary.json").read_text())
-        # 13 s end before the landing: the run completes, its landing checks cannot pass
-        assert summary["run_frames"] == 650 and summary["reason"].startswith("failed checks")
+        assert summary["run_frames"] == seconds * 50
+        assert summary["reason"].startswith("failed checks")
         made[name] = base / name
     return made
 

@@ -80,6 +80,21 @@ def tuned_run(tmp_path_factory):
         answers["set"] = call("/fspk/wing_leveler", lambda c: c.set_parameters(
             [Parameter("k_phi", Parameter.Type.DOUBLE, 0.0),
              Parameter("k_p", Parameter.Type.DOUBLE, 0.0)]))
+        # bad service requests while it flies (issue #22's): refused, the run goes on
+        from fspk_msgs.srv import Pulse, Wind
+        for name, srv, request in (
+                ("pulse", Pulse, Pulse.Request(kind=10, amplitude=1e12, width_s=1.0)),
+                ("wind_frame", Wind, Wind.Request(north_kt=5.0, frame=2**63)),
+                ("wind_speed", Wind, Wind.Request(north_kt=1e9))):
+            client = node.create_client(srv, {"pulse": "/fspk/cockpit/pulse"}.get(
+                name, "/fspk/airframe/wind"))
+            assert client.wait_for_service(timeout_sec=30)
+            for _ in range(600):             # until the section has its aircraft data
+                future = client.call_async(request)
+                executor.spin_until_future_complete(future, timeout_sec=30)
+                answers[name] = future.result()
+                if "not ready" not in answers[name].message:
+                    break
     finally:
         executor.remove_node(node)
         node.destroy_node()
@@ -112,6 +127,19 @@ def test_parameters_are_listed_set_in_a_run_refused_and_replayed(tuned_run, tmp_
     r = subprocess.run([BIN / "fspk", "replay", str(out), "--inputs", "--no-plots", "--out",
                         str(tmp_path / "re")], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "identical" in r.stdout, r.stdout + r.stderr
+
+
+@TUNED_GROUP
+@TUNED_GROUP
+def test_bad_service_requests_are_refused_and_the_run_goes_on(tuned_run):
+    out, answers, summary = tuned_run
+    assert not answers["pulse"].ok and "amplitude" in answers["pulse"].message
+    assert not answers["wind_frame"].ok and "ahead" in answers["wind_frame"].message
+    assert not answers["wind_speed"].ok and "north_kt" in answers["wind_speed"].message
+    assert summary["run_frames"] == 400 and summary["ok"] is not None
+    assert not [e for e in summary["events"] if e["kind"] in ("pulse", "wind")
+                and e["frame"] > 100 and e["source"] in ("cockpit", "airframe")
+                and e["detail"].get("amplitude", 0) > 90]
 
 
 @TUNED_GROUP

@@ -128,7 +128,20 @@ def cmd_run(args):
           + (f"\n  plots: {out / 'plots'}/" if summary.get("plots") else ""))
     if status:
         print(f"fspk: run failed: {summary['reason']}", file=sys.stderr)
+        _print_log_tail(out, summary.get("culprit"))
     return status
+
+
+def _print_log_tail(out: Path, culprit: str | None, lines: int = 6):
+    """The last lines of the culprit's log (a node that died or raised), and where it is."""
+    log = out / "logs" / f"{culprit}.log" if culprit else None
+    if log is None or not log.exists():
+        return
+    tail = [ln for ln in log.read_text(errors="replace").splitlines() if ln.strip()][-lines:]
+    if tail:
+        print(f"  last lines of {log}:", file=sys.stderr)
+        for ln in tail:
+            print(f"    {ln}", file=sys.stderr)
 
 
 def _check_namespace(ns: str):

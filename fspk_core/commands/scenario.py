@@ -181,7 +181,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     external = _external(where, doc.get("external", []) or [],
                          {p["name"] for p in plugins})
     events = []
-    for i, e in enumerate(doc.get("events", []) or []):
+    for i, e in enumerate(_list(where, doc, "events")):
         loc = f"{where}: events[{i}]"
         if not isinstance(e, dict) or "t" not in e:
             raise ScenarioError(f"{loc}: needs t (s from the first RUN frame) and one command")
@@ -195,7 +195,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
         args = _command(loc, cmds[0], e[cmds[0]])
         events.append(Event(float(t), section, kind, args))
     checks = []
-    for i, c in enumerate(doc.get("checks", []) or []):
+    for i, c in enumerate(_list(where, doc, "checks")):
         loc = f"{where}: checks[{i}]"
         if not isinstance(c, dict) or c.get("metric") not in METRICS:
             raise ScenarioError(f"{loc}: metric must be one of {', '.join(METRICS)}")
@@ -224,6 +224,13 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
                                     key=lambda ev: ev.t), checks, runway, instruments,
                     int(doc.get("max_trim_frames", 3000)), external,
                     _site(where, doc.get("site", {}) or {}))
+
+
+def _list(where, doc: dict, key: str) -> list:
+    v = doc.get(key, []) or []
+    if not isinstance(v, list):
+        raise ScenarioError(f"{where}: {key}: a list, got {v!r}")
+    return v
 
 
 def _finite(v) -> bool:

@@ -48,6 +48,24 @@ class CommandError(ValueError):
     """A command (service request, scenario event) the model refuses; says why."""
 
 
+def number(what: str, v, lo: float = -np.inf, hi: float = np.inf) -> float:
+    """A command's argument that must be a finite number in [lo, hi]; CommandError naming
+    it otherwise."""
+    if (isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.integer,
+                                                               np.floating))
+            or not np.isfinite(v) or not lo <= v <= hi):
+        bounds = f" in [{lo:g}, {hi:g}]" if np.isfinite(lo) or np.isfinite(hi) else ""
+        raise CommandError(f"{what} must be a finite number{bounds}, got {v!r}")
+    return float(v)
+
+
+def switch(what: str, v) -> bool:
+    """A command's argument that must be true or false."""
+    if not isinstance(v, (bool, np.bool_)):
+        raise CommandError(f"{what} must be true or false, got {v!r}")
+    return bool(v)
+
+
 class SectionModel(abc.ABC):
     """One computation section of FSPK-I.
 

@@ -20,8 +20,29 @@ def _die_with_parent():
         pass
 
 
+def _watchdog(stop: list, parent: int | None):
+    """End the process 3 s after a SIGTERM it has not honoured, or after its launcher is
+    gone: an executor's wait can spin in C++ without returning to Python once its DDS peers
+    vanish (seen after a SIGKILLed launcher: an orphan busy at half a core), and then no
+    Python signal handler runs. A thread of its own still does."""
+    import os
+    import threading
+    import time
+
+    def watch():
+        since = None
+        while True:
+            time.sleep(0.5)
+            gone = parent is not None and os.getppid() != parent
+            if since is None and (stop or gone):
+                since = time.monotonic()
+            if since is not None and time.monotonic() - since > 3.0:
+                os._exit(0 if stop and not gone else 1)
+    threading.Thread(target=watch, name="fspk-watchdog", daemon=True).start()
+
+
 def serve(kind: str, participant: str, namespace: str, options: dict, *, join=False,
-          rejoin=False, on_joined=None):
+          rejoin=False, on_joined=None, parent: int | None = None):
     """Make the node and spin it until SIGTERM/SIGINT or the clock's end of the run;
     returns (the node, whether a signal stopped it). on_joined(node) is called once the
     node is on the roster (join)."""
@@ -33,6 +54,7 @@ def serve(kind: str, participant: str, namespace: str, options: dict, *, join=Fa
     stop = []
     old = {s: signal.signal(s, lambda *_: stop.append(1)) for s in (signal.SIGINT,
                                                                     signal.SIGTERM)}
+    _watchdog(stop, parent)
     node = factory(kind)(namespace, participant, options, None)
     if join:
         node.join()
@@ -62,8 +84,10 @@ def serve(kind: str, participant: str, namespace: str, options: dict, *, join=Fa
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     kind, participant, namespace, options = argv[0], argv[1], argv[2], json.loads(argv[3])
+    import os
+    parent = os.getppid()
     _die_with_parent()
-    serve(kind, participant, namespace, options, rejoin="--rejoin" in argv[4:])
+    serve(kind, participant, namespace, options, rejoin="--rejoin" in argv[4:], parent=parent)
 
 
 if __name__ == "__main__":

@@ -28,6 +28,8 @@ from fspk_core.contract.protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, 
 from fspk_core.runtime.topics import TOPICS, full, scoped, topic_frame
 
 FRAME_INPUT = InputSpec("frame", "frame", 0)
+# how far ahead a service request may schedule its command (5.5 h at 50 Hz)
+MAX_FRAMES_AHEAD = 1_000_000
 
 
 class SectionNode(Node):
@@ -414,6 +416,9 @@ class SectionNode(Node):
                 raise CommandError(f"{self.participant} is not ready (no aircraft constants)")
             if frame < self.next_k:
                 raise CommandError(f"frame {frame} is already computed (next: {self.next_k})")
+            if frame > self.next_k + MAX_FRAMES_AHEAD:
+                raise CommandError(f"frame {frame} is more than {MAX_FRAMES_AHEAD} frames "
+                                   f"ahead of the next ({self.next_k}); 0 = the next frame")
             self.model.check_command(svc.kind, args)
         except CommandError as e:
             resp.ok, resp.message = False, str(e)
