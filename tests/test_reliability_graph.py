@@ -2,6 +2,7 @@
 import json
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -178,7 +179,7 @@ def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path, start
     wait_for_bytes(tmp_path / "abort" / "run" / "run.mcap", 2_000_000)
     os.kill(node_pid(p, "gear"), signal.SIGKILL)
     out, err = p.communicate(timeout=120)
-    assert p.returncode == 1 and "gear: process exited with status -9" in err
+    assert p.returncode == 1 and "gear: process exited with status -9 at frame " in err
     s = json.loads((tmp_path / "abort" / "summary.json").read_text())
     assert s["culprit"] == "gear" and not s["ok"]
     assert len(load_recording(tmp_path / "abort").frames["gear/loads"]) == s["frames"]
@@ -203,7 +204,8 @@ def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs,
             time.sleep(0.1)
     _, err = p.communicate(timeout=240)
     for victim in ("airframe", "cockpit"):
-        assert f"{victim}: process exited with status -9; restarting it" in err
+        assert re.search(f"{victim}: process exited with status -9 at frame \\d+ .*; "
+                         f"restarting it", err), err
     s = json.loads((out / "summary.json").read_text())
     assert s["run_frames"] == 650, s["reason"]
     assert s["restarts"] == {"airframe": 1, "cockpit": 1}

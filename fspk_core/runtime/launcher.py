@@ -137,7 +137,9 @@ class Launcher:
             code = proc.poll()
             if code is None or self.clock.finished:
                 continue
-            text = f"{name}: process exited with status {code}"
+            done = self.clock.done_upto.get(name, -1)
+            text = (f"{name}: process exited with status {code} at frame {done + 1} (its last "
+                    f"completed: {done})")
             count = self.clock.result.restarts.get(name, 0)
             if self.clock_cfg.policy == "abort" or count >= self.restarts:
                 self.clock._diagnose(2, text, [name])
