@@ -1,4 +1,5 @@
-"""The ecosystem view as a participant: each frame, /tf (odom -> base_link and the moving
+"""The ecosystem view as a participant: at config/ros.yaml's publish rate (on frames whose
+index is a multiple of the frame rate over it), /tf (odom -> base_link and the moving
 joints), `odom` (nav_msgs/Odometry), `fix` (sensor_msgs/NavSatFix) and `joint_states`,
 stamped with the frame's simulated time; once, /tf_static (map -> runway_ned, map -> odom,
 the fixed joints) and `robot_description` (the URDF). docs/visualise.md."""
@@ -78,9 +79,10 @@ class EcosystemNode(SectionNode):
          tf.transform.rotation.w) = (float(v) for v in q)
         return tf
 
-    def after_frame(self, k: int, t_ns: int):
+    def after_frame(self, frame, t_ns: int):
         view = self.model.view
-        if not view:
+        every = max(1, int(round(1.0 / (self.model.s["publish_rate_hz"] * frame.dt))))
+        if not view or frame.k % every:
             return
         _, odometry, joint_state, nav_sat_fix, _, tf_message = self._msgs
         sec, nanosec = divmod(t_ns, 1_000_000_000)

@@ -318,15 +318,15 @@ class SectionNode(Node):
             return
         for topic, raw in encoded:
             self._pub[topic].publish(raw)
-        self.after_frame(k, t_ns)
+        self.after_frame(frame, t_ns)
         if self.checkpointing:
             self._recent[k] = encoded
             self._recent.pop(k - MAX_WINDOW - 1, None)
             self._checkpoint(k)
         self._send_done(k, time.perf_counter() - start, overflows, end)
 
-    def after_frame(self, k: int, t_ns: int):
-        """Called once frame k's outputs are out, before its Done: a node that publishes
+    def after_frame(self, frame: FrameInfo, t_ns: int):
+        """Called once a frame's outputs are out, before its Done: a node that publishes
         more than its model's topics (fspk_ros: standard messages) does it here."""
 
     def _input_values(self, inp: InputSpec, raw, k: int):
