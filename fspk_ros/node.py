@@ -71,8 +71,8 @@ class EcosystemNode(SectionNode):
 
     def _transform(self, t_ns, parent, child, t, q):
         tf = self._msgs[0]()
-        tf.header.stamp.sec, tf.header.stamp.nanosec = divmod(int(t_ns), 1_000_000_000)
-        tf.header.frame_id, tf.child_frame_id = parent, child
+        ros.stamp(tf.header, t_ns, parent)
+        tf.child_frame_id = child
         tf.transform.translation.x, tf.transform.translation.y, tf.transform.translation.z = (
             float(v) for v in t)
         (tf.transform.rotation.x, tf.transform.rotation.y, tf.transform.rotation.z,
@@ -85,7 +85,6 @@ class EcosystemNode(SectionNode):
         if not view or frame.k % every:
             return
         _, odometry, joint_state, nav_sat_fix, _, tf_message = self._msgs
-        sec, nanosec = divmod(t_ns, 1_000_000_000)
         tfs = [self._transform(t_ns, self.f["odom"], self.f["base_link"], view["position"],
                                view["orientation"])]
         angles = dict(zip(JOINTS, view["joints"]))
@@ -95,8 +94,8 @@ class EcosystemNode(SectionNode):
                                        t, quaternion(r)))
         self.tf_pub.publish(tf_message(transforms=tfs))
         od = odometry()
-        od.header.stamp.sec, od.header.stamp.nanosec = sec, nanosec
-        od.header.frame_id, od.child_frame_id = self.f["odom"], self.f["base_link"]
+        ros.stamp(od.header, t_ns, self.f["odom"])
+        od.child_frame_id = self.f["base_link"]
         p, q = view["position"], view["orientation"]
         od.pose.pose.position.x, od.pose.pose.position.y, od.pose.pose.position.z = map(float, p)
         (od.pose.pose.orientation.x, od.pose.pose.orientation.y, od.pose.pose.orientation.z,
@@ -106,14 +105,12 @@ class EcosystemNode(SectionNode):
         tw.angular.x, tw.angular.y, tw.angular.z = map(float, view["angular"])
         self.odom_pub.publish(od)
         fix = nav_sat_fix()
-        fix.header.stamp.sec, fix.header.stamp.nanosec = sec, nanosec
-        fix.header.frame_id = self.f["base_link"]
+        ros.stamp(fix.header, t_ns, self.f["base_link"])
         fix.status.status, fix.status.service = 0, 1          # a fix, GPS
         fix.latitude, fix.longitude, fix.altitude = view["fix"]
         self.fix_pub.publish(fix)
         js = joint_state()
-        js.header.stamp.sec, js.header.stamp.nanosec = sec, nanosec
-        js.header.frame_id = self.f["base_link"]
+        ros.stamp(js.header, t_ns, self.f["base_link"])
         js.name = [self._prefix + n for n in JOINTS]
         js.position = [float(v) for v in view["joints"]]
         self.joint_pub.publish(js)

@@ -6,6 +6,7 @@ the roster (at frame 0 when the run expects it), computes every frame in lockste
 from __future__ import annotations
 
 from fspk_core.commands.scenario import ScenarioError, check_options
+from fspk_core.contract.protocol import valid_participant
 from fspk_core.runtime.registry import (PluginError, SECTION_KINDS, is_plugin, participant_spec,
                                         plugin_class)
 
@@ -32,7 +33,7 @@ def resolve(kind: str, participant: str | None, options: dict) -> str:
             participant_spec(kind, name, options)
     except (PluginError, ScenarioError) as e:
         raise NodeError(str(e)) from None
-    if not name or not name.replace("_", "").isalnum():
+    if not valid_participant(name):
         raise NodeError(f"--participant: letters, digits and _ only, got {name!r}")
     return name
 

@@ -11,6 +11,7 @@ from pathlib import Path
 
 from fspk_core.data.files import read_document
 from fspk_core.contract.model import CommandError
+from fspk_core.contract.protocol import valid_participant
 
 KNOWN = {"name", "description", "aircraft", "dt", "duration_s", "seed", "seeds", "initial",
          "flags", "wind", "pilot", "plugins", "events", "checks", "runway", "instruments",
@@ -293,7 +294,7 @@ def _instruments(where, overrides) -> dict:
 
 
 def _participant_name(loc: str, name, taken: set) -> str:
-    if not isinstance(name, str) or not name or not name.replace("_", "").isalnum():
+    if not valid_participant(name):
         raise ScenarioError(f"{loc}.name: letters, digits and _ only, got {name!r}")
     if name in RESERVED_NAMES or name in taken:
         raise ScenarioError(f"{loc}.name: {name!r} is taken (by "

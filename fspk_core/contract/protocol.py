@@ -25,6 +25,11 @@ class ProtocolError(ValueError):
     """A participant graph or a message that breaks the frame protocol."""
 
 
+def valid_participant(name) -> bool:
+    """A roster name: letters, digits and _ (it names a ROS node and a status too)."""
+    return isinstance(name, str) and bool(name) and name.replace("_", "").isalnum()
+
+
 @dataclass(frozen=True)
 class InputSpec:
     """One input of a participant: a topic (relative to the aircraft namespace) and its lag."""

@@ -17,7 +17,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from fspk_core.runtime import ros
 from fspk_core.recording.bag import BagWriter, topic_types
-from fspk_core.runtime.cdr import codec, done, frame_of
+from fspk_core.runtime.cdr import Ticks, done, frame_of
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
 from fspk_core.runtime.topics import (TOPICS, clock_topic, full, profile_of, scoped,
                                       topic_frame, topic_type)
@@ -65,6 +65,7 @@ class RecorderNode(Node):
         # test kit's mocks); the topics of any other that joins are added. None: no joiners.
         self.launched = launched
         self.roster_version = 0
+        self._ticks = Ticks()
         types = topic_types(namespace)
         for inp in self.spec.inputs:
             self._subscribe_gated(inp.topic)
@@ -163,8 +164,9 @@ class RecorderNode(Node):
     def _warn(self, text: str, topic: str):
         self.get_logger().warning(text)
         arr = DiagnosticArray()
-        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name=scoped(self.ns, "recorder"), message=text,
-                              hardware_id="fspk")
+        ros.stamp(arr.header, self.last_t_ns, topic_frame(self.ns, "events"))
+        st = DiagnosticStatus(level=DiagnosticStatus.WARN, name=scoped(self.ns, "recorder"),
+                              message=text, hardware_id="fspk")
         st.values = [KeyValue(key="topic", value=topic)]
         arr.status = [st]
         self._diag_pub.publish(arr)
@@ -184,7 +186,7 @@ class RecorderNode(Node):
             k = self.next_k
             got = self.gate.take(k)
             frame_raw = got["frame"]
-            t_ns = self._frame_time(frame_raw)
+            t_ns = self._frame_time(k, frame_raw)
             self.last_t_ns = t_ns
             for topic_ in self.order:
                 raw_ = got[topic_]
@@ -200,11 +202,11 @@ class RecorderNode(Node):
 
     def _roster_current(self, k: int) -> bool:
         """Frame k's tick names its roster: a topic that joined with it is waited for."""
-        f = codec("fspk_msgs/msg/Frame").values(self.gate.held("frame", k))
-        return f["roster_version"] <= self.roster_version
+        return (self._ticks.values(k, self.gate.held("frame", k))["roster_version"]
+                <= self.roster_version)
 
-    def _frame_time(self, raw: bytes) -> int:
-        f = codec("fspk_msgs/msg/Frame").values(raw)
+    def _frame_time(self, k: int, raw: bytes) -> int:
+        f = self._ticks.values(k, raw)
         self._dt_ns = int(round(f["dt"] * 1e9))
         return f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
 

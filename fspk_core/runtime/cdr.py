@@ -315,6 +315,20 @@ def codec(type_name: str) -> Codec:
     return Codec(type_name)
 
 
+class Ticks:
+    """Each tick's Frame decoded once: a node reads its roster version before computing the
+    frame and its time and mode while computing it."""
+
+    def __init__(self):
+        self._codec = codec("fspk_msgs/msg/Frame")
+        self._k, self._values = None, None
+
+    def values(self, k: int, raw: bytes) -> dict:
+        if k != self._k:
+            self._k, self._values = k, self._codec.values(raw)
+        return self._values
+
+
 def done(frame: int, participant: str, compute_s: float = 0.0, overflows: int = 0,
          error: str = "", end: str = "", *, stamp_ns: int = 0, frame_id: str = "") -> bytes:
     """A participant's Done of a frame (DESIGN §2), encoded."""

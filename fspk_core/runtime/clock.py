@@ -22,7 +22,7 @@ from rosgraph_msgs.msg import Clock
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
 from fspk_core.contract.protocol import (DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
-                       READY, ProtocolError)
+                       READY, ProtocolError, valid_participant)
 from fspk_core.runtime.topics import clock_topic, full, scoped, topic_frame
 
 
@@ -282,7 +282,7 @@ class ClockNode(Node):
 
     def _join_refusal(self, name: str, provides: list[str]) -> str:
         """Why a join is refused ("" if it is not): names participant and topic."""
-        if not name or "/" in name or not name.replace("_", "").isalnum():
+        if not valid_participant(name):
             return f"participant name {name!r}: letters, digits and _ only"
         if name in self.roster:
             return f"{name!r} is already on the roster (participant names are unique)"
@@ -526,9 +526,8 @@ class ClockNode(Node):
             self._finish(False, f"{text} (policy abort)", late[0])
 
     def _stamp(self, header):
-        """Simulated time, as every stamp of the graph, in the aircraft's earth frame."""
-        header.stamp.sec, header.stamp.nanosec = divmod(self._last_t_ns, 1_000_000_000)
-        header.frame_id = self._world
+        """The simulated time of the last frame, in the aircraft's earth frame."""
+        ros.stamp(header, self._last_t_ns, self._world)
 
     def _heartbeat(self, completed: int):
         """Every second of simulated time: each participant OK, with its frame rate (per

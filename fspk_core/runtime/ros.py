@@ -40,6 +40,12 @@ def node_options(namespace: str) -> dict:
             "cli_args": [] if clock == "/clock" else ["--ros-args", "-r", f"/clock:={clock}"]}
 
 
+def stamp(header, t_ns: int, frame_id: str):
+    """A std_msgs/Header at simulated time t_ns in a named frame (every stamp of the graph)."""
+    header.stamp.sec, header.stamp.nanosec = divmod(int(t_ns), 1_000_000_000)
+    header.frame_id = frame_id
+
+
 def wall_timer(node, period_s: float, callback):
     """A timer on wall time: the nodes' own clocks follow /clock, which stands still before
     the first frame and in HOLD, while start-up, deadlines and pacing must not."""

@@ -20,7 +20,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.runtime.cdr import CodecError, codec, done, frame_of
+from fspk_core.runtime.cdr import CodecError, Ticks, codec, done, frame_of
 from fspk_core.numerics.fixed_point import FieldQuantizer
 from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, drain,
                                       non_finite)
@@ -59,6 +59,7 @@ class SectionNode(Node):
         self.ended: str | None = None  # the clock announced the end of the run (why)
         self.checkpointing = False
         self.rejected = 0
+        self._tunable: set[str] = set()     # options a running graph may change
         self.error: str | None = None
         self._scheduled: dict[int, list[tuple[str, dict]]] = {}
         self._run_scheduled: dict[int, list[tuple[str, dict]]] = {}
@@ -82,6 +83,7 @@ class SectionNode(Node):
         self._frame_ids = {t: topic_frame(namespace, t) for t in (*model_cls.outputs,
                                                                    *model_cls.lagged_outputs)}
         self._world = topic_frame(namespace, "events")
+        self._ticks = Ticks()
         self._t_ns = 0                # simulated time of the frame last computed
         for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
             cls = ros.msg_class(TOPICS[topic])
@@ -264,13 +266,13 @@ class SectionNode(Node):
     def _roster_current(self, k: int) -> bool:
         """Frame k's tick names the roster it goes with; a join just before it may still be
         on its way here (another topic), and with it the first frame of an optional input."""
-        needed = self._codec["frame"].values(self.gate.held("frame", k))["roster_version"]
-        return needed <= self.roster_version
+        tick = self._ticks.values(k, self.gate.held("frame", k))
+        return tick["roster_version"] <= self.roster_version
 
     def _compute(self, k: int):
         start = time.perf_counter()
         got = self.gate.take(k)
-        f = self._codec["frame"].values(got.pop("frame"))
+        f = self._ticks.values(k, got.pop("frame"))
         dt_ns = int(round(f["dt"] * 1e9))
         frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
                           fixed_point=f["fixed_point"], run_frame=f["run_frame"])
@@ -398,7 +400,7 @@ class SectionNode(Node):
         return SetParametersResult(successful=True)
 
     def _parameter_refusal(self, p) -> str:
-        if p.name not in getattr(self, "_tunable", ()):
+        if p.name not in self._tunable:
             return f"{p.name} cannot change during a run"
         # (the type: rclpy refuses another than the descriptor's, naming both)
         if isinstance(p.value, float) and not np.isfinite(p.value):
@@ -434,8 +436,7 @@ class SectionNode(Node):
 
     def _event(self, k: int, kind: str, args: dict):
         ev = self._event_cls()
-        ev.header.stamp.sec, ev.header.stamp.nanosec = divmod(self._t_ns, 1_000_000_000)
-        ev.header.frame_id = self._world
+        ros.stamp(ev.header, self._t_ns, self._world)
         ev.frame, ev.source, ev.kind = k, self.participant, kind
         ev.detail = json.dumps(args, sort_keys=True)
         self._event_pub.publish(ev)
@@ -450,8 +451,7 @@ class SectionNode(Node):
 
     def _diagnose(self, level, text: str, topics, field: str = ""):
         arr = DiagnosticArray()
-        arr.header.stamp.sec, arr.header.stamp.nanosec = divmod(self._t_ns, 1_000_000_000)
-        arr.header.frame_id = self._world
+        ros.stamp(arr.header, self._t_ns, self._world)
         st = DiagnosticStatus(level=level, name=scoped(self.ns, self.participant), message=text,
                               hardware_id="fspk")
         st.values = [KeyValue(key="topic", value=",".join(topics)),
