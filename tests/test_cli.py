@@ -13,7 +13,7 @@ def fspk(*args):
 
 def test_help_lists_the_commands():
     out = fspk("--help").stdout
-    for cmd in ("run", "trim", "atmosphere", "check", "gyro-horizon"):
+    for cmd in ("run", "trim", "atmosphere", "check", "gyro-horizon", "report", "batch"):
         assert cmd in out
 
 
@@ -64,3 +64,17 @@ def test_bad_scenario_exits_2_naming_file_and_key(tmp_path):
     r = fspk("run", str(bad), "--out", str(tmp_path / "out"))
     assert r.returncode == 2 and "unknown key(s) speed" in r.stderr
     assert not (tmp_path / "out").exists()              # no node started
+
+
+def test_set_and_report_refuse_bad_input(tmp_path):
+    """--set takes only the batch's keys and finite numbers, checked like the file's own
+    values; fspk report needs a run's folder. Each exits 2 naming what, nothing started."""
+    scn = "config/scenarios/approach_engine_failure.yaml"
+    for item, words in (("initial.mass_kg=1", "KEY is one of"), ("initial.tas_kt=fast",
+                        "KEY=NUMBER"), ("wind.sigma_u=nan", "finite"),
+                        ("initial.flap_deg=200", "flap_deg")):
+        r = fspk("run", scn, "--set", item, "--out", str(tmp_path / "out"))
+        assert r.returncode == 2 and words in r.stderr, (item, r.stderr)
+    assert not (tmp_path / "out").exists()
+    r = fspk("report", str(tmp_path))
+    assert r.returncode == 2 and "not a run's folder" in r.stderr

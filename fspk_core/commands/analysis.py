@@ -131,6 +131,7 @@ def _ground_metrics(st, i, gear, ig, gspeed, runway, dt, glide_slope_x_m) -> dic
         m["first_contact_x_m"] = float(st["x_e"][i][td])
         m["first_contact_past_gs_m"] = float(st["x_e"][i][td] - glide_slope_x_m)
         m["first_contact_abs_y_m"] = float(abs(st["y_e"][i][td]))
+        m["first_contact_y_m"] = float(st["y_e"][i][td])
         m["first_contact_frame"] = int(st["frame"][i][td])
         mains = [first[1], first[2]]
         m["mains_first"] = bool(all(f is not None for f in mains)
@@ -141,6 +142,6 @@ def _ground_metrics(st, i, gear, ig, gspeed, runway, dt, glide_slope_x_m) -> dic
                                   and 0.0 <= x_end <= runway["length_m"]
                                   and abs(y_end) <= runway["half_width_m"])
     if m["stopped_on_runway"]:
-        m["stop_x_m"], m["stop_abs_y_m"] = x_end, abs(y_end)
+        m["stop_x_m"], m["stop_y_m"], m["stop_abs_y_m"] = x_end, y_end, abs(y_end)
     return m
 

@@ -18,11 +18,10 @@ import numpy as np
 from fspk_core.commands.analysis import metrics
 from fspk_core.contract.protocol import DEFAULT_WINDOW
 from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
-from fspk_core.commands.scenario import (Scenario, ScenarioError, glide_slope_x_m, plugins_of,
-                                         seeds_for)
+from fspk_core.commands.scenario import (OVERRIDABLE, Scenario, ScenarioError,
+                                         glide_slope_x_m, plugins_of, seeds_for)
 
-VARIABLE = {"initial.tas_kt", "initial.gamma_deg", "initial.h0_ft", "initial.x0_nm",
-            "initial.y0_m", "initial.flap_deg", "wind.sigma_u", "seed"}
+VARIABLE = {*OVERRIDABLE, "seed"}
 RECORD = {"airframe/state": ("phi", "theta", "psi", "q", "h", "x_e", "y_e", "x_e_dot",
                              "y_e_dot", "z_e_dot", "p", "r"),
           "airframe/air": ("alpha_ref_deg", "beta_ref_deg", "tas"),
@@ -44,6 +43,24 @@ def parse_vary(items: list[str], n: int) -> dict[str, np.ndarray]:
     return out
 
 
+def member_seed(scn: Scenario, vary: dict, i: int) -> int | None:
+    """Member i's turbulence seed (`fspk run --seed`); None: the file's own (member 0)."""
+    if "seed" in vary:
+        return int(vary["seed"][i])
+    return None if i == 0 else scn.seed + i
+
+
+def refly_command(scn: Scenario, vary: dict, i: int) -> str:
+    """The `fspk run` that flies member i alone, through the graph."""
+    import shlex
+    seed = member_seed(scn, vary, i)
+    cmd = ["fspk", "run", scn.path] + ([] if seed is None else ["--seed", str(seed)])
+    for key, values in vary.items():
+        if key != "seed":
+            cmd += ["--set", f"{key}={float(values[i])!r}"]
+    return shlex.join(cmd)
+
+
 def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
     """The CoreLoop of n members and their (initial values, seeds)."""
     from fspk_airframe.trim import InitialValues
@@ -61,9 +78,8 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
             if key.startswith("initial."):
                 iv = replace(iv, **{key.split(".", 1)[1]: float(values[i])})
         initials.append(iv)
-        seed = int(vary["seed"][i]) if "seed" in vary else scn.seed + i
-        seeds.append(scn.seeds if seed == scn.seed and "seed" not in vary and i == 0
-                     else seeds_for(seed))
+        seed = member_seed(scn, vary, i)
+        seeds.append(scn.seeds if seed is None else seeds_for(seed))
     models = section_models(c, initials, n, seeds=np.array(seeds, dtype=np.uint64),
                             flags=scn.flags, runway=scn.runway)
     by = {m.name: m for m in models}
@@ -81,8 +97,11 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
     return loop, initials, seeds
 
 
-def fly(loop: CoreLoop, scn: Scenario, record: bool = True):
-    """The graph's frame schedule in-process; returns per-topic (frames, N[, ...]) series."""
+def fly(loop: CoreLoop, scn: Scenario, record: bool = True, progress: bool = False):
+    """The graph's frame schedule in-process; returns per-topic (frames, N[, ...]) series.
+    `progress`: a bar of the RUN frames on a terminal (commands/progress)."""
+    from fspk_core.commands.progress import bar
+    shown = bar(scn.run_frames, "frame", f"batch of {loop.n}", enabled=progress)
     series = {t: {f: [] for f in fields} for t, fields in RECORD.items()} if record else None
     frames, modes = [], []
     run_left = scn.run_frames
@@ -98,6 +117,7 @@ def fly(loop: CoreLoop, scn: Scenario, record: bool = True):
         loop.frame(mode)
         if mode == MODE_RUN:
             run_left -= 1
+            shown.update(1)
         if record:
             frames.append(k)
             modes.append(mode)
@@ -105,6 +125,7 @@ def fly(loop: CoreLoop, scn: Scenario, record: bool = True):
                 vals = loop.get(t, k)
                 for f in fields:
                     series[t][f].append(vals[f])
+    shown.close()
     if not record:
         return None
     out = {"frame": {"frame": np.array(frames), "mode": np.array(modes)}}
@@ -134,11 +155,13 @@ def member_events(loop: CoreLoop):
     return crashes, limits
 
 
-def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
+def run_batch(scn: Scenario, n: int, vary: dict, out: Path, progress: bool = False,
+              command: str = "") -> dict:
+    """Fly the members, write batch.csv, batch.json, the pictures and report.html."""
     loop, initials, seeds = build(scn, n, vary)
     t0 = time.perf_counter()
     with np.errstate(all="ignore"):
-        series = fly(loop, scn)
+        series = fly(loop, scn, progress=progress)
     wall = time.perf_counter() - t0
     out.mkdir(parents=True, exist_ok=True)
     rows = []
@@ -156,7 +179,8 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
                "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bad is not None,
                "diverged_frame": bad[0] if bad else "", "diverged_field": bad[1] if bad else "",
                "crash": crash[1] if crash else "", "crash_frame": crash[0] if crash else "",
-               "limits": "; ".join(f"{what} (frame {k})" for k, what in limits.get(i, []))}
+               "limits": "; ".join(f"{what} (frame {k})" for k, what in limits.get(i, [])),
+               "refly": refly_command(scn, vary, i)}
         for ch in scn.checks:
             row[f"check:{ch.name}"] = ch.judge(m.get(ch.metric)) and bad is None and not crash
         row.update({k: v for k, v in m.items()})
@@ -174,5 +198,7 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path) -> dict:
                "frames": int(loop.k), "wall_s": wall,
                "aircraft_frames_per_s": n * loop.k / wall, "members_passing": passed,
                "members_crashed": crashed, "members_diverged": diverged}
+    from fspk_core.commands.report import write_batch_report
+    summary["report"] = str(write_batch_report(out, summary, rows, scn, gs_x, command))
     (out / "batch.json").write_text(json.dumps(summary, indent=2) + "\n")
     return summary

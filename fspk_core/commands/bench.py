@@ -68,24 +68,33 @@ def _jsbsim(steps: int) -> float:
     return steps / (time.perf_counter() - t0)
 
 
-def run_bench(quick: bool = False, log=print) -> dict:
+def run_bench(quick: bool = False, log=print, progress: bool = False) -> dict:
+    from fspk_core.commands.progress import bar
     frames = 100 if quick else 400
+    sizes = (1, 100) if quick else (1, 100, 1000, 10000)
+    seconds = 4.0 if quick else 20.0
+    shown = bar(2 + len(sizes) + 4, "stage", "bench", enabled=progress)
+    if not shown.disable:
+        log = shown.write          # the figures above the bar, not through it
     out = {"dt_s": DT}
     out["core_fps"] = _core(1, frames)
     log(f"core_fps                       {out['core_fps']:10.0f}")
+    shown.update(1)
     out["batch_aircraft_fps"] = {}
-    for n in ((1, 100) if quick else (1, 100, 1000, 10000)):
+    for n in sizes:
         f = max(10, frames // max(1, n // 100))
         out["batch_aircraft_fps"][str(n)] = _core(n, f)
         log(f"batch_aircraft_fps N={n:<6d}      {out['batch_aircraft_fps'][str(n)]:10.0f}")
-    seconds = 4.0 if quick else 20.0
+        shown.update(1)
     for fp in (False, True):
         suffix = "_fixed_point" if fp else ""
         for composed, key in ((True, "composed_fps"), (False, "graph_fps")):
             out[key + suffix] = _graph(composed, fp, seconds)
             log(f"{key + suffix:30s} {out[key + suffix]:10.0f}")
+            shown.update(1)
     out["jsbsim_steps_per_s"] = _jsbsim(20000 if quick else 100000)
     log(f"jsbsim_steps_per_s             {out['jsbsim_steps_per_s']:10.0f}")
+    shown.close()
     rtf = {k: v * DT for k, v in out.items()
            if k.endswith("_fps") and k != "batch_aircraft_fps"}
     rtf.update({f"batch_N{n}": v * DT for n, v in out["batch_aircraft_fps"].items()})
@@ -97,6 +106,6 @@ def run_bench(quick: bool = False, log=print) -> dict:
 
 
 def main(quick: bool = False) -> int:
-    out = run_bench(quick)
+    out = run_bench(quick, progress=True)
     print(json.dumps(out))
     return 0

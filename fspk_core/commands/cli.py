@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -81,10 +82,11 @@ def cmd_gyro(args):
 def cmd_run(args):
     from fspk_core.data.aircraft import DataError
     from fspk_core.commands.run import execute
-    from fspk_core.commands.scenario import ScenarioError, load_scenario
+    from fspk_core.commands.scenario import ScenarioError, load_scenario, parse_overrides
     from fspk_core.numerics.units import RAD2DEG
     try:
-        scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration)
+        scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration,
+                            overrides=parse_overrides(args.set))
         if args.params:
             from fspk_core.commands.params import apply_params_file
             apply_params_file(scn, args.params, args.namespace)
@@ -105,7 +107,7 @@ def cmd_run(args):
                                   join_timeout_s=args.join_timeout,
                                   allow_join=args.allow_late_join, isolated=args.isolated,
                                   log=lambda m: print(m, flush=True), plots=not args.no_plots,
-                                  namespace=args.namespace)
+                                  namespace=args.namespace, progress=not args.quiet)
     except (ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     tr = summary.get("trim", {})
@@ -125,7 +127,8 @@ def cmd_run(args):
         shown = f"{v:.3f}" if isinstance(v, float) else str(v)
         print(f"  check {'PASS' if ch['passed'] else 'FAIL'}: {ch['name']} = {shown}")
     print(f"  bag: {out / 'run.mcap'}\n  summary: {out / 'summary.json'}"
-          + (f"\n  plots: {out / 'plots'}/" if summary.get("plots") else ""))
+          + (f"\n  plots: {out / 'plots'}/" if summary.get("plots") else "")
+          + f"\n  report: {summary['report']}")
     if status:
         print(f"fspk: run failed: {summary['reason']}", file=sys.stderr)
         _print_log_tail(out, summary.get("culprit"))
@@ -200,6 +203,22 @@ def cmd_replay(args):
     return 0 if result["identical"] else 1     # a reproduction, whatever the checks say
 
 
+def cmd_report(args):
+    from fspk_core.commands.replay import ReplayError
+    from fspk_core.commands.report import rebuild_run_report
+    from fspk_core.commands.scenario import ScenarioError
+    from fspk_core.data.aircraft import DataError
+    run_dir = Path(args.dir)
+    if not (run_dir / "metadata.yaml").exists():
+        raise InputError(f"{run_dir}: not a run's folder (no metadata.yaml)")
+    try:
+        path = rebuild_run_report(run_dir)
+    except (ReplayError, ScenarioError, DataError) as e:
+        raise InputError(str(e)) from None
+    print(f"fspk: {path}")
+    return 0
+
+
 def cmd_bag_recover(args):
     from fspk_core.recording.recovery import RecoveryError, recover
     try:
@@ -222,13 +241,15 @@ def cmd_batch(args):
         scn = load_scenario(args.scenario, duration_s=args.duration)
         validate(scn)                     # every event against the aircraft, as fspk run
         vary = parse_vary(args.vary or [], args.n)
-        summary = run_batch(scn, args.n, vary, Path(args.out))
+        summary = run_batch(scn, args.n, vary, Path(args.out), progress=True,
+                            command=shlex.join(["fspk", *sys.argv[1:]]))
     except (ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     print(f"fspk: {summary['n']} aircraft x {summary['frames']} frames in "
           f"{summary['wall_s']:.1f} s ({summary['aircraft_frames_per_s']:.0f} aircraft-frames/s)"
           f"; {summary['members_passing']} pass every check, {summary['members_crashed']} "
-          f"crashed, {summary['members_diverged']} diverged -> {Path(args.out) / 'batch.csv'}")
+          f"crashed, {summary['members_diverged']} diverged -> {Path(args.out) / 'batch.csv'}"
+          f"\n  report: {summary['report']}")
     return 0
 
 
@@ -270,7 +291,14 @@ def build_parser():
                    help="plug-in options in ROS 2's parameters-file format")
     r.add_argument("--no-plots", action="store_true",
                    help="skip the plot sheets (bag and summary only)")
+    r.add_argument("--set", action="append", metavar="KEY=VALUE",
+                   help="set a scenario value (initial.tas_kt, wind.sigma_u, ...: the keys "
+                        "fspk batch --vary spreads); repeatable")
+    r.add_argument("--quiet", action="store_true", help="no status line while it flies")
     r.set_defaults(func=cmd_run)
+    rpt = sub.add_parser("report", help="rebuild a run's report.html from its bag")
+    rpt.add_argument("dir", help="the run's folder")
+    rpt.set_defaults(func=cmd_report)
     nd = sub.add_parser("node", help="run one participant that joins a running graph")
     nd.add_argument("kind", help="scas, dcs, pilot, a section, an fspk.plugins entry point, "
                                  "or module:Class (a SectionModel)")

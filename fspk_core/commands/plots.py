@@ -8,6 +8,7 @@ import numpy as np
 from fspk_core.numerics.units import KT, RAD2DEG
 
 LEG_NAMES = ("nose", "left main", "right main")
+SHEETS = ("longitudinal", "lateral", "engines", "gear", "instruments")   # the PNG files' names
 
 
 def _panel(ax, t, ys, labels, ylabel):

@@ -154,25 +154,33 @@ class ReplayPlan:
         return out
 
 
+def recorded_scenario(cfg: dict, folder: Path):
+    """The scenario a run_config recorded (its file's text, seed, duration and --set
+    values), its plug-ins findable where the run found them; written to folder/scenario.yaml."""
+    from fspk_core.commands.scenario import load_scenario
+    from fspk_core.runtime.registry import add_import_path
+    for folder_ in cfg.get("import_paths", ()):
+        add_import_path(folder_)
+    scenario_file = Path(folder) / "scenario.yaml"
+    scenario_file.write_text(cfg["scenario_yaml"])
+    scn = load_scenario(scenario_file, seed=cfg["seed"], duration_s=cfg["duration_s"],
+                        overrides=cfg.get("overrides"))
+    scn.path = cfg["scenario_path"]
+    return scn
+
+
 def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), composed=None,
            expect=(), join_timeout_s=60.0, log=print, plots=True):
     """Fly a recorded run again (inputs) or with `sections` played, with `expect`ed
     participants of the user's beside them; returns (status, summary, comparison with the
     recording)."""
     from fspk_core.commands.run import execute
-    from fspk_core.commands.scenario import load_scenario
     from fspk_core.commands.scenario import plugins_of
     from fspk_core.runtime.registry import LAUNCHED, SECTIONS
     rec = load_recording(bag_dir)
     cfg = rec.config
     out.mkdir(parents=True, exist_ok=True)
-    from fspk_core.runtime.registry import add_import_path
-    for folder in cfg.get("import_paths", ()):         # where its plug-ins were found
-        add_import_path(folder)
-    scenario_file = out / "scenario.yaml"
-    scenario_file.write_text(cfg["scenario_yaml"])
-    scn = load_scenario(scenario_file, seed=cfg["seed"], duration_s=cfg["duration_s"])
-    scn.path = cfg["scenario_path"]
+    scn = recorded_scenario(cfg, out)
     plugins = {p["name"]: p["kind"] for p in plugins_of(scn)}
     external = {n: topics for n, (first, topics) in rec.participants.items()
                 if n not in LAUNCHED and n not in plugins and n != "recorder"}

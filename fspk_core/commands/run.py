@@ -3,7 +3,9 @@ from __future__ import annotations
 
 import json
 import shutil
+import tempfile
 import time
+from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
@@ -108,9 +110,9 @@ def expected_participants(scn: Scenario, expect=(), replay=None) -> dict:
 def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
             policy="abort", deadline_s=1.0, log=print, replay=None, expect=(),
             join_timeout_s=60.0, allow_join=False, isolated=False,
-            plots=True, namespace=DEFAULT_NAMESPACE) -> tuple[int, dict]:
+            plots=True, namespace=DEFAULT_NAMESPACE, progress=False) -> tuple[int, dict]:
     """Fly the scenario (or replay a recording of it: `replay` is a ReplayPlan); returns
-    (exit status, summary)."""
+    (exit status, summary). `progress`: a status line while it flies (commands/progress)."""
     validate(scn)
     expected = expected_participants(scn, expect, replay)
     nodes = plan(scn, replay)
@@ -130,7 +132,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
               "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
               "fixed_point": fixed_point, "rate": rate, "policy": policy,
               "deadline_s": deadline_s, "expect": sorted(expected), "namespace": namespace,
-              "import_paths": import_paths()}
+              "import_paths": import_paths(), "overrides": scn.overrides}
 
     def make_recorder(ns, ctx):
         box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
@@ -138,6 +140,10 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
                                   extra=tuple(foreign),
                                   launched={s.name for s in specs} | {"recorder"})
         box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
+        if progress:
+            from fspk_core.commands.progress import REFRESH_S, RunStatus
+            box["status"] = RunStatus(box["rec"], scn.run_frames, scn.dt)
+            ros.wall_timer(box["rec"], REFRESH_S, box["status"].tick)
         return box["rec"]
     launcher.in_process.append(InProcess("recorder", recorder_spec(gated), make_recorder))
     launcher.clock_cfg = ClockConfig(dt=scn.dt, trim_gate=True, init_frames=2,
@@ -156,7 +162,12 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     t0 = time.monotonic()
     try:
         result = launcher.run()
+        if "rec" in box and box["rec"].bag:
+            box["rec"].bag.write_string(f"{launcher.ns}/run_result", box["rec"].last_t_ns,
+                                        json.dumps(asdict(result), default=_json))
     finally:
+        if "status" in box:
+            box["status"].close()
         if "rec" in box:
             box["rec"].close()
     wall = time.monotonic() - t0
@@ -169,9 +180,35 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
         paths = write_plots(series, events, out / "plots", scn.name, scn.dt,
                             result.first_run_frame)
         summary["plots"] = [str(p) for p in paths]
+    from fspk_core.commands.report import write_run_report
+    summary["report"] = str(write_run_report(out, summary, config))
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
     status = 0 if summary["ok"] else 1
     return status, summary
+
+
+def summary_from_bag(run_dir: Path):
+    """(summary, run_config, series, events) of a recorded run, from its bag alone."""
+    from fspk_core.commands.replay import ReplayError, recorded_namespace, recorded_scenario
+    from fspk_core.recording.bag import deserialize, read_messages
+    from fspk_core.runtime.clock import RunResult
+    from fspk_core.runtime.topics import TOPICS
+    ns = recorded_namespace(run_dir)
+    texts = {}
+    for topic, _, raw in read_messages(run_dir, [f"{ns}/run_config", f"{ns}/run_result"]):
+        texts[topic.rsplit("/", 1)[1]] = json.loads(deserialize(raw, TOPICS["run_config"]).data)
+    if "run_result" not in texts:
+        raise ReplayError(f"{run_dir}: no run_result in the recording (a run that did not end "
+                          f"normally, or one recorded before fspk wrote it)")
+    config = texts["run_config"]
+    with tempfile.TemporaryDirectory() as tmp:
+        scn = recorded_scenario(config, Path(tmp))
+    result = RunResult(**texts["run_result"])
+    series, events = load_series(run_dir, ns)
+    summary = summarize(scn, result, series, events, result.wall_s, config["fixed_point"],
+                        config["composed"])
+    summary["namespace"] = ns
+    return summary, config, series, events
 
 
 def _flatten_bag(bag_dir: Path, out: Path):

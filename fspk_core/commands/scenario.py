@@ -31,7 +31,30 @@ METRICS = ("first_contact_sink_m_s", "first_contact_pitch_deg", "first_contact_a
            "mains_first", "stopped_on_runway", "stop_x_m", "stop_abs_y_m",
            "max_abs_bank_deg", "max_alpha_deg", "min_height_m", "max_height_m", "lifted_off",
            "final_tas_kt", "max_gs_dots", "max_loc_dots", "max_abs_y_m", "peak_n_z",
-           "final_gamma_deg", "max_abs_pitch_rate_deg_s", "max_abs_beta_deg")
+           "final_gamma_deg", "max_abs_pitch_rate_deg_s", "max_abs_beta_deg",
+           "first_contact_y_m", "stop_y_m")
+
+
+# values a batch spreads over its members, and `fspk run --set` sets for one run (the
+# re-flight of a batch member)
+OVERRIDABLE = ("initial.tas_kt", "initial.gamma_deg", "initial.h0_ft", "initial.x0_nm",
+               "initial.y0_m", "initial.flap_deg", "wind.sigma_u")
+
+
+def parse_overrides(items, where="--set") -> dict[str, float]:
+    """KEY=VALUE pairs (KEY one of OVERRIDABLE) -> {key: value}."""
+    out = {}
+    for item in items or ():
+        key, _, value = str(item).partition("=")
+        if key not in OVERRIDABLE:
+            raise ScenarioError(f"{where} {item}: KEY is one of {', '.join(OVERRIDABLE)}")
+        try:
+            out[key] = float(value)
+        except ValueError:
+            raise ScenarioError(f"{where} {item}: expected KEY=NUMBER") from None
+        if not math.isfinite(out[key]):
+            raise ScenarioError(f"{where} {item}: expected a finite number")
+    return out
 
 
 def glide_slope_x_m(scn) -> float:
@@ -98,6 +121,7 @@ class Scenario:
     max_trim_frames: int = 3000
     external: list[dict] = field(default_factory=list)   # {name, provides or None}
     site: dict = field(default_factory=dict)     # overrides of config/ros.yaml's site
+    overrides: dict = field(default_factory=dict)   # `--set KEY=VALUE` applied to the file
 
     @property
     def run_frames(self) -> int:
@@ -117,12 +141,21 @@ def seeds_for(seed: int) -> tuple[int, int, int, int]:
 
 
 def load_scenario(path: str | Path, *, seed: int | None = None,
-                  duration_s: float | None = None) -> Scenario:
+                  duration_s: float | None = None, overrides: dict | None = None) -> Scenario:
+    """The scenario file, with `overrides` ({"initial.tas_kt": 76.0, ...}: OVERRIDABLE keys)
+    put in before any key is checked."""
     path = Path(path)
     where = str(path)
     doc = read_document(path, ScenarioError, "no such scenario file")
     if not isinstance(doc, dict):
         raise ScenarioError(f"{where}: must be a mapping")
+    for key, value in (overrides or {}).items():
+        if key not in OVERRIDABLE:
+            raise ScenarioError(f"{where}: cannot set {key} (one of {', '.join(OVERRIDABLE)})")
+        part, _, leaf = key.partition(".")
+        if doc.get(part) is not None and not isinstance(doc[part], dict):
+            raise ScenarioError(f"{where}: {part}: a mapping, got {doc[part]!r}")
+        doc[part] = {**(doc.get(part) or {}), leaf: value}
     unknown = sorted(set(doc) - KNOWN)
     if unknown:
         raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)} "
@@ -147,7 +180,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     if not (isinstance(duration, (int, float)) and 0 < duration <= 3600):
         raise ScenarioError(f"{where}: duration {duration!r}: must be in (0, 3600] s")
     s = seed if seed is not None else need("seed", int, 0, lambda v: v >= 0)
-    seeds = doc.get("seeds")
+    seeds = doc.get("seeds") if seed is None else None     # a seed given here wins
     if seeds is not None:
         if (not isinstance(seeds, list) or len(seeds) != 4
                 or not all(isinstance(x, int) and 0 < x < 2 ** 31 for x in seeds)):
@@ -224,7 +257,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
                     plugins, sorted((ev for ev in events if ev.t <= duration),
                                     key=lambda ev: ev.t), checks, runway, instruments,
                     int(doc.get("max_trim_frames", 3000)), external,
-                    _site(where, doc.get("site", {}) or {}))
+                    _site(where, doc.get("site", {}) or {}), dict(overrides or {}))
 
 
 def _list(where, doc: dict, key: str) -> list:

@@ -66,6 +66,10 @@ class RecorderNode(Node):
         self.launched = launched
         self.roster_version = 0
         self._ticks = Ticks()
+        # the last frame written and the last event, for a status display (commands/progress)
+        self.latest: tuple[int, dict] | None = None
+        self.latest_event: bytes | None = None
+        self._events_topic = full(namespace, "events")
         types = topic_types(namespace)
         for inp in self.spec.inputs:
             self._subscribe_gated(inp.topic)
@@ -198,6 +202,7 @@ class RecorderNode(Node):
             if self.bag and (k + 1) % self.flush_every == 0:
                 self.bag.flush()
             self.next_k += 1
+            self.latest = (k, got)
             self._send_done(k)
 
     def _roster_current(self, k: int) -> bool:
@@ -217,6 +222,8 @@ class RecorderNode(Node):
             self.frames[(topic, stamp)] = bytes(raw)
 
     def _on_ungated(self, topic: str, raw: bytes):
+        if topic == self._events_topic:
+            self.latest_event = raw
         if self.bag:
             self.bag.write(topic, self.last_t_ns, raw)
         else:

@@ -15,6 +15,7 @@ TOPICS: dict[str, str] = {
     "events": "fspk_msgs/msg/Event",
     "constants": "fspk_msgs/msg/AircraftConstants",
     "run_config": "std_msgs/msg/String",        # JSON: how the run was made (fspk replay)
+    "run_result": "std_msgs/msg/String",        # JSON: how it ended (fspk report)
     # sections (DESIGN §2 table)
     "airframe/state": "fspk_msgs/msg/AirframeState",
     "airframe/forces": "fspk_msgs/msg/AirframeForces",
@@ -96,7 +97,8 @@ PROFILES = {
 }
 _PROFILE_OF = {"frame": "protocol", "done": "protocol", "checkpoint": "protocol",
                "roster": "latched", "constants": "latched", "events": "events",
-               "run_config": "latched", "robot_description": "latched"}
+               "run_config": "latched", "run_result": "latched",
+               "robot_description": "latched"}
 
 
 def profile_of(topic: str) -> str:
