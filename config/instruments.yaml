@@ -23,6 +23,7 @@ tau:
   roc: 1.5                    # static-pressure lag of the rate-of-climb indicator
   alt: 0.1
   alpha: 0.1
+  alpha_max: 0.1             # AMX:IN (all seven FLOW:IND signals are filtered, §9.3)
   beta: 0.1
   gamma: 0.1
 stall_margin_deg: 1.0         # stall warning at alpha_max - margin (STALL flag on)

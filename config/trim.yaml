@@ -13,6 +13,13 @@ tol_acc: 2.0e-4    # m/s^2
 tol_qdot: 2.0e-5   # rad/s^2
 settle_frames: 10
 alpha_limits_deg: [-10.0, 30.0]
+# A ground start (TAS below 30 kt) is trimmed too: its CG height and attitude move until the
+# gear carries the weight and no pitching moment is left (the report sets U0 and puts the
+# aircraft at H:MIN; that height is only a start, where the gear carried 1.045 W):
+#   Z0    += K_zg * w_dot       (accelerating down: too little gear force, lower it)
+#   THETA0 += K_thg * q_dot     (nose-up acceleration: the nose wheel presses too hard)
+K_zg: 0.01         # s^2  (about mass / total gear stiffness, under-relaxed)
+K_thg: 0.01        # s^2  (about I_y / rotational gear stiffness, under-relaxed)
 # With fixed-point emulation the residuals cannot go below the pool's resolution (X, Z are
 # words of 8 and 32 kgf, C_m of 2^-13): the tolerances become
 fixed_point_tol_acc: 5.0e-3   # m/s^2

@@ -50,6 +50,7 @@ class AirframeModel(SectionModel):
         self.quat = tasks.quaternion_of(self.state["phi"], self.state["theta"], self.state["psi"])
         self.principal = False     # DCOSINE's principal values: the fixed-point frame only
         self.prev_air = None
+        self.view = True
         self.prev_alpha = self.prev_beta = None
         self.was_run = False
         self.strict = True           # batch runs clear it (tasks.airflow)
@@ -88,6 +89,7 @@ class AirframeModel(SectionModel):
             ws = self.wind.settings
             ws.gust_x, ws.gust_y, ws.gust_z = (flags.get(k, 0) == 1
                                                for k in ("GUST:X", "GUST:Y", "GUST:Z"))
+            self.view = flags.get("VIEW", 1) == 1       # EARTH's forward-motion start
         have_prev = aero is not None and self.prev_air is not None
         out = {}
         if have_prev:
@@ -98,6 +100,7 @@ class AirframeModel(SectionModel):
                 self.trim.restart(self.trim.initials)
             if have_prev:
                 self.trim.update(deriv, self.prev_air, aero, frame.fixed_point)
+            self.trim.steady_wind = self.wind.steady()
             self.state = self.trim.state()
             self._reset_integrators()
             self.was_run = False
@@ -109,7 +112,9 @@ class AirframeModel(SectionModel):
         dcm = self._cosines()
         s = {**self.state, **dcm}
         h = -s["z_e"]
-        wind = self.wind.step(frame.dt, self._tas_guess(), h, self.c["SPAN"],
+        # WIND runs before AIRFLOW (Table 3.2): its V_TAS is the frame before's (4.10.1)-(4.10.6)
+        tas = self.prev_air["tas"] if self.prev_air is not None else self.trim.v
+        wind = self.wind.step(frame.dt, tas, h, self.c["SPAN"],
                               [dcm[k] for k in ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2",
                                                 "n3")], advance=frame.drive == 1)
         air = tasks.airflow(s, wind, self.c, self.strict)
@@ -133,9 +138,6 @@ class AirframeModel(SectionModel):
         out["airframe/trim"] = self.trim.values()
         return out
 
-    def _tas_guess(self):
-        return np.sqrt(self.state["u"] ** 2 + self.state["v"] ** 2 + self.state["w"] ** 2)
-
     def _derivatives(self, aero, gear, engine):
         """Forces and derivatives at state k-1 from the inputs of frame k-1."""
         air = self.prev_air
@@ -157,6 +159,8 @@ class AirframeModel(SectionModel):
         fe = np.stack(tasks.euler_rates(s))
         p = np.stack([st[k] for k in ("x_e", "y_e", "z_e")])
         fp = np.stack(tasks.earth_rates(s))
+        if not self.view:              # VIEW = 0: the forward motion (X_E, Y_E) waits
+            fp[0], fp[1] = 0.0, 0.0
         x = self.ab_motion.step(x, f, dt)                 # MOTION, AB2J
         if self.principal:
             e = self.ab_euler.step(e, fe, dt)             # EULER, AB2J

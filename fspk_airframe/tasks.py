@@ -143,6 +143,9 @@ def flow_angles(air, c, alpha_prev, beta_prev, dt, first: bool):
     moving = tas > V_MIN
     vt = np.where(moving, tas, V_MIN)
     xcg, zcg = c["XCG"], c["ZCG"]
+    # (4.6.1), (4.6.3) with the four-quadrant arctangent: the report's principal value
+    # tan^-1(W/U) turns alpha by 180 deg when U_a < 0 (flow from behind: a tail wind at
+    # taxi, a tumble); docs/report-gaps.md
     alpha_a = np.where(moving, np.arctan2(wa, ua), 0.0)                         # (4.6.1)
     beta_a = np.where(moving, np.arcsin(np.clip(va / vt, -1, 1)), 0.0)          # (4.6.2)
     alpha = np.where(moving, np.arctan2(wa - xcg * qa, ua), 0.0)                # (4.6.3)
@@ -159,14 +162,17 @@ def flow_angles(air, c, alpha_prev, beta_prev, dt, first: bool):
         ad = (alpha - alpha_prev) / dt                                          # (4.6.8)
         bd = (beta - beta_prev) / dt                                            # (4.6.9)
     b, cbar = c["SPAN"], c["MAC"]
+    # below V_MIN the non-dimensional rates are held at zero, as the flow angles are: a rate
+    # over a vanishing airspeed is not a flow quantity (docs/report-gaps.md)
+    k = np.where(moving, 1.0 / (2 * vt), 0.0)
     return dict(alpha_body=alpha_a, beta_body=beta_a,
                 alpha_ref_deg=alpha * RAD2DEG, beta_ref_deg=beta * RAD2DEG,
                 alpha_dot=ad, beta_dot=bd,
-                p_hat=pw * b / (2 * vt),                                        # (4.6.10)
-                q_hat=qw * cbar / (2 * vt),                                     # (4.6.11)
-                r_hat=rw * b / (2 * vt),                                        # (4.6.12)
-                alpha_hat=ad * cbar / (2 * vt),                                 # (4.6.13)
-                beta_hat=bd * b / (2 * vt),                                     # (4.6.14)
+                p_hat=pw * b * k,                                               # (4.6.10)
+                q_hat=qw * cbar * k,                                            # (4.6.11)
+                r_hat=rw * b * k,                                               # (4.6.12)
+                alpha_hat=ad * cbar * k,                                        # (4.6.13)
+                beta_hat=bd * b * k,                                            # (4.6.14)
                 cos_alpha=ca, sin_alpha=sa), alpha, beta
 
 

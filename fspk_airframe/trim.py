@@ -73,6 +73,9 @@ class TrimSet:
 
     def __init__(self, c: Constants, initial: InitialValues, n: int, gains: dict):
         self.c, self.n, self.g = c, n, gains
+        # the steady wind in earth axes (TASK WIND's G:NRTH, G:WEST, G:DOWN under GUST:Z):
+        # the trim's V and gamma are air-relative, the state it sets is ground-relative
+        self.steady_wind = (0.0, 0.0, 0.0)
         self.restart(initial)
 
     def restart(self, initial):
@@ -100,31 +103,39 @@ class TrimSet:
         self.z0 = np.full(n, -self.c["H:MIN"]) if iv.on_ground else col(lambda x: -x.h0_ft * FT)
         self.flap = col(lambda x: x.flap_deg * DEG)
         self.spoiler = col(lambda x: x.spoiler_deg * DEG)
+        self.theta_ground = np.zeros(n)
         self.settled = np.zeros(n, dtype=int)
         self.residual = np.zeros((4, n))
-        self.status = ["converged" if iv.on_ground else "trimming"] * n
+        self.status = ["trimming"] * n
 
     @property
     def converged(self) -> np.ndarray:
-        if self.initial.on_ground:
-            return np.ones(self.n, dtype=bool)
         return self.settled >= self.g["settle_frames"]
 
     def state(self) -> dict:
         """The aircraft at the current trim point (wings level, heading along the runway)."""
         z = np.zeros(self.n)
         if self.initial.on_ground:
-            u, w, theta = self.v.copy(), z.copy(), z.copy()
+            u, w, theta = self.v.copy(), z.copy(), self.theta_ground.copy()
+            v = z.copy()
         else:
-            u, w = self.v * np.cos(self.alpha), self.v * np.sin(self.alpha)
+            # TRIM:SET trims at the true airspeed V_TAS on the air path gamma (§4.9 (ii)):
+            # the body velocity is the air-relative one plus the steady wind, wings level,
+            # heading along the runway (psi = 0, so earth x, y, z -> body by theta alone)
             theta = self.gamma + self.alpha
-        return dict(u=u, v=z.copy(), w=w, p=z.copy(), q=z.copy(), r=z.copy(), phi=z.copy(),
+            xw, yw, zw = self.steady_wind
+            ct, st = np.cos(theta), np.sin(theta)
+            u = self.v * np.cos(self.alpha) + xw * ct - zw * st
+            v = z + yw
+            w = self.v * np.sin(self.alpha) + xw * st + zw * ct
+        return dict(u=u, v=v, w=w, p=z.copy(), q=z.copy(), r=z.copy(), phi=z.copy(),
                     theta=theta, psi=z.copy(), x_e=self.x0.copy(), y_e=self.y0.copy(),
                     z_e=self.z0.copy())
 
     def update(self, deriv: dict, air: dict, aero: dict, fixed_point: bool = False):
         """One feedback step from the derivatives the trim point gave in the frame before."""
         if self.initial.on_ground:
+            self._ground_update(deriv, fixed_point)
             return
         g, c = self.g, self.c
         # a converged aircraft stays put: its trim (and so its flight) does not depend on how
@@ -169,6 +180,23 @@ class TrimSet:
                 self.status[i] = "below stall: alpha at its upper limit"
             else:
                 self.status[i] = "trimming"
+
+    def _ground_update(self, deriv: dict, fixed_point: bool):
+        """A ground start in equilibrium on its gear (config/trim.yaml: K_zg, K_thg): the
+        CG height and the attitude move against the vertical and pitching accelerations the
+        gear loads of the frame before leave."""
+        g = self.g
+        moving = ~self.converged
+        wd, qd = deriv["w_dot"], deriv["q_dot"]
+        self.residual = np.stack([deriv["u_dot"], wd, qd, np.zeros(self.n)])
+        self.z0 = np.where(moving, self.z0 + g["K_zg"] * wd, self.z0)
+        self.theta_ground = np.where(moving, self.theta_ground + g["K_thg"] * qd,
+                                     self.theta_ground)
+        tol_acc = g["fixed_point_tol_acc"] if fixed_point else g["tol_acc"]
+        tol_qdot = g["fixed_point_tol_qdot"] if fixed_point else g["tol_qdot"]
+        ok = (np.abs(wd) < tol_acc) & (np.abs(qd) < tol_qdot)
+        self.settled = np.where(moving, np.where(ok, self.settled + 1, 0), self.settled)
+        self.status = ["converged" if c else "trimming on the gear" for c in self.converged]
 
     def values(self) -> dict:
         conv = self.converged

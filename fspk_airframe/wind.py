@@ -120,6 +120,11 @@ class Wind:
         self.sum_u2, self.count = z.copy(), 0
         self.out = {k: z.copy() for k in ("ug", "vg", "wg", "pg", "qg", "rg")}
 
+    def steady(self) -> tuple[float, float, float]:
+        """The steady wind (G:NRTH, G:WEST, G:DOWN) in earth axes while GUST:Z is on [m/s]."""
+        s = self.settings
+        return (s.north, s.west, s.down) if s.gust_z else (0.0, 0.0, 0.0)
+
     def step(self, dt, tas, h, span, dcm, advance: bool):
         """Advance the turbulence one frame (when `advance`) and return the six body-axis
         wind components (4.10.13)-(4.10.18) and the earth-axis ones (4.10.19)-(4.10.21)."""
@@ -170,9 +175,7 @@ class Wind:
             self.out = {k: z for k in self.out}
         o = self.out
         l1, l2, l3, m1, m2, m3, n1, n2, n3 = dcm
-        xw = s.north if s.gust_z else 0.0
-        yw = s.west if s.gust_z else 0.0
-        zw = s.down if s.gust_z else 0.0
+        xw, yw, zw = self.steady()
         uw = xw * l1 + yw * m1 + zw * n1                        # (4.10.10)
         vw = xw * l2 + yw * m2 + zw * n2                        # (4.10.11)
         ww = xw * l3 + yw * m3 + zw * n3                        # (4.10.12)

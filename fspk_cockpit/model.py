@@ -27,11 +27,19 @@ STEP_WIDTH_S = 10.0               # T:PLS above this makes a step (§8.4)
 # the largest pulse a command may ask for, by unit (a full control travel and more)
 PULSE_LIMITS = {"deg": 90.0, "cm": 20.0, "%": 100.0}
 PULSE_MAX_WIDTH_S = 600.0
+PULSE_DEFAULT = (1.0, 1.0)       # A:PLS, T:PLS before any pulse command (1 unit for 1 s)
 LAMP_THROTTLE_PCT, LAMP_ELEVATOR, LAMP_STABILIZER = 2.0, 0.5 * DEG, 0.2 * DEG  # (§8.5 (vi))
 CHANNELS = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator",
             "aileron", "rudder")
 PILOT = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
          "aileron_trim", "rudder_trim", "steering")
+
+
+def lamp_word(lamps, scas_engaged: bool) -> int:
+    """LAMP:A: the trim-set lamps LAMP:T, LAMP:H, LAMP:E (bits 0-2, §8.5 (vi)) and SCASOFF
+    (bit 3), SWITCH's lamp inputs of Table 3.1 (the bit map of Fig. 8.7 is not in the text)."""
+    t, e, h = (bool(np.ravel(x)[0]) for x in lamps)
+    return int(t) | int(h) << 1 | int(e) << 2 | int(not scas_engaged) << 3
 
 
 class CockpitModel(SectionModel):
@@ -40,7 +48,8 @@ class CockpitModel(SectionModel):
               InputSpec("trim", "airframe/trim", 0),
               InputSpec("pilot", "cockpit/pilot", 0, optional=True, untrusted=True),
               InputSpec("scas", "autopilot/scas", 1, optional=True, untrusted=True),
-              InputSpec("dcs", "autopilot/dcs", 1, optional=True, untrusted=True))
+              InputSpec("dcs", "autopilot/dcs", 1, optional=True, untrusted=True),
+              InputSpec("engine", "engine/outputs", 1, optional=True))
     outputs = ("cockpit/controls", "cockpit/flags")
     commands = ("flags", "pulse", "engage")
     services = (ServiceSpec("cockpit/set_flags", "fspk_msgs/srv/SetFlags", "flags"),
@@ -58,13 +67,16 @@ class CockpitModel(SectionModel):
         self.trim_rate = t.scalar("TRIM_RATE")
         self.brake_max = t.scalar("BRAKE_MAX")
         self.steer_max = t.scalar("STEER_MAX")
-        self.fpc_gain = t.scalar("FPC_GAIN")
+        self.feel_rate = t.scalar("FEEL_TRIM_RATE")          # [rad of column / s]
         z = np.zeros(n)
         self.filtered = {k: z.copy() for k in PILOT}
         self.flap_cmd = None
         self.stab = None
+        self.feel = None               # the feel-trim motor's column neutral [rad of column]
         self.positions = None
         self.pulse = None              # (kind name, amplitude SI, width s, start t)
+        # A:PLS (in its kind's unit) and T:PLS [s] of the last pulse command: what KICK fires
+        self.pulse_amplitude, self.pulse_width = PULSE_DEFAULT
         self.clamped = 0
         self.warnings = []
 
@@ -78,6 +90,12 @@ class CockpitModel(SectionModel):
                 raise CommandError(f"flags: names (text) and values: two lists, got {names!r}, "
                                    f"{values!r}")
             self.flags.check(list(names), list(values))
+            asked = dict(zip(names, values))
+            if asked.get("KICK") == 1:
+                k = asked.get("K:PLS", self.flags["K:PLS"])
+                if k not in PULSE_KINDS:
+                    raise CommandError(f"flags: KICK fires the pulse K:PLS, which must be "
+                                       f"1..11 {PULSE_KINDS}, got {k}")
         elif kind == "pulse":
             k = args.get("kind")
             if isinstance(k, bool) or not isinstance(k, int) or k not in PULSE_KINDS:
@@ -96,14 +114,21 @@ class CockpitModel(SectionModel):
     def apply_command(self, kind, args):
         if kind == "flags":
             self.flags.set(list(args["names"]), list(args["values"]))
+            if dict(zip(args["names"], args["values"])).get("KICK") == 1:
+                self._kick()
         elif kind == "pulse":
-            name = PULSE_KINDS[int(args["kind"])]
-            unit = PULSE_UNITS[name]
-            amp = args["amplitude"] * (DEG if unit == "deg" else 1.0)
-            self.pulse = (name, amp, float(args["width_s"]), None)
+            self.pulse_amplitude = float(args["amplitude"])
+            self.pulse_width = float(args["width_s"])
             self.flags.set(["K:PLS", "KICK"], [int(args["kind"]), 1])
+            self._kick()
         elif kind == "engage":
             self.flags.set(["SCAS", "DCS"], [int(bool(args["scas"])), int(bool(args["dcs"]))])
+
+    def _kick(self):
+        """KICK = 1: TASK PULSE fires kind K:PLS with A:PLS for T:PLS (Table 8.2)."""
+        name = PULSE_KINDS[int(self.flags["K:PLS"])]
+        amp = self.pulse_amplitude * (DEG if PULSE_UNITS[name] == "deg" else 1.0)
+        self.pulse = (name, amp, self.pulse_width, None)
 
     # ---- tasks ----------------------------------------------------------------------
     def cockpit(self, pilot, eas, dt, init):
@@ -151,16 +176,41 @@ class CockpitModel(SectionModel):
         return out
 
     def stabil(self, trim_value, dt, init):
-        """TASK STABIL (Figs. 8.3, 8.4 not in the text): the trim motor moves the stabilizer
-        at TRIM_RATE while BEPUP or BEPDN is on, within DH:MIN..DH:MAX."""
+        """TASK STABIL, the stabilizer drive (Fig. 8.4, not in the text): from the trim,
+        the trim motor moves it at TRIM_RATE while BEPUP or BEPDN is on and the cockpit is
+        connected (MASTER = 1; cut off, Table 8.3 gives it the trim and the pulse only),
+        within DH:MIN..DH:MAX."""
         c = self.c
         if init or self.stab is None:
             self.stab = np.array(trim_value, dtype=float)
+            return self.stab
+        if self.flags["MASTER"] != 1:
+            self.stab = np.array(trim_value, dtype=float) + 0.0 * self.stab
             return self.stab
         up, dn = self.flags["BEPUP"], self.flags["BEPDN"]
         rate = self.trim_rate * (float(dn) - float(up))   # trailing edge up = leading edge down
         self.stab = np.clip(self.stab + rate * dt, c["DH:MIN"], c["DH:MAX"])
         return self.stab
+
+    def feel_trim(self, trim_elevator, gear_e, dt, init):
+        """TASK STABIL, the feel-trim motor (Fig. 8.3, not in the text; docs/report-gaps.md):
+        it sets the column's neutral, the column position the elevator follows with no
+        force. In INIT it is set where the column gives the trim elevator through the gear
+        ratio (-DE:TRM / DE:GR). In RUN, FELUP / FELDN drive it at FEEL_TRIM_RATE within
+        DC:MIN..DC:MAX: the motor asks for its lock to be released (TMULK), runs (TMON, TMFWD
+        forward = nose down) once the cockpit answers TMRET, and locks again."""
+        c, fl = self.c, self.flags
+        target = -np.asarray(trim_elevator, dtype=float) / np.maximum(gear_e, 1e-6)
+        if init or self.feel is None:
+            self.feel = np.clip(target, c["DC:MIN"], c["DC:MAX"])
+            fl.set(["TMULK", "TMON", "TMFWD"], [0, 0, 0])
+            return self.feel
+        asked = (fl["FELUP"] - fl["FELDN"]) if fl["MASTER"] == 1 else 0
+        runs = asked != 0 and fl["TMRET"] == 1
+        if runs:                           # FELUP: neutral aft (column +) = nose up
+            self.feel = np.clip(self.feel + asked * self.feel_rate * dt, c["DC:MIN"], c["DC:MAX"])
+        fl.set(["TMULK", "TMON", "TMFWD"], [int(asked != 0), int(runs), int(runs and asked < 0)])
+        return self.feel
 
     def pulse_signals(self, t):
         """TASK PULSE (Table 8.2): amplitude A:PLS for T:PLS seconds from KICK; a step when
@@ -189,8 +239,6 @@ class CockpitModel(SectionModel):
             hp = {k: pilot[k] for k in ("column", "wheel", "pedal", "throttle", "fpc",
                                         "speedbrake", "flap", "aileron_trim", "rudder_trim",
                                         "steering", "brake_left", "brake_right")}
-            if fbw:                        # (ii) the pilot's elevator, aileron, rudder zeroed
-                hp.update(column=z, wheel=z, pedal=z, aileron_trim=z, rudder_trim=z)
         else:                              # (i) cut off (Table 8.3)
             hp = dict(column=z, wheel=z, pedal=z, throttle=trim["throttle_pct"] + z, fpc=z,
                       speedbrake=trim["spoiler"] + z, flap=trim["flap"] + z, aileron_trim=z,
@@ -213,15 +261,25 @@ class CockpitModel(SectionModel):
                              c["DS:MIN"], c["DS:MAX"])
         gr_e, gr_a, gr_r = self._gears
         mix = self.t["SPOILER_MIX"]                                      # (v) F:SPMITX
+        # column aft (+) pitches up: elevator trailing edge up, delta_e negative. Connected,
+        # the elevator follows the column about the feel-trim neutral; cut off, the trim
+        # (Table 8.3). (ii) fly-by-wire zeroes the deflections the pilot's column, wheel and
+        # pedal (and trim wheels) give; the levers themselves, and the wheel's roll-spoiler
+        # mixing, stay
+        pilot_e = -gr_e * hp["column"]
+        pilot_a = gr_a * hp["wheel"] + hp["aileron_trim"]
+        pilot_r = -(gr_r * hp["pedal"] + hp["rudder_trim"])
+        if fbw:
+            pilot_e, pilot_a, pilot_r = z, z, z
+        neutral = -gr_e * self.feel if connected else trim["elevator"] + z
         cmd = dict(
             flap=hp["flap"] + pulse["flap"] + ap["flap"],
             stabilizer=np.clip(stab + pulse["stabilizer"] + ap["stabilizer"],
                                c["DH:MIN"], c["DH:MAX"]),
-            # column aft (+) pitches up: elevator trailing edge up, delta_e negative
-            elevator=trim["elevator"] - gr_e * column + pulse["elevator"] + ap["elevator"],
-            aileron=gr_a * wheel + hp["aileron_trim"] + pulse["aileron"] + ap["aileron"],
-            # right pedal (+) yaws right: rudder trailing edge right, delta_r negative
-            rudder=-(gr_r * pedal + hp["rudder_trim"]) + pulse["rudder"] + ap["rudder"],
+            elevator=neutral + pilot_e - gr_e * (column - hp["column"]) + pulse["elevator"]
+            + ap["elevator"],
+            aileron=pilot_a + gr_a * (wheel - hp["wheel"]) + pulse["aileron"] + ap["aileron"],
+            rudder=pilot_r - gr_r * (pedal - hp["pedal"]) + pulse["rudder"] + ap["rudder"],
             spoiler_left=speedbrake + mix(np.maximum(-wheel, 0.0)),
             spoiler_right=speedbrake + mix(np.maximum(wheel, 0.0)))
         levers = dict(column=column, wheel=wheel, pedal=pedal, throttle=throttle, fpc=fpc,
@@ -274,14 +332,16 @@ class CockpitModel(SectionModel):
         trim = inputs["trim"]
         pilot = self.cockpit(inputs["pilot"], inputs["air"]["eas"], frame.dt, init)
         self._gears = pilot["gears"]
+        self._switch(inputs["pilot"], inputs.get("engine"))
         trim_stab = trim["stabilizer"]
         stab = self.stabil(trim_stab, frame.dt, init)
+        self.feel_trim(trim["elevator"], self._gears[0], frame.dt, init)
         pulse = {k: 0.0 for k in PULSE_KINDS.values()} if init else self.pulse_signals(frame.t)
         cmd, levers, lamps = self.connector(pilot, pulse, trim, inputs["scas"], inputs["dcs"],
                                             stab)
         surf = self.servo(cmd, frame.dt, init)
-        thr = levers["throttle"] + self.fpc_gain * levers["fpc"] / DEG
-        thr = np.clip(thr, self.c["DT:MIN"], self.c["DT:MAX"])
+        # ENGINE reads THRLV alone: the FPC lever (FPCLV) is an output for a control law
+        thr = levers["throttle"]
         gr_e, gr_a, gr_r = self._gears
         controls = dict(
             flap=surf["flap"], elevator=surf["elevator"], aileron=surf["aileron"],
@@ -295,10 +355,27 @@ class CockpitModel(SectionModel):
             elevator_gear=gr_e, aileron_gear=gr_a, rudder_gear=gr_r,
             column_cp_deg=pilot["column"] / DEG, wheel_cp_deg=pilot["wheel"] / DEG,
             pedal_cp_cm=pilot["pedal"], throttle_cp_pct=pilot["throttle"],
+            elevator_cp_deg=-gr_e * pilot["column"] / DEG,
+            feel_trim_deg=self.feel / DEG,
             flap_cp_deg=pilot["flap"] / DEG, speedbrake_cp_deg=pilot["speedbrake"] / DEG,
             stabilizer_cp_deg=stab / DEG, lamp_throttle=lamps[0], lamp_elevator=lamps[1],
             lamp_stabilizer=lamps[2], scas_engaged=self.flags["SCAS"] == 1,
             dcs_engaged=self.flags["DCS"] == 1, rejected_inputs=self.clamped)
         names, values = self.flags.as_lists()
         return {"cockpit/controls": controls,
-                "cockpit/flags": dict(names=names, values=values, bits=self.flags.bits())}
+                "cockpit/flags": dict(names=names, values=values, bits=self.flags.bits(),
+                                      lamp_a=lamp_word(lamps, self.flags["SCAS"] == 1),
+                                      lamp_b=0)}
+
+    def _switch(self, pilot, engine):
+        """TASK SWITCH's inputs: a panel's bit words (SWITCH:0..2, when the pilot's message
+        says it has a panel) set the writable flags; EGSG reports the engine section's state
+        of the frame before (every engine running: 1)."""
+        if pilot is not None and bool(np.ravel(pilot.get("panel", False))[0]):
+            words = [int(w) for w in np.ravel(pilot["switch_words"])]
+            got = self.flags.unpack(words)
+            self.flags.set(list(got), list(got.values()))
+        if engine is not None:
+            running = np.asarray(engine["running"]).reshape(self.n, -1)[:, :int(np.ravel(
+                engine["n_engines"])[0])]
+            self.flags.values["EGSG"] = int(running.all())

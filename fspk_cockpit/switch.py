@@ -1,8 +1,9 @@
-"""TASK SWITCH (report §8.6): the 37 word flags and their I/O-panel bit words.
+"""TASK SWITCH (report §8.6): the word flags and their I/O-panel bit words.
 
-config/flags.yaml holds the flags (19 of FSPK, 18 for users), their defaults and which are
-read-only; bits() packs them in table order, 16 to a 16-bit word (Figs. 8.6/8.7 are not in
-the text), unpack() the reverse.
+config/flags.yaml holds Table A-1's 37 flags (the report's, in its order), fspk's own beside
+them, their defaults and which are read-only; bits() packs them in that order, 16 to a
+16-bit word, skipping the words' reserved bits (Figs. 8.6/8.7 are not in the text), and
+unpack() reads a panel's words back into flags.
 """
 from __future__ import annotations
 
@@ -15,6 +16,9 @@ from fspk_core.paths import CONFIG
 
 FLAGS_FILE = CONFIG / "flags.yaml"
 WORD_BITS = 16
+SET_BY = {"DRIVE": "the clock", "EGSG": "the engine section's state",
+          "TMFWD": "STABIL's feel-trim motor", "TMULK": "STABIL's feel-trim motor",
+          "TMON": "STABIL's feel-trim motor"}
 
 
 @dataclass
@@ -23,17 +27,19 @@ class FlagSet:
     values: dict[str, int]
     read_only: set[str] = field(default_factory=set)
 
+    report: list[str] = field(default_factory=list)      # Table A-1's, in its order
+    reserved: set[tuple[int, int]] = field(default_factory=set)   # (word, bit) not flags
+
     @classmethod
     def load(cls, path=FLAGS_FILE, overrides: dict | None = None) -> "FlagSet":
         doc = yaml.safe_load(open(path))
-        fspk = doc.get("fspk", {})
-        user = doc.get("user", [])
-        names = list(fspk) + list(user)
+        report, fspk = doc.get("report", {}), doc.get("fspk", {})
+        names = list(report) + list(fspk)
         if len(set(names)) != len(names):
             raise ValueError(f"{path}: a flag is listed twice")
-        values = {n: int(v) for n, v in fspk.items()}
-        values.update({n: 0 for n in user})
-        fs = cls(names, values, set(doc.get("read_only", [])))
+        values = {n: int(v) for n, v in {**report, **fspk}.items()}
+        fs = cls(names, values, set(doc.get("read_only", [])), list(report),
+                 {tuple(b) for b in doc.get("reserved_bits", [])})
         if overrides:
             fs.check(list(overrides), list(overrides.values()), allow_read_only=False)
             fs.set(list(overrides), list(overrides.values()))
@@ -51,8 +57,7 @@ class FlagSet:
                 e.fields = {"valid_names": list(self.names)}
                 raise e
             if n in self.read_only and not allow_read_only:
-                raise CommandError(f"flags: {n} is read-only (set by the "
-                                   f"{'clock' if n == 'DRIVE' else 'engine section'})")
+                raise CommandError(f"flags: {n} is read-only (set by {SET_BY.get(n, 'fspk')})")
             if isinstance(v, bool) or not isinstance(v, int):
                 raise CommandError(f"flags: {n} must be an integer, got {v!r}")
             if n == "K:PLS" and not 0 <= v <= 11:
@@ -67,18 +72,31 @@ class FlagSet:
     def as_lists(self):
         return list(self.names), [self.values[n] for n in self.names]
 
+    def positions(self) -> dict[str, tuple[int, int]]:
+        """Each flag's (word, bit): table order, 16 to a word, the reserved bits skipped."""
+        out, slot = {}, 0
+        for n in self.names:
+            while (slot // WORD_BITS, slot % WORD_BITS) in self.reserved:
+                slot += 1
+            out[n] = (slot // WORD_BITS, slot % WORD_BITS)
+            slot += 1
+        return out
+
     def bits(self) -> list[int]:
-        """Flags packed 16 to a word in table order (K:PLS as its low bit: on/off)."""
-        words = [0] * ((len(self.names) + WORD_BITS - 1) // WORD_BITS)
-        for i, n in enumerate(self.names):
+        """The flags packed into words (K:PLS by its low bit: on/off) — the lamp words."""
+        pos = self.positions()
+        words = [0] * (max(w for w, _ in pos.values()) + 1)
+        for n, (w, b) in pos.items():
             if self.values[n]:
-                words[i // WORD_BITS] |= 1 << (i % WORD_BITS)
+                words[w] |= 1 << b
         return words
 
     def unpack(self, words: list[int]) -> dict[str, int]:
-        """The flags a panel's bit words set (inverse of bits() for the on/off flags)."""
+        """The writable on/off flags a panel's words set (the inverse of bits(); K:PLS, a
+        number, and the read-only flags are not a panel's to set)."""
         out = {}
-        for i, n in enumerate(self.names):
-            w = words[i // WORD_BITS] if i // WORD_BITS < len(words) else 0
-            out[n] = (w >> (i % WORD_BITS)) & 1
+        for n, (w, b) in self.positions().items():
+            if n in self.read_only or n == "K:PLS":
+                continue
+            out[n] = (int(words[w]) >> b) & 1 if w < len(words) else 0
         return out

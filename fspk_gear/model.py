@@ -190,7 +190,16 @@ class GearModel(SectionModel):
         # GEAR
         brakes = np.stack([np.zeros_like(ck["brake_left"]), ck["brake_left"],
                            ck["brake_right"]], axis=1)
-        rz = -fv * n3                                                   # (5.3.3), (5.3.6), (5.3.9)
+        theta, phi = s["theta"][:, None], s["phi"][:, None]
+        ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
+        # The reactions in the heading-aligned earth axes of (5.3.13)-(5.3.21) (theta and phi
+        # only). The report writes the strut's share as -F_V (n1, n2, n3) and turns R back
+        # to body axes with the body-to-earth matrix again; for the strut the two slips
+        # cancel, for the friction they do not. Here the strut acts along the leg (body z,
+        # whose earth components are the matrix's third column) and R goes back through the
+        # transpose (docs/report-gaps.md).
+        leg_x, leg_y, leg_z = st * cp, -sp, ct * cp
+        rz = -fv * leg_z                                                # (5.3.3), (5.3.6), (5.3.9)
         load = -rz
         fx, fy = self._grip(ug, vg, load, (self.mu0 + brakes) * load,
                             self.mu_side_max * load, frame)
@@ -201,13 +210,11 @@ class GearModel(SectionModel):
         # and turns the side friction on/off at 50 Hz (docs/gear.md)
         w = np.minimum(np.abs(ug) / self.cornering_speed, 1.0)
         mu_side = self.t["MU_SIDE"](phi_c)                              # (5.3.10)-(5.3.12)
-        rx = -fv * n1 + fx                                              # (5.3.1), (5.3.4), (5.3.7)
-        ry = -fv * n2 + w * mu_side * rz + (1.0 - w) * fy               # (5.3.2), (5.3.5), (5.3.8)
-        theta, phi = s["theta"][:, None], s["phi"][:, None]
-        ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
-        xg = rx * ct + ry * st * sp + rz * st * cp                      # (5.3.13), (5.3.16), (5.3.19)
-        yg = ry * cp - rz * sp                                          # (5.3.14), (5.3.17), (5.3.20)
-        zg = rx * n1 + ry * n2 + rz * n3                                # (5.3.15), (5.3.18), (5.3.21)
+        rx = -fv * leg_x + fx                                           # (5.3.1), (5.3.4), (5.3.7)
+        ry = -fv * leg_y + w * mu_side * rz + (1.0 - w) * fy            # (5.3.2), (5.3.5), (5.3.8)
+        xg = rx * ct - rz * st                                          # (5.3.13), (5.3.16), (5.3.19)
+        yg = rx * st * sp + ry * cp + rz * ct * sp                      # (5.3.14), (5.3.17), (5.3.20)
+        zg = rx * st * cp - ry * sp + rz * ct * cp                      # (5.3.15), (5.3.18), (5.3.21)
         lg = ly * zg - lz * yg                                          # (5.3.22), (5.3.25), (5.3.28)
         mg = lz * xg - lx * zg                                          # (5.3.23), (5.3.26), (5.3.29)
         ng = lx * yg - ly * xg                                          # (5.3.24), (5.3.27), (5.3.30)

@@ -113,13 +113,18 @@ class InstrumentsModel(SectionModel):
         else:
             ay, az, qd, rd = z, -G0 * st["n3"], z, z
         p, q, r = st["p"], st["q"], st["r"]
-        ball = np.arctan((ay + (rd + p * q) * xcp)
-                         / np.maximum(np.abs(az - (qd - r * q) * xcp), 1e-6))   # (9.2.8)
+        # (9.2.8), (9.2.9) at the cockpit X_C/P ahead of the CG: a = a_CG + w' x r + w x (w x r)
+        # gives a_z - (Q' - P R) X_C/P; the report prints (Q' - R Q), a slip
+        # (docs/report-gaps.md)
+        az_cp = az - (qd - p * r) * xcp
+        ball = np.arctan((ay + (rd + p * q) * xcp) / np.maximum(np.abs(az_cp), 1e-6))  # (9.2.8)
         # (9.2.9), sign turned so that level flight reads +1 g (the report's z is down)
-        nz = -(az - (qd - r * q) * xcp) / G0
+        nz = -az_cp / G0
         ball_f = self.lag("ball", ball, dt, reset)
         nz_f = self.lag("n_z", nz, dt, reset)
-        needle = self.lag("turn_needle", st["psi_dot"], dt, reset)
+        # the turn needle's rate gyro senses the body yaw rate R (ADI:HSI reads P, Q, R, QD,
+        # RD; no Euler rate): R = Omega cos(phi) cos(theta) in a steady turn
+        needle = self.lag("turn_needle", r, dt, reset)
         pitch, bank = st["theta"], st["phi"]
         if self.gyro is not None:
             # the spin axis erects toward the apparent vertical: its lateral tilt from the
@@ -142,13 +147,14 @@ class InstrumentsModel(SectionModel):
         ias = calibrated_airspeed(air["pressure"], air["mach"]) / KT
         ias_f = self.lag("ias", ias, dt, reset)
         roc = self.lag("roc", -zed / FT * 60.0, dt, reset)
-        alpha_ind = self.lag("alpha", air["alpha_ref_deg"], dt, reset)
-        amax = aero["alpha_max_deg"]
+        alpha_ind = self.lag("alpha", air["alpha_ref_deg"], dt, reset)       # ALPR
+        amax = self.lag("alpha_max", aero["alpha_max_deg"], dt, reset)      # ALPMX, filtered
         stall = (flags.get("STALL", 1) == 1) & (alpha_ind >= amax - self.s["stall_margin_deg"])
         out.update(ias_kt=ias_f, ias_digital_kt=np.rint(ias_f).astype(int), roc_ft_min=roc,
                    alt_ind_ft=self.lag("alt", -ze / FT, dt, reset), alpha_ind_deg=alpha_ind,
                    alpha_max_ind_deg=amax, stall_warning=stall,
-                   beta_ind_deg=self.lag("beta", air["beta_ref_deg"], dt, reset),
+                   # BET:DG: the sideslip at the CG (UNIT:CNV's BETA), as Table 3.1 says
+                   beta_ind_deg=self.lag("beta", out["beta_deg"], dt, reset),
                    gamma_ind_deg=self.lag("gamma", gamma * RAD2DEG, dt, reset))
         # TRIM:IND (§9.4)
         level = np.asarray(eng["thrust_level"]).reshape(self.n, -1)

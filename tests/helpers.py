@@ -11,8 +11,11 @@ APPROACH = InitialValues(tas_kt=78.0, gamma_deg=-6.0, x0_nm=-0.7, h0_ft=500.0, f
 CRUISE = InitialValues(tas_kt=140.0, gamma_deg=0.0, x0_nm=-10.0, h0_ft=3000.0, flap_deg=0.0)
 
 
-def trimmed_loop(initial, flags=None, max_frames=2000, extra=()):
+def trimmed_loop(initial, flags=None, max_frames=2000, extra=(), wind=None):
+    """The models trimmed through INIT frames (a `wind` command first, if given)."""
     models = section_models(QSTOL, initial, flags=flags or {"MASTER": 0})
+    if wind:
+        next(m for m in models if m.name == "airframe").apply_command("wind", wind)
     loop = CoreLoop(models + list(extra))
     for _ in range(max_frames):
         loop.frame(MODE_INIT)

@@ -104,7 +104,7 @@ def test_unknown_flag_lists_the_valid_names():
     with pytest.raises(CommandError) as e:
         m.check_command("flags", {"names": ["NOPE"], "values": [1]})
     assert "MASTER" in str(e.value) and "MASTER" in e.value.fields["valid_names"]
-    assert len(FlagSet.load().names) == 37
+    assert len(FlagSet.load().report) == 37
 
 
 def test_flag_bits_round_trip():

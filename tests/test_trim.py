@@ -51,5 +51,7 @@ def test_ground_start_below_30_kt():
     tr = loop.get("airframe/trim")
     s = loop.get("airframe/state")
     assert tr["on_ground"][0] and tr["converged"][0]
-    assert s["u"][0] == pytest.approx(10.0 * KT) and s["theta"][0] == 0.0
-    assert s["h"][0] == pytest.approx(loop.by_name["airframe"].c["H:MIN"])
+    # U0 is the airspeed (the report); the height and attitude are trimmed on the gear from
+    # H:MIN and level (tests/test_report_tasks_unit.py)
+    assert s["u"][0] == pytest.approx(10.0 * KT) and abs(np.degrees(s["theta"][0])) < 1.0
+    assert s["h"][0] == pytest.approx(loop.by_name["airframe"].c["H:MIN"], abs=0.05)

@@ -403,14 +403,17 @@ def main():
                                        "points": structure_points()})
     write("cockpit.json", cockpit_tables(), {
         "scalars": {"NOISE_TAU": 0.03, "TRIM_RATE": 0.5, "BRAKE_MAX": 0.35, "STEER_MAX": 60.0,
-                    "FPC_GAIN": 1.0},
+                    "FEEL_TRIM_RATE": 1.0},
         "scalar_units": {"NOISE_TAU": "s", "TRIM_RATE": "deg/s", "BRAKE_MAX": "-",
-                         "STEER_MAX": "deg", "FPC_GAIN": "-"},
+                         "STEER_MAX": "deg", "FEEL_TRIM_RATE": "deg/s"},
         "scalar_notes": {"NOISE_TAU": "LAG:1 noise filter on every analog input",
-                         "TRIM_RATE": "feel-trim / stabilizer trim motor rate (Figs. 8.3-8.4)",
+                         "TRIM_RATE": "stabilizer trim motor rate (Fig. 8.4)",
                          "BRAKE_MAX": "C_B with the pedal fully down",
                          "STEER_MAX": "nose-wheel steering at full tiller",
-                         "FPC_GAIN": "% throttle per deg of FPC lever"}})
+                         "FEEL_TRIM_RATE": "feel-trim motor: column neutral per second (Fig. "
+                                           "8.3): 1 deg/s of column, about 1.2 deg/s of "
+                                           "elevator at approach, a transport's electric "
+                                           "pitch-trim rate"}})
     print(f"wrote {OUT}/aero.json engine.json gear.json cockpit.json", file=sys.stderr)
 
 

@@ -29,6 +29,8 @@ float64 throttle_cp_pct   # DT:CP [%]
 float64 flap_cp_deg       # DF:CP flap lever -> flap angle [deg]
 float64 speedbrake_cp_deg # DS:CP [deg]
 float64 stabilizer_cp_deg # DH:CP [deg]
+float64 elevator_cp_deg   # DE:CP the column's elevator through DE:GR [deg]
+float64 feel_trim_deg     # the feel-trim motor's column neutral (STABIL, Fig. 8.3) [deg]
 bool lamp_throttle        # LAMP:T trim-set lamp
 bool lamp_elevator        # LAMP:E
 bool lamp_stabilizer      # LAMP:H

@@ -3,4 +3,6 @@ std_msgs/Header header
 uint64 frame
 string[] names
 int32[] values
-uint32[] bits             # the I/O-panel bit words (Figs. 8.6/8.7 map in config/flags.yaml)
+uint32[] bits             # LAMP:0, LAMP:2, LAMP:9: the flags as panel bit words (config/flags.yaml)
+uint32 lamp_a             # LAMP:A: trim-set lamps T, H, E (bits 0-2), SCASOFF (bit 3)
+uint32 lamp_b             # LAMP:B: no lamp of fspk's (0)

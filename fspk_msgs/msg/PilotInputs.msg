@@ -14,3 +14,5 @@ float64 rudder_trim       # RT:AI
 float64 steering          # ST:AI
 bool brake_right          # SWITCH:0 #12
 bool brake_left           # SWITCH:0 #13
+bool panel                # switch_words come from a panel: SWITCH unpacks them into flags
+uint32[3] switch_words    # SWITCH:0..2 bit words (config/flags.yaml's map)

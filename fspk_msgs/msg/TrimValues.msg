@@ -1,7 +1,7 @@
 # 機体運動計算部 output: the initial values and trim of TASK TRIM:SET (§4.9).
 std_msgs/Header header
 uint64 frame
-bool converged            # trim residuals below tolerance (always true for a ground start)
+bool converged            # trim residuals below tolerance (a ground start: on its gear)
 string status             # "converged", "trimming", or why the trim cannot converge
 bool on_ground            # ground start (TAS < 30 kt)
 float64 u0                # UO [m/s]
