@@ -52,3 +52,4 @@ full_scale:
   STB:AO: 10.0                # deg
   USB:AO: 80.0                # deg
   SPB:AO: 60.0                # deg
+  LED:AO: 200.0               # kt (INIT) or m/s (RUN): the readout's range

@@ -29,7 +29,11 @@ class AirframeModel(SectionModel):
     inputs = (InputSpec("aero", "aero/coefficients", 1),
               InputSpec("gear", "gear/loads", 1),
               InputSpec("engine", "engine/outputs", 1),
-              InputSpec("flags", "cockpit/flags", 1))
+              InputSpec("flags", "cockpit/flags", 1),
+              # TRIM:SET's DF:CP, DS:CP and SCAS / DCS inputs (Table 3.1), read in INIT
+              InputSpec("cockpit", "cockpit/controls", 1, optional=True),
+              InputSpec("scas", "autopilot/scas", 1, optional=True, untrusted=True),
+              InputSpec("dcs", "autopilot/dcs", 1, optional=True, untrusted=True))
     outputs = ("airframe/state", "airframe/air", "airframe/trim")
     lagged_outputs = ("airframe/forces",)
     commands = ("wind", "trim")
@@ -84,6 +88,7 @@ class AirframeModel(SectionModel):
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         aero, gear, engine = inputs["aero"], inputs["gear"], inputs["engine"]
         self.principal = frame.fixed_point
+        flags = {}
         if inputs["flags"] is not None:      # TASK WIND's switches (Table 3.4)
             flags = flag_values(inputs["flags"])
             ws = self.wind.settings
@@ -100,6 +105,7 @@ class AirframeModel(SectionModel):
                 self.trim.restart(self.trim.initials)
             if have_prev:
                 self.trim.update(deriv, self.prev_air, aero, frame.fixed_point)
+            self._trim_configuration(inputs, flags)
             self.trim.steady_wind = self.wind.steady()
             self.state = self.trim.state()
             self._reset_integrators()
@@ -137,6 +143,17 @@ class AirframeModel(SectionModel):
         out["airframe/air"] = air
         out["airframe/trim"] = self.trim.values()
         return out
+
+    def _trim_configuration(self, inputs, flags):
+        """TRIM:SET's flap and spoiler from the cockpit or the request, less the engaged
+        autopilots' commands (TrimSet.configuration)."""
+        flap, spoiler = np.zeros(self.n), np.zeros(self.n)
+        for name, flag in (("scas", "SCAS"), ("dcs", "DCS")):
+            cmd = inputs.get(name)
+            if cmd is not None and flags.get(flag, 0) == 1:
+                flap = flap + np.nan_to_num(np.asarray(cmd["flap"], dtype=float))
+                spoiler = spoiler + np.nan_to_num(np.asarray(cmd["spoiler"], dtype=float))
+        self.trim.configuration(inputs.get("cockpit"), flap, spoiler, flags.get("MASTER", 1) == 1)
 
     def _derivatives(self, aero, gear, engine):
         """Forces and derivatives at state k-1 from the inputs of frame k-1."""

@@ -41,6 +41,9 @@ class InitialValues:
     h0_ft: float = 0.0
     flap_deg: float = 0.0
     spoiler_deg: float = 0.0
+    # §4.9 (i): the initial values from the card reader (the request) or the cockpit: with
+    # this and MASTER = 1 the flap and spoiler are the cockpit's levers DF:CP, DS:CP
+    from_cockpit: bool = False
 
     RANGES = {"tas_kt": (0.0, 400.0), "gamma_deg": (-15.0, 15.0), "x0_nm": (-50.0, 50.0),
               "y0_m": (-5000.0, 5000.0), "h0_ft": (0.0, 40000.0), "flap_deg": (0.0, 80.0),
@@ -58,7 +61,11 @@ class InitialValues:
             if not lo <= v <= hi:
                 raise CommandError(f"{where}: {key} = {v:g} outside [{lo:g}, {hi:g}]")
             values[key] = float(v)
-        unknown = set(args) - set(cls.RANGES)
+        fc = args.get("from_cockpit", False)
+        if not isinstance(fc, (bool, np.bool_)):
+            raise CommandError(f"{where}: from_cockpit must be true or false, got {fc!r}")
+        values["from_cockpit"] = bool(fc)
+        unknown = set(args) - set(cls.RANGES) - {"from_cockpit"}
         if unknown:
             raise CommandError(f"{where}: unknown key(s) {', '.join(sorted(unknown))}")
         return cls(**values)
@@ -180,6 +187,22 @@ class TrimSet:
                 self.status[i] = "below stall: alpha at its upper limit"
             else:
                 self.status[i] = "trimming"
+
+    def configuration(self, cockpit, autopilot_flap, autopilot_spoiler, master: bool):
+        """DF:TRM, DS:TRM from TRIM:SET's inputs (Table 3.1): the cockpit's levers DF:CP,
+        DS:CP when the initial values come from the cockpit (`from_cockpit`, MASTER = 1);
+        otherwise the request less what the engaged SCAS and DCS command on the flap and the
+        spoiler (DFSCAS + DFDCS, DSSCAS + DSDCS: CONNECTOR sums them in, so the surfaces are
+        at the requested configuration)."""
+        if self.initial.from_cockpit and master and cockpit is not None:
+            self.flap = np.asarray(cockpit["flap_cp_deg"], dtype=float) * DEG + 0.0 * self.flap
+            self.spoiler = np.asarray(cockpit["speedbrake_cp_deg"], dtype=float) * DEG \
+                + 0.0 * self.spoiler
+            return
+        req_flap = np.array([iv.flap_deg * DEG for iv in self.initials])
+        req_spoiler = np.array([iv.spoiler_deg * DEG for iv in self.initials])
+        self.flap = req_flap - autopilot_flap
+        self.spoiler = req_spoiler - autopilot_spoiler
 
     def _ground_update(self, deriv: dict, fixed_point: bool):
         """A ground start in equilibrium on its gear (config/trim.yaml: K_zg, K_thg): the

@@ -40,15 +40,19 @@ class EngineModel(SectionModel):
     outputs = ("engine/outputs",)
     commands = ("engine_failure",)
     services = (ServiceSpec("engine/failure", "fspk_msgs/srv/EngineFailure", "engine_failure"),)
-    static_attrs = ("c", "f_max")
+    static_attrs = ("c", "f_max", "idle", "bleed")
 
     def __init__(self, constants: Constants, n: int = 1, tables=None):
         self.c = constants
         self.n = n
         self.n_e = int(constants["NENG"])
         t = tables or load_tables(constants.directory, "engine.json")
-        t.require({"F_MAX": ("mach", "altitude")})
+        t.require({"F_MAX": ("mach", "altitude"), "IDLE": ("mach",), "BLEED": ("flap",)})
+        t.within("IDLE", 0.0, 1.0, "the idle thrust level (F:TIDL)")
+        t.within("BLEED", 0.0, 1.0, "the bleed fraction k_B (F:BLEED)")
         self.f_max = t["F_MAX"]
+        self.idle = t["IDLE"]                 # F:TIDL(M): delta_T at the throttle's stop
+        self.bleed = t["BLEED"]               # F:BLEED(delta_f): k_B of (7.1.3), USB input
         self.level = np.zeros((n, MAX_ENGINES))           # delta_T_i, 0..1
         self.running = np.zeros((n, MAX_ENGINES), dtype=bool)
         self.running[:, :self.n_e] = True
@@ -80,14 +84,18 @@ class EngineModel(SectionModel):
         air, cockpit = inputs["air"], inputs["cockpit"]
         throttle = np.asarray(cockpit["throttle_engine_pct"], dtype=float).reshape(-1, 4) / 100.0
         throttle = np.where(self.slots, np.clip(throttle, 0.0, 1.0), 0.0)
-        demand = np.where(self.running, throttle, 0.0)      # fuel cut on a failed engine
+        # the lever's travel spans idle (F:TIDL) to full thrust; a failed engine has no fuel
+        idle = np.asarray(self.idle(air["mach"]), dtype=float).reshape(-1, 1)
+        throttle = np.where(self.slots, idle + (1.0 - idle) * throttle, 0.0)
+        demand = np.where(self.running, throttle, 0.0)
         if frame.drive == 0:
             self.level = demand.copy()                       # DRIVE = 0: initial value
         else:                                                # (7.1.1)-(7.1.2), exact lag
             tau = np.where(demand > self.level, c["TE:UP"], c["TE:DN"])
             self.level = self.level + (1.0 - np.exp(-frame.dt / tau)) * (demand - self.level)
         h = -np.asarray(inputs["state"]["z_e"])
-        f_gmax = (1.0 - c["BLEED"]) * self.f_max(air["mach"], h)          # (7.1.3)
+        k_b = self.bleed(np.asarray(cockpit["flap"], dtype=float))
+        f_gmax = (1.0 - k_b) * self.f_max(air["mach"], h)                  # (7.1.3)
         f_gi = f_gmax[:, None] * self.level                                # (7.1.4)
         f_g = f_gi.sum(axis=1)                                             # (7.1.5)
         k_ef = np.ones(self.n)                                             # (7.1.6)

@@ -57,7 +57,8 @@ class InstrumentsModel(SectionModel):
               InputSpec("engine", "engine/outputs", 0),
               InputSpec("cockpit", "cockpit/controls", 0),
               InputSpec("flags", "cockpit/flags", 0),
-              InputSpec("forces", "airframe/forces", 1))
+              InputSpec("forces", "airframe/forces", 1),
+              InputSpec("trim", "airframe/trim", 0, optional=True))
     outputs = ("instruments/signals", "instruments/imu")
 
     def __init__(self, constants: Constants, n: int = 1, settings: dict | None = None):
@@ -71,6 +72,7 @@ class InstrumentsModel(SectionModel):
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         st, air, gear, aero = inputs["state"], inputs["air"], inputs["gear"], inputs["aero"]
         eng, ck, forces = inputs["engine"], inputs["cockpit"], inputs["forces"]
+        trim = inputs.get("trim")
         flags = flag_values(inputs["flags"])
         dt, reset = frame.dt, frame.init
         z = np.zeros(self.n)
@@ -147,25 +149,42 @@ class InstrumentsModel(SectionModel):
         ias = calibrated_airspeed(air["pressure"], air["mach"]) / KT
         ias_f = self.lag("ias", ias, dt, reset)
         roc = self.lag("roc", -zed / FT * 60.0, dt, reset)
+        # ZO: in INIT the altimeter is set to the trim's altitude (-Z0), where it starts
+        alt_ft = -ze / FT if trim is None or not reset else -np.asarray(trim["z0"]) / FT
         alpha_ind = self.lag("alpha", air["alpha_ref_deg"], dt, reset)       # ALPR
         amax = self.lag("alpha_max", aero["alpha_max_deg"], dt, reset)      # ALPMX, filtered
         stall = (flags.get("STALL", 1) == 1) & (alpha_ind >= amax - self.s["stall_margin_deg"])
         out.update(ias_kt=ias_f, ias_digital_kt=np.rint(ias_f).astype(int), roc_ft_min=roc,
-                   alt_ind_ft=self.lag("alt", -ze / FT, dt, reset), alpha_ind_deg=alpha_ind,
+                   alt_ind_ft=self.lag("alt", alt_ft, dt, reset), alpha_ind_deg=alpha_ind,
                    alpha_max_ind_deg=amax, stall_warning=stall,
                    # BET:DG: the sideslip at the CG (UNIT:CNV's BETA), as Table 3.1 says
                    beta_ind_deg=self.lag("beta", out["beta_deg"], dt, reset),
                    gamma_ind_deg=self.lag("gamma", gamma * RAD2DEG, dt, reset))
-        # TRIM:IND (§9.4)
+        # TRIM:IND (§9.4; Fig. 9.5's logic and F:LED are not in the text: docs/report-gaps.md)
         level = np.asarray(eng["thrust_level"]).reshape(self.n, -1)
         n_e = int(np.ravel(eng["n_engines"])[0])
         half = max(n_e // 2, 1)
-        out.update(power_left=level[:, :half].mean(axis=1),
-                   power_right=level[:, n_e - half:n_e].mean(axis=1),
-                   elevator_deg=ck["elevator"] * RAD2DEG,
-                   stabilizer_deg=ck["stabilizer"] * RAD2DEG, flap_deg=ck["flap"] * RAD2DEG,
-                   spoiler_deg=ck["speedbrake_deg"],
-                   gear_lamp=np.asarray(gear["tire_force"]) > 0.0)
+        lamps = np.asarray(gear["tire_force"]) > 0.0                 # GLMP:N, GLMP:L, GLMP:R
+        setting = frame.drive == 0 and flags.get("MASTER", 1) == 1
+        if setting:
+            # INIT with the cockpit connected: the pointers show the cockpit's levers
+            # (DT:CP, DE:CP, DF:CP, DH:CP), which the pilot brings to the trim before DRIVE
+            lever = np.asarray(ck["throttle_cp_pct"]) / 100.0
+            power_l = power_r = lever
+            elv, stb, flp = ck["elevator_cp_deg"], ck["stabilizer_cp_deg"], ck["flap_cp_deg"]
+        else:
+            power_l = level[:, :half].mean(axis=1)
+            power_r = level[:, n_e - half:n_e].mean(axis=1)
+            elv, stb, flp = (ck[k] * RAD2DEG for k in ("elevator", "stabilizer", "flap"))
+        # LED:AO, the trim panel's digital readout: the trim speed UO [kt] in INIT, the
+        # turbulence's RMS sqrt(U:RMS) [m/s] in RUN
+        if frame.drive == 0:
+            led = (np.asarray(trim["u0"]) if trim is not None else air["tas"]) / KT
+        else:
+            led = np.sqrt(np.maximum(np.asarray(air["u_rms"], dtype=float), 0.0))
+        out.update(power_left=power_l, power_right=power_r, elevator_deg=elv,
+                   stabilizer_deg=stb, flap_deg=flp, spoiler_deg=ck["speedbrake_deg"],
+                   gear_lamp=lamps, led_ao=z + led, ground=lamps.any(axis=1))
         # normalised analog signals; INSTSW = 0 cuts them off (§9)
         on = flags.get("INSTSW", 1) == 1
         raw = {"THEADI": out["adi_pitch_deg"], "PHIADI": out["adi_bank_deg"],
@@ -175,7 +194,8 @@ class InstrumentsModel(SectionModel):
                "BET:IN": out["beta_ind_deg"], "GAM:IN": out["gamma_ind_deg"],
                "PWR:LH": out["power_left"], "PWR:RH": out["power_right"],
                "ELV:AO": out["elevator_deg"], "STB:AO": out["stabilizer_deg"],
-               "USB:AO": out["flap_deg"], "SPB:AO": out["spoiler_deg"]}
+               "USB:AO": out["flap_deg"], "SPB:AO": out["spoiler_deg"],
+               "LED:AO": out["led_ao"]}
         names = list(raw)
         analog = np.stack([np.clip(np.ravel(raw[k])[:self.n] / self.scale[k], -1, 1)
                            * (1.0 if on else 0.0) for k in names], axis=1)

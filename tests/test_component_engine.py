@@ -18,5 +18,7 @@ def test_engine_node_against_scripted_airframe_and_cockpit():
     out = h.run(frames=10 + 76, init_frames=10)["engine/outputs"]
     assert [m.frame for m in out] == list(range(86))
     level = np.array([m.thrust_level[0] for m in out])
-    assert level[9] == pytest.approx(0.2)                       # INIT: level = throttle
-    assert level[10 + 75] == pytest.approx(0.2 + 0.632 * 0.6, abs=0.01)  # tau_up = 1.5 s
+    # the lever spans idle (F:TIDL, 4.2 % at M 0.1) to full: 20 % and 80 % of its travel
+    lo, hi = 0.042 + 0.958 * 0.2, 0.042 + 0.958 * 0.8
+    assert level[9] == pytest.approx(lo)                        # INIT: level = demand
+    assert level[10 + 75] == pytest.approx(lo + 0.632 * (hi - lo), abs=0.01)  # tau_up 1.5 s

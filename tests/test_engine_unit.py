@@ -11,8 +11,15 @@ from .helpers import QSTOL
 def inputs(throttle, qs=1.0e5, mach=0.1, forces=None):
     return {"state": {"z_e": np.array([-100.0])},
             "air": {"mach": np.array([mach]), "qbar_s": np.array([qs])},
-            "cockpit": {"throttle_engine_pct": np.full((1, 4), throttle)},
+            "cockpit": {"throttle_engine_pct": np.full((1, 4), throttle),
+                        "flap": np.array([np.radians(80.0)])},
             "forces": forces}
+
+
+def lever(model, pct, mach=0.1):
+    """The thrust level a throttle lever asks for: idle (F:TIDL) to full over its travel."""
+    idle = float(model.idle(np.array([mach]))[0])
+    return idle + (1.0 - idle) * pct / 100.0
 
 
 def run(model, throttle, frames, dt=0.02, **kw):
@@ -27,11 +34,12 @@ def test_time_constants_up_and_down():
     m.step(FrameInfo(0, 0, 0.02, mode=0), inputs(20.0))           # INIT: level = throttle
     tau_up = QSTOL["TE:UP"]
     out = run(m, 80.0, int(round(tau_up / 0.02)))
-    assert out["thrust_level"][0, 0] == pytest.approx(0.2 + 0.632 * 0.6, abs=0.005)
+    lo, hi = lever(m, 20.0), lever(m, 80.0)
+    assert out["thrust_level"][0, 0] == pytest.approx(lo + 0.632 * (hi - lo), abs=0.005)
     m2 = EngineModel(QSTOL)
     m2.step(FrameInfo(0, 0, 0.02, mode=0), inputs(80.0))
     out = run(m2, 20.0, int(round(QSTOL["TE:DN"] / 0.02)))
-    assert out["thrust_level"][0, 0] == pytest.approx(0.8 - 0.632 * 0.6, abs=0.005)
+    assert out["thrust_level"][0, 0] == pytest.approx(hi - 0.632 * (hi - lo), abs=0.005)
 
 
 def test_failure_k_ef_follows_the_failed_engines_lag_only():
@@ -40,7 +48,7 @@ def test_failure_k_ef_follows_the_failed_engines_lag_only():
     m.apply_command("engine_failure", {"engine": 4, "fail": True})
     out = run(m, 60.0, int(round(QSTOL["TE:DN"] / 0.02)))
     assert out["k_ef"][0] == pytest.approx(np.exp(-1.0), abs=0.01)     # 1 -> 0 along tau_down
-    assert np.allclose(out["thrust_level"][0, :3], 0.6)                  # the others untouched
+    assert np.allclose(out["thrust_level"][0, :3], lever(m, 60.0))       # the others untouched
     assert out["c_j_aeo"][0] == pytest.approx(out["c_j_left"][0])       # normal side: left
     out = run(m, 60.0, 500)
     assert out["k_ef"][0] < 1e-3
@@ -53,8 +61,9 @@ def test_thrust_coefficients_by_hand():
     m = EngineModel(QSTOL)
     m.step(FrameInfo(0, 0, 0.02, mode=0), inputs(50.0, qs=2.0e5))
     out = m.step(FrameInfo(1, 0.02, 0.02, mode=0), inputs(50.0, qs=2.0e5))["engine/outputs"]
-    f_max = (1 - QSTOL["BLEED"]) * float(m.f_max(np.array([0.1]), np.array([100.0]))[0])
-    f_i = 0.5 * f_max
+    k_b = float(m.bleed(np.array([np.radians(80.0)]))[0])          # F:BLEED at flaps 80
+    f_max = (1 - k_b) * float(m.f_max(np.array([0.1]), np.array([100.0]))[0])
+    f_i = lever(m, 50.0) * f_max
     assert out["thrust"][0] == pytest.approx(4 * f_i)
     assert out["c_j_engine"][0, 0] == pytest.approx(f_i / 2.0e5)
     assert out["c_j"][0] == pytest.approx(4 * f_i / 2.0e5)

@@ -313,3 +313,172 @@ def test_view_0_holds_the_forward_motion():
     for _ in range(50):
         loop.frame(MODE_RUN)
     assert float(loop.get("airframe/state")["x_e"][0]) > x0 + 30.0
+
+
+# ---- the instruments (§9) -------------------------------------------------------------------
+
+def instruments(steps=1, drive=1, state=None, air=None, forces=None, cockpit=None, gear=None,
+                trim=None, flags=None):
+    """The instruments model held at one input for `steps` frames; its last outputs."""
+    from fspk_core.contract.model import FrameInfo
+    from fspk_core.runtime.core import normalize
+    from fspk_instruments.model import InstrumentsModel
+    from tests.helpers import QSTOL
+    m = InstrumentsModel(QSTOL)
+    fl = flags or {"INSTSW": 1, "STALL": 1, "MASTER": 1}
+    inputs = dict(
+        state=normalize("airframe/state", {"n3": 1.0, "h": 100.0, "z_e": -100.0,
+                                           "x_e": -1000.0, **(state or {})}, 1),
+        air=normalize("airframe/air", {"tas": 40.0, "mach": 0.12, "pressure": 101325.0,
+                                       **(air or {})}, 1),
+        gear=normalize("gear/loads", gear or {}, 1),
+        aero=normalize("aero/coefficients", dict(alpha_max_deg=14.0), 1),
+        engine=normalize("engine/outputs", dict(n_engines=4), 1),
+        cockpit=normalize("cockpit/controls", cockpit or {}, 1),
+        flags={"names": list(fl), "values": np.array([list(fl.values())])},
+        forces=normalize("airframe/forces", forces or {"a_z": -9.80665}, 1),
+        trim=None if trim is None else normalize("airframe/trim", trim, 1))
+    for k in range(steps):
+        out = m.step(FrameInfo(k=k, t=k * 0.02, dt=0.02, mode=0 if (k == 0 or drive == 0)
+                               else 1), inputs)
+    return out["instruments/signals"], QSTOL
+
+
+def test_nz_ball_and_needle_in_a_steady_turn_match_the_rigid_body():
+    """A coordinated 30 deg turn at 40 m/s: at the cockpit X_C/P ahead of the CG the
+    specific force is a_CG + w x (w x r) (no angular acceleration), so (9.2.9) reads
+    -(A_Z + P R X_C/P)/g (the printed (Q' - R Q) gave -(A_Z - R Q X)), the ball
+    atan((A_Y + P Q X) / |A_Z + P R X|); the turn needle's rate gyro reads the body rate R,
+    not the turn rate (15 % more at 30 deg of bank)."""
+    g = 9.80665
+    phi, theta, v = np.radians(30.0), np.radians(4.0), 40.0
+    omega = g * np.tan(phi) / v
+    p, q, r = -omega * np.sin(theta), omega * np.sin(phi) * np.cos(theta), \
+        omega * np.cos(phi) * np.cos(theta)
+    az = -g * np.cos(theta) / np.cos(phi)
+    sig, c = instruments(steps=300, state=dict(phi=phi, theta=theta, p=p, q=q, r=r,
+                                               psi_dot=omega),
+                         forces=dict(a_z=az, a_y=0.0, q_dot=0.0, r_dot=0.0))
+    x = c["X:CP"]
+    assert sig["n_z"][0] == pytest.approx(-(az + p * r * x) / g, rel=1e-9)
+    assert sig["ball_angle"][0] == pytest.approx(np.arctan(p * q * x / abs(az + p * r * x)),
+                                                 abs=1e-9)
+    assert sig["turn_needle"][0] == pytest.approx(r, rel=1e-6)
+    assert omega / r == pytest.approx(1.0 / (np.cos(phi) * np.cos(theta)))
+
+
+def test_flow_ind_reads_the_cg_sideslip_and_filters_alpha_max():
+    """FLOW:IND: BET:IN from BET:DG (beta at the CG, UNIT:CNV), not the reference point's;
+    AMX:IN through its first-order filter like the other six."""
+    sig, _ = instruments(steps=1, air=dict(beta_body=np.radians(2.0), beta_ref_deg=5.0))
+    assert sig["beta_ind_deg"][0] == pytest.approx(2.0)
+    from fspk_core.contract.model import FrameInfo
+    from fspk_core.runtime.core import normalize
+    from fspk_instruments.model import InstrumentsModel
+    from tests.helpers import QSTOL
+    m = InstrumentsModel(QSTOL)
+    base = dict(state=normalize("airframe/state", {"n3": 1.0}, 1),
+                air=normalize("airframe/air", {"tas": 40.0, "pressure": 101325.0}, 1),
+                gear=normalize("gear/loads", {}, 1), engine=normalize("engine/outputs",
+                                                                      dict(n_engines=4), 1),
+                cockpit=normalize("cockpit/controls", {}, 1), forces=None, trim=None,
+                flags={"names": ["INSTSW"], "values": np.array([[1]])})
+    m.step(FrameInfo(0, 0.0, 0.02, mode=0), {**base, "aero": normalize(
+        "aero/coefficients", dict(alpha_max_deg=14.0), 1)})
+    out = m.step(FrameInfo(1, 0.02, 0.02, mode=1), {**base, "aero": normalize(
+        "aero/coefficients", dict(alpha_max_deg=10.0), 1)})["instruments/signals"]
+    assert 10.0 < out["alpha_max_ind_deg"][0] < 14.0                # lagging, not a step
+
+
+def test_trim_ind_led_ground_lamp_and_the_cockpits_levers_in_init():
+    """TRIM:IND (docs/report-gaps.md): in INIT with the cockpit connected the pointers show
+    the levers DT:CP, DE:CP, DF:CP, DH:CP; in RUN the thrust and the surfaces. LED:AO reads
+    UO [kt] in INIT and sqrt(U:RMS) in RUN; GRND when a wheel is loaded. FLOW:IND's ZO sets
+    the altimeter in INIT."""
+    from fspk_core.numerics.units import DEG, FT
+    ck = dict(throttle_cp_pct=40.0, elevator_cp_deg=-3.0, flap_cp_deg=60.0,
+              stabilizer_cp_deg=-1.0, elevator=-1.0 * DEG, flap=80.0 * DEG, stabilizer=0.0)
+    trim = dict(u0=40.0, z0=-152.4)
+    init, _ = instruments(steps=1, drive=0, cockpit=ck, trim=trim,
+                          state=dict(z_e=-150.0, h=150.0))
+    assert init["power_left"][0] == pytest.approx(0.4) and init["elevator_deg"][0] == -3.0
+    assert init["flap_deg"][0] == 60.0 and init["stabilizer_deg"][0] == -1.0
+    assert init["led_ao"][0] == pytest.approx(40.0 / KT)
+    assert init["alt_ind_ft"][0] == pytest.approx(152.4 / FT)
+    assert not init["ground"][0]
+    run, _ = instruments(steps=3, drive=1, cockpit=ck, trim=trim, air=dict(u_rms=2.25),
+                         gear=dict(tire_force=np.array([0.0, 1000.0, 0.0])))
+    assert run["elevator_deg"][0] == pytest.approx(-1.0) and run["flap_deg"][0] == 80.0
+    assert run["led_ao"][0] == pytest.approx(1.5) and run["ground"][0]
+    assert list(run["gear_lamp"][0]) == [False, True, False]
+
+
+# ---- TRIM:SET's and ENGINE's other inputs (Table 3.1) -------------------------------------
+
+def test_trim_set_takes_the_flap_from_the_cockpit_or_less_the_autopilots():
+    """§4.9 (i), Table 3.1: the initial flap from the card reader (the request) less what an
+    engaged DCS commands on it, so that the surface is at the request; or, `from_cockpit`
+    with MASTER = 1, the cockpit's flap lever DF:CP."""
+    from dataclasses import replace
+
+    from fspk_core.contract.model import SectionModel
+    from fspk_core.contract.protocol import InputSpec
+
+    class Flaps(SectionModel):            # a DCS that holds 2 deg of flap
+        name, inputs, outputs = "dcs", (InputSpec("state", "airframe/state", 0),), \
+            ("autopilot/dcs",)
+
+        def step(self, frame, inputs):
+            return {"autopilot/dcs": {"flap": np.radians([2.0])}}
+
+    class Lever(SectionModel):            # a pilot with the flap lever at its 60 deg detent
+        name, inputs, outputs = "pilot", (InputSpec("state", "airframe/state", 0),), \
+            ("cockpit/pilot",)
+
+        def step(self, frame, inputs):
+            return {"cockpit/pilot": {"flap_lever": np.array([0.75]),
+                                      "throttle": np.array([0.6])}}
+    loop = trimmed_loop(APPROACH, flags={"MASTER": 0, "DCS": 1}, extra=[Flaps()])
+    assert np.degrees(loop.get("airframe/trim")["flap"][0]) == pytest.approx(78.0)
+    assert np.degrees(loop.get("cockpit/controls")["flap"][0]) == pytest.approx(80.0)
+    loop = trimmed_loop(replace(APPROACH, from_cockpit=True), flags={"MASTER": 1},
+                        extra=[Lever()], max_frames=5)
+    assert np.degrees(loop.get("airframe/trim")["flap"][0]) == pytest.approx(60.0)
+
+
+def test_the_engine_idles_at_f_tidl_and_bleeds_by_the_flap():
+    """ENGINE's F:TIDL (idle thrust at the throttle's stop) and F:BLEED (k_B of (7.1.3)
+    from the USB flap): the lever's stop gives idle thrust, and flaps 80 lose more to bleed
+    than flaps up."""
+    from fspk_core.contract.model import FrameInfo
+    from fspk_engine.model import EngineModel
+    from tests.helpers import QSTOL
+
+    def thrust(throttle, flap_deg):
+        m = EngineModel(QSTOL)
+        ins = {"state": {"z_e": np.array([-100.0])},
+               "air": {"mach": np.array([0.0]), "qbar_s": np.array([1.0e5])},
+               "cockpit": {"throttle_engine_pct": np.full((1, 4), throttle),
+                           "flap": np.radians([flap_deg])}, "forces": None}
+        return m.step(FrameInfo(0, 0.0, 0.02, mode=0), ins)["engine/outputs"], m
+    idle, m = thrust(0.0, 0.0)
+    full, _ = thrust(100.0, 0.0)
+    assert idle["thrust_level"][0, 0] == pytest.approx(float(m.idle(np.array([0.0]))[0]))
+    assert 0.03 < idle["thrust"][0] / full["thrust"][0] < 0.08
+    full80, _ = thrust(100.0, 80.0)
+    assert full80["thrust"][0] < full["thrust"][0]
+    assert full80["f_g_max"][0] / full["f_g_max"][0] == pytest.approx(0.97 / 0.99)
+
+
+def test_every_table_3_1_variable_has_its_carrier_in_the_traceability_page():
+    """docs/traceability-io.md: every input and output of every task of Table 3.1 with
+    what carries it, and the page is tools/traceability_io.py's output."""
+    import importlib.util
+    from pathlib import Path
+    spec = importlib.util.spec_from_file_location("traceability_io", "tools/traceability_io.py")
+    tool = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(tool)
+    rows = tool.carrier_table()
+    assert len({t for _, t, _, _, _ in rows}) == 36 and len(rows) > 900
+    assert [(t, s) for _, t, _, s, by in rows if not by] == []
+    assert Path("docs/traceability-io.md").read_text() == tool.render(rows)

@@ -269,10 +269,19 @@ def engine_tables():
 
     def fmax(m, h):
         return 4800.0 * (1.0 - 0.45 * m + 0.15 * m * m) * sigma(h) ** 0.8
+    flap = [0.0, 20.0, 40.0, 60.0, 80.0]
     return {"F_MAX": table([("mach", "-", mach), ("altitude", "m", alt)], "kgf",
                            grid(fmax, mach, alt),
                            "(7.1.3) f(M, h) per engine: 4800 kgf static (FJR710 class), "
-                           "ram lapse 1 - 0.45 M + 0.15 M^2, density lapse sigma^0.8")}
+                           "ram lapse 1 - 0.45 M + 0.15 M^2, density lapse sigma^0.8"),
+            "IDLE": table([("mach", "-", mach)], "-",
+                          [0.05, 0.042, 0.034, 0.026, 0.02, 0.015, 0.01],
+                          "F:TIDL idle thrust level delta_T at the throttle's stop: 5 % of "
+                          "the maximum static (a turbofan's ground idle), falling with ram"),
+            "BLEED": table([("flap", "deg", flap)], "-", [0.01, 0.02, 0.03, 0.03, 0.03],
+                           "F:BLEED k_B of (7.1.3): engine air bled for boundary-layer "
+                           "control, which the STOL flap settings (USB input) switch on: 1 % "
+                           "(cabin, flaps up) to 3 % from 40 deg")}
 
 
 # ---- gear (OLEOTIRE, GEAR) -------------------------------------------------------------

@@ -28,7 +28,7 @@ EXTRA_UNITS = {"XCGBAR": "-"}
 DERIVED = ("MASS", "XCG")     # computed by AIRPLANE, not read
 REQUIRED = (
     "WEIT", "IX", "IY", "IZ", "IXZ", "S", "MAC", "SPAN", "ZWING", "SH", "XH", "ZH", "SV", "XV",
-    "ZV", "XCGBAR", "ZCG", "H:MIN", "X:CP", "Y:CP", "Z:CP", "NENG", "BLEED", "TE:UP", "TE:DN",
+    "ZV", "XCGBAR", "ZCG", "H:MIN", "X:CP", "Y:CP", "Z:CP", "NENG", "TE:UP", "TE:DN",
     "CJBND", "USB00", "USB20", "USB40", "USB60", "USB80", "J:HRZ", "J:VRT", "LXGN", "LZGN",
     "LXGL", "LYGL", "LZGL", "LXGR", "LYGR", "LZGR", "O:NOSE", "O:MAIN", "T:NOSE", "T:MAIN",
     "DC:MAX", "DC:MIN", "DW:MAX", "DP:MAX", "DP:MIN", "DT:MAX", "DT:MIN", "FP:MAX", "FP:MIN",
@@ -129,8 +129,6 @@ def _airplane(c: dict, path: Path):
         bad("IXZ", "IXZ^2 must be below IX*IZ (the inertia tensor is not positive definite)")
     if not 1 <= c["NENG"] <= 4:
         bad("NENG", f"engine count must be 1..4, got {c['NENG']:g}")
-    if not 0 <= c["BLEED"] < 1:
-        bad("BLEED", "bleed loss must be in [0, 1)")
     for key in ("J:HRZ", "J:VRT"):
         if c[key] not in (0.0, 1.0):
             bad(key, "flag must be 0 or 1")
@@ -189,6 +187,13 @@ class TableSet:
             return self.tables[name]
         except KeyError:
             raise DataError(f"{self.path}: table {name!r} missing") from None
+
+    def within(self, name: str, lo: float, hi: float, what: str):
+        """Check that every value of a table lies in [lo, hi)."""
+        v = np.asarray(self[name].table.values, dtype=float)
+        if not (np.all(v >= lo) and np.all(v < hi)):
+            raise DataError(f"{self.path}: table {name}: {what} must be in [{lo:g}, {hi:g}), "
+                            f"got {v.min():g}..{v.max():g}")
 
     def require(self, specs: dict[str, tuple[str, ...]]):
         """Check that each named table exists with these axis names."""

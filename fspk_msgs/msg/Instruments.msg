@@ -42,13 +42,15 @@ bool stall_warning        # alpha >= alpha_max - margin
 float64 beta_ind_deg      # [deg]
 float64 gamma_ind_deg     # [deg]
 # TRIM:IND (§9.4)
-float64 power_left        # PWR:LH mean thrust level, left engines (0..1)
+float64 power_left        # PWR:LH mean thrust level, left engines (0..1); INIT with MASTER 1: DT:CP
 float64 power_right       # PWR:RH
 float64 elevator_deg      # ELV
 float64 stabilizer_deg    # TAIL
 float64 flap_deg          # USB
 float64 spoiler_deg       # SPBLV
 bool[3] gear_lamp         # GLMP:N/L/R
+float64 led_ao            # LED:AO trim panel readout: UO [kt] in INIT, sqrt(U:RMS) [m/s] in RUN
+bool ground               # GRND: a wheel on the ground
 # normalised analog outputs (-1..1; scalings in config/instruments.yaml)
 string[] analog_names
 float64[] analog

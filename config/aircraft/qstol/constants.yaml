@@ -31,7 +31,6 @@ constants:
   Z:CP: -1.3           # m (z down: 1.3 m above the reference line)
   # engines (ENGINE, EFORCE)
   NENG: 4
-  BLEED: 0.03          # k_B thrust lost to bleed air
   TE:UP: 1.5           # s tau_up
   TE:DN: 1.0           # s tau_down
   CJBND: 4.0           # largest C_j the aero tables cover
