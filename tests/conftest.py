@@ -15,6 +15,19 @@ if os.environ.get("PYTEST_XDIST_WORKER"):
 UNIT_DOMAIN = private_domain()
 
 
+# The longest tests first: the flights through the graph (in *_graph.py modules), the flight
+# of the default scenario before all. Two workers then finish together instead of one waiting
+# for a two-minute flight that was handed out last (xdist hands tests out in this order).
+FIRST = ("test_approach_engine_failure",)
+
+
+def pytest_collection_modifyitems(config, items):
+    def rank(item):
+        return (0 if item.name in FIRST else 1 if item.module.__name__.endswith("_graph")
+                else 2)
+    items.sort(key=rank)
+
+
 @pytest.fixture(autouse=True)
 def private_ros_domain(monkeypatch, request):
     """Every test that starts nodes gets its own ROS domain, localhost only."""

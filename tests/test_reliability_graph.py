@@ -70,7 +70,8 @@ def test_fixed_point_runs_are_deterministic_and_differ_from_float(runs):
 
 @RUNS_GROUP
 def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
-    r = fspk("replay", str(runs["a"]), "--inputs", "--no-plots", "--out", str(tmp_path / "re"))
+    # the composed run (the layouts fly the same frames: the test above)
+    r = fspk("replay", str(runs["c"]), "--inputs", "--no-plots", "--out", str(tmp_path / "re"))
     assert r.returncode == 0, r.stdout + r.stderr
     assert "identical" in r.stdout
     s = json.loads((tmp_path / "re" / "summary.json").read_text())
@@ -80,11 +81,11 @@ def test_replay_inputs_reproduces_every_topic(runs, tmp_path):
 @RUNS_GROUP
 def test_replay_as_drives_the_instruments_from_the_recording(runs, tmp_path):
     played = "airframe,cockpit,engine,gear,aero,visual,pilot,scas,dcs"
-    r = fspk("replay", str(runs["a"]), "--as", played, "--no-plots", "--out", str(tmp_path / "as"))
+    r = fspk("replay", str(runs["c"]), "--as", played, "--no-plots", "--out", str(tmp_path / "as"))
     assert r.returncode == 0, r.stdout + r.stderr
     s = json.loads((tmp_path / "as" / "summary.json").read_text())
     assert s["replay"]["identical"] and "instruments" not in s["replay"]["played"]
-    bad = fspk("replay", str(runs["a"]), "--as", "wings", "--out", str(tmp_path / "x"))
+    bad = fspk("replay", str(runs["c"]), "--as", "wings", "--out", str(tmp_path / "x"))
     assert bad.returncode == 2 and "unknown participant(s) wings" in bad.stderr
 
 
@@ -182,7 +183,11 @@ def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path, start
     assert p.returncode == 1 and "gear: process exited with status -9 at frame " in err
     s = json.loads((tmp_path / "abort" / "summary.json").read_text())
     assert s["culprit"] == "gear" and not s["ok"]
-    assert len(load_recording(tmp_path / "abort").frames["gear/loads"]) == s["frames"]
+    # every completed frame is in the bag; the gear may have published the frame in flight
+    # when it was killed (the others' Done for it not yet in)
+    from fspk_core.contract.protocol import DEFAULT_WINDOW
+    recorded = len(load_recording(tmp_path / "abort").frames["gear/loads"])
+    assert s["frames"] <= recorded <= s["frames"] + DEFAULT_WINDOW
 
 
 @RUNS_GROUP

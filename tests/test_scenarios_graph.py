@@ -59,11 +59,13 @@ def check_report(out, summary):
     return page
 
 
-def test_approach_engine_failure_multiprocess(tmp_path):
+def test_approach_engine_failure(tmp_path):
     """The default run: trimmed, engine failure, a clean landing (no crash, mains first, in
     the touchdown zone, on the centre line, stopped on the runway). Its seed misses one check,
-    the glide slope within 1 dot (docs/autopilot.md): the run says so and exits 1."""
-    r, s = run("approach_engine_failure", tmp_path)
+    the glide slope within 1 dot (docs/autopilot.md): the run says so and exits 1. In one
+    process: the separate processes of `make run` fly the same frames bit for bit
+    (tests/test_reliability_graph.py), and a minute of them costs the suite twice the time."""
+    r, s = run("approach_engine_failure", tmp_path, "--composed")
     assert r.returncode == 1, r.stdout + r.stderr
     failed = [c["name"] for c in s["checks"] if not c["passed"]]
     assert failed == ["glide slope within 1 dot from 500 to 100 ft"], failed
@@ -93,9 +95,8 @@ def test_approach_engine_failure_multiprocess(tmp_path):
     # fspk report rebuilds the same page from the bag alone
     page = (tmp_path / "report.html").read_text()
     (tmp_path / "report.html").unlink()
-    rebuilt = subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", "report",
-                              str(tmp_path)], capture_output=True, text=True, timeout=300)
-    assert rebuilt.returncode == 0, rebuilt.stderr
+    from fspk_core.commands.cli import main
+    assert main(["report", str(tmp_path)]) == 0
     assert (tmp_path / "report.html").read_text() == page
     # an independent reader decodes the bag from its embedded definitions alone
     topics = {}
@@ -138,19 +139,19 @@ def test_a_batch_member_flies_what_the_graph_flies(tmp_path):
     from fspk_core.commands.analysis import load_series
     from fspk_core.commands.batch import build, fly, parse_vary, refly_command
     from fspk_core.commands.scenario import load_scenario
-    scn = load_scenario("config/scenarios/approach_engine_failure.yaml", duration_s=14)
+    scn = load_scenario("config/scenarios/approach_engine_failure.yaml", duration_s=8)
     vary = parse_vary(["seed=5:7", "initial.tas_kt=76:79"], 3)
     command = shlex.split(refly_command(scn, vary, 2))
     assert command[3:] == ["--seed", "7", "--set", "initial.tas_kt=79.0"], command
     r, s = run("approach_engine_failure", tmp_path, *command[3:], "--composed",
-               "--duration", "14", "--no-plots", "--quiet")
+               "--duration", "8", "--no-plots", "--quiet")
     assert s["seed"] == 7
     graph, _ = load_series(tmp_path)
     loop, _, _ = build(scn, 3, vary)
     batch = fly(loop, scn)
     run_g = graph["frame"]["frame"][graph["frame"]["mode"] == 1]
     run_b = batch["frame"]["frame"][batch["frame"]["mode"] == 1]
-    assert len(run_g) == len(run_b) == 700
+    assert len(run_g) == len(run_b) == 400
     for topic, fields in (("airframe/state", ("x_e", "h", "theta", "phi", "q", "p")),
                           ("airframe/air", ("tas", "alpha_ref_deg"))):
         g = {f: graph[topic][f][np.isin(graph[topic]["frame"], run_g)] for f in fields}

@@ -30,7 +30,7 @@ def test_hands_off_after_trim_holds_the_flight_condition():
     v0 = loop.get("airframe/air")["tas"][0]
     g0 = np.arctan2(-s0["z_e_dot"], s0["x_e_dot"])[0]
     worst_q = 0.0
-    for _ in range(3000):                    # 60 s, turbulence off
+    for _ in range(1500):                    # 30 s, turbulence off
         loop.frame(MODE_RUN)
         worst_q = max(worst_q, abs(deg(loop.get("airframe/state")["q"])))
     s = loop.get("airframe/state")

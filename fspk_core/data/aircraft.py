@@ -121,7 +121,7 @@ def _airplane(c: dict, path: Path):
     for key in ("WEIT", "S", "MAC", "SPAN", "SH", "SV", "O:NOSE", "O:MAIN", "T:NOSE", "T:MAIN",
                 "TE:UP", "TE:DN", "CJBND", "H:MIN"):
         if c[key] <= 0:
-            bad(key, f"must be > 0, got {c[key]:g} (SI)")
+            bad(key, f"must be > 0, got {units.from_si(c[key], _unit(key)):g} {_unit(key)}")
     for key in ("IX", "IY", "IZ"):
         if c[key] <= 0:
             bad(key, "inertia must be positive")
@@ -235,8 +235,12 @@ def load_tables(folder: Path, filename: str) -> TableSet:
             breaks = [np.asarray(a["breakpoints"], dtype=float) for a in axes]
             unit = spec["unit"]
             values = np.asarray(spec["values"], dtype=float)
-        except (KeyError, TypeError, ValueError) as e:
-            raise DataError(f"{where}: malformed ({type(e).__name__}: {e})") from None
+        except KeyError as e:
+            raise DataError(f"{where}: needs {e.args[0]!r} (a table has axes [{{name, unit, "
+                            f"breakpoints}}], unit and values)") from None
+        except (TypeError, ValueError) as e:
+            raise DataError(f"{where}: axes, breakpoints and values must be lists of numbers "
+                            f"({e})") from None
         for a, u in zip(names, aunits):
             if not units.known(u):
                 raise DataError(f"{where}, axis {a}: unknown unit {u!r}")
