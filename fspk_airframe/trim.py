@@ -195,9 +195,10 @@ class TrimSet:
         spoiler (DFSCAS + DFDCS, DSSCAS + DSDCS: CONNECTOR sums them in, so the surfaces are
         at the requested configuration)."""
         if self.initial.from_cockpit and master and cockpit is not None:
-            self.flap = np.asarray(cockpit["flap_cp_deg"], dtype=float) * DEG + 0.0 * self.flap
-            self.spoiler = np.asarray(cockpit["speedbrake_cp_deg"], dtype=float) * DEG \
-                + 0.0 * self.spoiler
+            self.flap = np.broadcast_to(np.asarray(cockpit["flap_cp_deg"], dtype=float) * DEG,
+                                        (self.n,)).copy()
+            self.spoiler = np.broadcast_to(np.asarray(cockpit["speedbrake_cp_deg"], dtype=float)
+                                           * DEG, (self.n,)).copy()
             return
         req_flap = np.array([iv.flap_deg * DEG for iv in self.initials])
         req_spoiler = np.array([iv.spoiler_deg * DEG for iv in self.initials])

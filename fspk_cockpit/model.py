@@ -185,7 +185,7 @@ class CockpitModel(SectionModel):
             self.stab = np.array(trim_value, dtype=float)
             return self.stab
         if self.flags["MASTER"] != 1:
-            self.stab = np.array(trim_value, dtype=float) + 0.0 * self.stab
+            self.stab = np.broadcast_to(np.asarray(trim_value, dtype=float), (self.n,)).copy()
             return self.stab
         up, dn = self.flags["BEPUP"], self.flags["BEPDN"]
         rate = self.trim_rate * (float(dn) - float(up))   # trailing edge up = leading edge down

@@ -52,23 +52,21 @@ def bar(total: int, unit: str, desc: str, stream=None, enabled: bool = True, **k
 class RunStatus:
     """The status of a flying run, drawn from the recorder's last written frame."""
 
-    def __init__(self, recorder, run_frames: int, dt: float, stream=None, quiet=False):
+    def __init__(self, recorder, run_frames: int, dt: float, stream=None):
         self.rec = recorder
         self.run_frames = run_frames
         self.dt = dt
         self.stream = stream or sys.stdout
-        self.quiet = quiet
         self.tty = self.stream.isatty()
         self.was_airborne = False
         self.event = ""
         self._last_plain = time.monotonic()
         self._run_start: tuple[float, int] | None = None    # (wall, run frame) at first RUN
         self._bar = None
-        self.lines = 0
 
     def tick(self):
         """The timer's callback: one decode of the last frame, one line."""
-        if self.quiet or self.rec.latest is None:
+        if self.rec.latest is None:
             return
         text, run_frame = self.describe()
         now = time.monotonic()
@@ -81,7 +79,6 @@ class RunStatus:
         elif now - self._last_plain >= PLAIN_EVERY_S:
             self._last_plain = now
             print(f"  {text}", file=self.stream, flush=True)
-            self.lines += 1
 
     def describe(self) -> tuple[str, int]:
         from fspk_core.recording.bag import deserialize
