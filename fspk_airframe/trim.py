@@ -75,6 +75,95 @@ class InitialValues:
         return self.tas_kt < GROUND_START_KT
 
 
+def _number(where, key, v, lo, hi):
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        raise CommandError(f"{where}: {key} must be a finite number, got {v!r}")
+    if not lo <= v <= hi:
+        raise CommandError(f"{where}: {key} = {v:g} outside [{lo:g}, {hi:g}]")
+    return float(v)
+
+
+@dataclass(frozen=True)
+class InitialState:
+    """A full initial state instead of a trim request (`trim: false`, docs/scenarios.md): the
+    body-axis velocity (u, v, w, or the airspeed with alpha and beta), body rates, Euler
+    angles, position; the configuration and the levers held as given. The aircraft starts
+    there at the first RUN frame, whatever it does next (a tumbling brick, a spin entry)."""
+    u_m_s: float
+    v_m_s: float = 0.0
+    w_m_s: float = 0.0
+    p_deg_s: float = 0.0
+    q_deg_s: float = 0.0
+    r_deg_s: float = 0.0
+    phi_deg: float = 0.0
+    theta_deg: float = 0.0
+    psi_deg: float = 0.0
+    x_m: float = 0.0
+    y_m: float = 0.0
+    h_m: float = 0.0
+    flap_deg: float = 0.0
+    spoiler_deg: float = 0.0
+    throttle_pct: float = 0.0
+    elevator_deg: float = 0.0
+    stabilizer_deg: float = 0.0
+
+    RANGES = {"u_m_s": (-300.0, 300.0), "v_m_s": (-300.0, 300.0), "w_m_s": (-300.0, 300.0),
+              "p_deg_s": (-720.0, 720.0), "q_deg_s": (-720.0, 720.0),
+              "r_deg_s": (-720.0, 720.0), "phi_deg": (-180.0, 180.0),
+              "theta_deg": (-90.0, 90.0), "psi_deg": (-180.0, 180.0),
+              "x_m": (-100000.0, 100000.0), "y_m": (-100000.0, 100000.0),
+              "h_m": (0.0, 12000.0), "flap_deg": (0.0, 80.0), "spoiler_deg": (0.0, 60.0),
+              "throttle_pct": (0.0, 100.0), "elevator_deg": (-30.0, 30.0),
+              "stabilizer_deg": (-15.0, 15.0)}
+    AIR = ("tas_kt", "alpha_deg", "beta_deg")       # the velocity's other form
+
+    @classmethod
+    def from_request(cls, args: dict, where: str = "initial") -> "InitialState":
+        args = {k: v for k, v in args.items() if k != "trim"}
+        unknown = set(args) - set(cls.RANGES) - set(cls.AIR)
+        if unknown:
+            raise CommandError(f"{where}: unknown key(s) {', '.join(sorted(unknown))} for a "
+                               f"state start (trim: false); one of: "
+                               f"{', '.join([*cls.RANGES, *cls.AIR])}")
+        body = {"u_m_s", "v_m_s", "w_m_s"} & set(args)
+        air = set(cls.AIR) & set(args)
+        if body and air:
+            raise CommandError(f"{where}: the velocity as u_m_s, v_m_s, w_m_s or as tas_kt, "
+                               f"alpha_deg, beta_deg, not both (got {', '.join(sorted(body | air))})")
+        if not body and "tas_kt" not in args:
+            raise CommandError(f"{where}: a state start needs its velocity: u_m_s (v_m_s, "
+                               f"w_m_s) or tas_kt (alpha_deg, beta_deg)")
+        values = {k: _number(where, k, args[k], lo, hi) for k, (lo, hi) in cls.RANGES.items()
+                  if k in args}
+        if air:
+            tas = _number(where, "tas_kt", args.get("tas_kt"), 0.0, 600.0) * KT
+            a = _number(where, "alpha_deg", args.get("alpha_deg", 0.0), -180.0, 180.0) * DEG
+            b = _number(where, "beta_deg", args.get("beta_deg", 0.0), -90.0, 90.0) * DEG
+            values.update(u_m_s=tas * math.cos(a) * math.cos(b), v_m_s=tas * math.sin(b),
+                          w_m_s=tas * math.sin(a) * math.cos(b))
+        return cls(**values)
+
+    on_ground = False
+
+    def state(self) -> dict:
+        """The state in SI: the airframe's STATE_KEYS."""
+        return dict(u=self.u_m_s, v=self.v_m_s, w=self.w_m_s, p=self.p_deg_s * DEG,
+                    q=self.q_deg_s * DEG, r=self.r_deg_s * DEG, phi=self.phi_deg * DEG,
+                    theta=self.theta_deg * DEG, psi=self.psi_deg * DEG, x_e=self.x_m,
+                    y_e=self.y_m, z_e=-self.h_m)
+
+
+def initial_values(args: dict, where: str = "initial"):
+    """A scenario's `initial:`: a trim request (InitialValues) or, with `trim: false`, a full
+    state (InitialState); every key checked, the two forms not mixed."""
+    trim = args.get("trim", True)
+    if not isinstance(trim, (bool, np.bool_)):
+        raise CommandError(f"{where}: trim must be true or false, got {trim!r}")
+    if trim:
+        return InitialValues.from_request({k: v for k, v in args.items() if k != "trim"}, where)
+    return InitialState.from_request(args, where)
+
+
 class TrimSet:
     """Trim variables of a batch of aircraft and their INIT-frame update."""
 
@@ -93,8 +182,14 @@ class TrimSet:
             raise ValueError(f"{len(ivs)} initial values for {self.n} aircraft")
         if len({iv.on_ground for iv in ivs}) != 1:
             raise ValueError("a batch starts all in the air or all on the ground")
+        if len({type(iv) for iv in ivs}) != 1:
+            raise ValueError("a batch starts all from trim requests or all from states")
         self.initial = iv = ivs[0]
         self.initials = ivs
+        self.given = None
+        if isinstance(iv, InitialState):
+            self._restart_given(ivs)
+            return
 
         def col(f):
             return np.array([f(x) for x in ivs], dtype=float)
@@ -115,6 +210,26 @@ class TrimSet:
         self.residual = np.zeros((4, n))
         self.status = ["trimming"] * n
 
+    def _restart_given(self, ivs):
+        """A state start: no trim; the levers and configuration as given."""
+        n = self.n
+
+        def col(f):
+            return np.array([f(x) for x in ivs], dtype=float)
+        self.given = {k: col(lambda x, k=k: x.state()[k]) for k in ivs[0].state()}
+        self.v = np.hypot(np.hypot(self.given["u"], self.given["v"]), self.given["w"])
+        self.gamma, self.alpha = np.zeros(n), np.zeros(n)
+        self.throttle = col(lambda x: x.throttle_pct)
+        self.elevator = col(lambda x: x.elevator_deg * DEG)
+        self.stabilizer = col(lambda x: x.stabilizer_deg * DEG)
+        self.flap = col(lambda x: x.flap_deg * DEG)
+        self.spoiler = col(lambda x: x.spoiler_deg * DEG)
+        self.x0, self.y0, self.z0 = self.given["x_e"], self.given["y_e"], self.given["z_e"]
+        self.theta_ground = np.zeros(n)
+        self.settled = np.full(n, self.g["settle_frames"])
+        self.residual = np.zeros((4, n))
+        self.status = ["converged"] * n         # nothing to trim: the state is given
+
     @property
     def converged(self) -> np.ndarray:
         return self.settled >= self.g["settle_frames"]
@@ -122,6 +237,8 @@ class TrimSet:
     def state(self) -> dict:
         """The aircraft at the current trim point (wings level, heading along the runway)."""
         z = np.zeros(self.n)
+        if self.given is not None:
+            return {k: v.copy() for k, v in self.given.items()}
         if self.initial.on_ground:
             u, w, theta = self.v.copy(), z.copy(), self.theta_ground.copy()
             v = z.copy()
@@ -141,6 +258,8 @@ class TrimSet:
 
     def update(self, deriv: dict, air: dict, aero: dict, fixed_point: bool = False):
         """One feedback step from the derivatives the trim point gave in the frame before."""
+        if self.given is not None:
+            return
         if self.initial.on_ground:
             self._ground_update(deriv, fixed_point)
             return
@@ -194,6 +313,8 @@ class TrimSet:
         otherwise the request less what the engaged SCAS and DCS command on the flap and the
         spoiler (DFSCAS + DFDCS, DSSCAS + DSDCS: CONNECTOR sums them in, so the surfaces are
         at the requested configuration)."""
+        if self.given is not None:
+            return
         if self.initial.from_cockpit and master and cockpit is not None:
             self.flap = np.broadcast_to(np.asarray(cockpit["flap_cp_deg"], dtype=float) * DEG,
                                         (self.n,)).copy()

@@ -482,3 +482,52 @@ def test_every_table_3_1_variable_has_its_carrier_in_the_traceability_page():
     assert len({t for _, t, _, _, _ in rows}) == 36 and len(rows) > 900
     assert [(t, s) for _, t, _, s, by in rows if not by] == []
     assert Path("docs/traceability-io.md").read_text() == tool.render(rows)
+
+
+# ---- any initial state (issue #20, first part) ----------------------------------------------
+
+def test_a_state_start_begins_exactly_at_the_given_state():
+    """`initial: {trim: false, ...}`: no trim; the first RUN frame starts from the given
+    velocity (here as the airspeed with alpha and beta), rates, attitude and position."""
+    from fspk_airframe.trim import initial_values
+    iv = initial_values({"trim": False, "tas_kt": 120.0, "alpha_deg": 10.0, "beta_deg": 5.0,
+                         "p_deg_s": 30.0, "q_deg_s": -10.0, "r_deg_s": 5.0, "phi_deg": 60.0,
+                         "theta_deg": 20.0, "psi_deg": -45.0, "x_m": -3000.0, "h_m": 1500.0,
+                         "throttle_pct": 40.0})
+    loop = trimmed_loop(iv, max_frames=3)
+    tr = loop.get("airframe/trim")
+    assert tr["converged"][0] and tr["status"] == "converged"
+    assert tr["throttle_pct"][0] == 40.0
+    st = loop.get("airframe/state")
+    v = 120.0 * KT
+    a, b = np.radians(10.0), np.radians(5.0)
+    want = dict(u=v * np.cos(a) * np.cos(b), v=v * np.sin(b), w=v * np.sin(a) * np.cos(b),
+                p=np.radians(30.0), q=np.radians(-10.0), r=np.radians(5.0), phi=np.radians(60.0),
+                theta=np.radians(20.0), psi=np.radians(-45.0), x_e=-3000.0, z_e=-1500.0)
+    for k, value in want.items():
+        assert st[k][0] == pytest.approx(value, abs=1e-9), k
+    loop.frame(MODE_RUN)
+    st = loop.get("airframe/state")
+    assert st["phi"][0] == pytest.approx(np.radians(60.0) + 0.02 * np.radians(30.0), abs=2e-3)
+
+
+@pytest.mark.parametrize("initial, words", [
+    ({"trim": False, "u_m_s": 50.0, "tas_kt": 90.0}, "not both"),
+    ({"trim": False, "p_deg_s": 3.0}, "needs its velocity"),
+    ({"trim": False, "u_m_s": float("nan")}, "u_m_s must be a finite number"),
+    ({"trim": False, "u_m_s": 50.0, "theta_deg": 95.0}, "theta_deg = 95 outside [-90, 90]"),
+    ({"trim": False, "u_m_s": 50.0, "gamma_deg": -3.0}, "unknown key(s) gamma_deg"),
+    ({"trim": "no", "u_m_s": 50.0}, "trim must be true or false"),
+    ({"tas_kt": 78.0, "p_deg_s": 3.0}, "unknown key(s) p_deg_s"),
+])
+def test_a_bad_initial_state_is_refused_naming_the_key(tmp_path, initial, words):
+    import yaml
+
+    from fspk_core.commands.scenario import ScenarioError, load_scenario
+    doc = yaml.safe_load(open("config/scenarios/approach_engine_failure.yaml"))
+    doc["initial"] = initial
+    path = tmp_path / "state.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(ScenarioError) as e:
+        load_scenario(path)
+    assert "state.yaml: initial" in str(e.value) and words in str(e.value), str(e.value)

@@ -63,14 +63,17 @@ def refly_command(scn: Scenario, vary: dict, i: int) -> str:
 
 def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
     """The CoreLoop of n members and their (initial values, seeds)."""
-    from fspk_airframe.trim import InitialValues
+    from fspk_airframe.trim import InitialState, initial_values
     from fspk_core.runtime.registry import build_plugin, plugin_class
 
     from fspk_core.data.aircraft import load_constants
     from fspk_core.commands.assembly import section_models
     vary = vary or {}
     c = load_constants(scn.aircraft)
-    base = InitialValues(**scn.initial)
+    base = initial_values(scn.initial)
+    if isinstance(base, InitialState) and any(k.startswith("initial.") for k in vary):
+        raise ScenarioError(f"{scn.path}: --vary initial.*: the scenario starts from a given "
+                            f"state (initial.trim: false), not a trim request")
     initials, seeds = [], []
     for i in range(n):
         iv = base

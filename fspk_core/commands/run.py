@@ -26,11 +26,11 @@ from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m
 
 def validate(scn: Scenario):
     """Everything a run needs, checked before any node starts (DataError, ScenarioError)."""
-    from fspk_airframe.trim import InitialValues
+    from fspk_airframe.trim import initial_values
 
     from fspk_core.commands.assembly import section_models
     c = load_constants(scn.aircraft)
-    models = {m.name: m for m in section_models(c, InitialValues(**scn.initial),
+    models = {m.name: m for m in section_models(c, initial_values(scn.initial),
                                                 flags=scn.flags)}
     for ev in scn.events:
         try:

@@ -189,9 +189,9 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     else:
         seeds = seeds_for(s)
     initial = need("initial", dict)
-    from fspk_airframe.trim import InitialValues
+    from fspk_airframe.trim import initial_values
     try:
-        InitialValues.from_request(initial, where=f"{where}: initial")
+        initial_values(initial, where=f"{where}: initial")
     except CommandError as e:
         raise ScenarioError(str(e)) from None
     flags = doc.get("flags", {}) or {}
