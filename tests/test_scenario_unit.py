@@ -132,3 +132,22 @@ def test_a_params_file_sets_plugin_options_and_refuses_what_it_cannot(tmp_path):
         with pytest.raises(ScenarioError, match=expected):
             apply_params_file(load_scenario("config/scenarios/approach_engine_failure.yaml"),
                               bad, "/fspk")
+
+
+def test_an_aircraft_folder_of_ones_own_beside_the_scenario(tmp_path):
+    """`aircraft: ./my_qstol` is a folder beside the scenario file (any folder format that
+    fspk check accepts), resolved before anything starts; a missing one is named."""
+    import shutil
+
+    from fspk_core.paths import CONFIG
+    shutil.copytree(CONFIG / "aircraft" / "qstol", tmp_path / "my_qstol")
+    doc = yaml.safe_load(open("config/scenarios/approach_engine_failure.yaml"))
+    doc["aircraft"] = "./my_qstol"
+    (tmp_path / "mine.yaml").write_text(yaml.safe_dump(doc))
+    scn = load_scenario(tmp_path / "mine.yaml")
+    assert scn.aircraft == str((tmp_path / "my_qstol").resolve())
+    assert validate(scn)["WEIT"] > 0
+    doc["aircraft"] = "./nowhere"
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump(doc))
+    with pytest.raises(ScenarioError, match="bad.yaml: aircraft: no folder .*nowhere"):
+        load_scenario(tmp_path / "bad.yaml")

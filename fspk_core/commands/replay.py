@@ -164,7 +164,8 @@ def recorded_scenario(cfg: dict, folder: Path):
     scenario_file = Path(folder) / "scenario.yaml"
     scenario_file.write_text(cfg["scenario_yaml"])
     scn = load_scenario(scenario_file, seed=cfg["seed"], duration_s=cfg["duration_s"],
-                        overrides=cfg.get("overrides"))
+                        overrides=cfg.get("overrides"),
+                        folder=Path(cfg["scenario_path"]).resolve().parent)
     scn.path = cfg["scenario_path"]
     return scn
 

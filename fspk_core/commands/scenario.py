@@ -141,10 +141,13 @@ def seeds_for(seed: int) -> tuple[int, int, int, int]:
 
 
 def load_scenario(path: str | Path, *, seed: int | None = None,
-                  duration_s: float | None = None, overrides: dict | None = None) -> Scenario:
+                  duration_s: float | None = None, overrides: dict | None = None,
+                  folder: Path | None = None) -> Scenario:
     """The scenario file, with `overrides` ({"initial.tas_kt": 76.0, ...}: OVERRIDABLE keys)
-    put in before any key is checked."""
+    put in before any key is checked. Relative paths in it (an aircraft folder, a plug-in's
+    module) are the file's folder's, or `folder`'s (a recorded scenario's original place)."""
     path = Path(path)
+    folder = Path(folder) if folder is not None else path.resolve().parent
     where = str(path)
     doc = read_document(path, ScenarioError, "no such scenario file")
     if not isinstance(doc, dict):
@@ -174,6 +177,11 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
         return v
     name = need("name", str, path.stem)
     aircraft = need("aircraft", str)
+    if "/" in aircraft or aircraft.startswith("."):     # a folder of one's own, not a name
+        own = Path(aircraft) if Path(aircraft).is_absolute() else folder / aircraft
+        if not own.is_dir():
+            raise ScenarioError(f"{where}: aircraft: no folder {own}")
+        aircraft = str(own.resolve())
     dt = need("dt", float, 0.02, lambda v: 0.001 <= v <= 0.1)
     file_duration = need("duration_s", float, None, lambda v: 0 < v <= 3600)
     duration = file_duration if duration_s is None else duration_s
@@ -211,7 +219,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
             raise ScenarioError(f"{where}: pilot: a mapping of the scripted pilot's options")
         from fspk_core.runtime.registry import plugin_class
         check_options(f"{where}: pilot", pilot, plugin_class("pilot"))
-    plugins = _plugins(where, path, doc.get("plugins", []) or [])
+    plugins = _plugins(where, folder, doc.get("plugins", []) or [])
     external = _external(where, doc.get("external", []) or [],
                          {p["name"] for p in plugins})
     events = []
@@ -336,13 +344,13 @@ def _participant_name(loc: str, name, taken: set) -> str:
     return name
 
 
-def _plugins(where: str, path: Path, entries) -> list[dict]:
+def _plugins(where: str, folder: Path, entries) -> list[dict]:
     """plugins: [{kind, name, options}]: kind a shipped plug-in, an entry point of
     fspk.plugins or module:Class (looked up beside the scenario file too)."""
     from fspk_core.runtime.registry import PluginError, add_import_path, plugin_class
     if not isinstance(entries, list):
         raise ScenarioError(f"{where}: plugins: a list of {{kind, name, options}}")
-    add_import_path(path.resolve().parent)
+    add_import_path(folder)
     out, taken = [], set()
     for i, p in enumerate(entries):
         loc = f"{where}: plugins[{i}]"
