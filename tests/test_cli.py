@@ -13,7 +13,8 @@ def fspk(*args):
 
 def test_help_lists_the_commands():
     out = fspk("--help").stdout
-    for cmd in ("run", "trim", "atmosphere", "check", "gyro-horizon", "report", "batch"):
+    for cmd in ("run", "trim", "atmosphere", "check", "gyro-horizon", "report", "batch",
+                "linearize", "modes"):
         assert cmd in out
 
 

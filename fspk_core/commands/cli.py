@@ -44,6 +44,54 @@ def cmd_trim(args):
     return 0 if result["converged"] else 1
 
 
+def _linear_point(args):
+    from fspk_core.commands.linear import LinearizationError, trim_point
+    from fspk_core.contract.model import CommandError
+    from fspk_core.data.aircraft import DataError
+    try:
+        return trim_point(args.aircraft, args.tas_kt, args.gamma_deg, args.h_ft, args.flap_deg,
+                          args.spoiler_deg)
+    except (CommandError, DataError) as e:
+        raise InputError(str(e)) from None
+    except LinearizationError as e:
+        print(f"fspk: {e}", file=sys.stderr)
+        return None
+
+
+def cmd_linearize(args):
+    import numpy as np
+
+    from fspk_core.commands.linear import SETS, LinearizationError, linearize
+    point = _linear_point(args)
+    if point is None:
+        return 1
+    try:
+        lin = linearize(args.aircraft, point, SETS[args.states], scas=args.scas)
+    except LinearizationError as e:
+        print(f"fspk: {e}", file=sys.stderr)
+        return 1
+    if args.npz:
+        np.savez(args.npz, **{k: np.asarray(lin[k]) for k in "ABCD"},
+                 states=lin["states"], inputs=lin["inputs"], outputs=lin["outputs"])
+    _print_json(lin)
+    return 0
+
+
+def cmd_modes(args):
+    from fspk_core.commands.linear import LinearizationError, linearize, modes
+    point = _linear_point(args)
+    if point is None:
+        return 1
+    try:
+        out = modes(linearize(args.aircraft, point, scas=args.scas), args.klass, args.category)
+    except LinearizationError as e:
+        print(f"fspk: {e}", file=sys.stderr)
+        return 1
+    _print_json({"aircraft": args.aircraft, "tas_kt": args.tas_kt, "gamma_deg": args.gamma_deg,
+                 "h_ft": args.h_ft, "flap_deg": args.flap_deg, "scas": args.scas, **out})
+    return 0
+
+
 def cmd_check(args):
     from fspk_core.commands.check import check_aircraft
     ok, lines = check_aircraft(args.aircraft)
@@ -328,6 +376,27 @@ def build_parser():
     t.add_argument("--flap-deg", type=float, default=0.0)
     t.add_argument("--spoiler-deg", type=float, default=0.0)
     t.set_defaults(func=cmd_trim)
+    for name, func, text in (("linearize", cmd_linearize, "A, B, C, D at a trim point (JSON)"),
+                             ("modes", cmd_modes, "the modes and MIL-F-8785C levels at a trim "
+                                                  "point (JSON)")):
+        lp = sub.add_parser(name, help=text)
+        lp.add_argument("--aircraft", default="qstol", help="a name or a folder")
+        lp.add_argument("--tas-kt", type=float, required=True)
+        lp.add_argument("--gamma-deg", type=float, default=0.0)
+        lp.add_argument("--h-ft", type=float, required=True)
+        lp.add_argument("--flap-deg", type=float, default=0.0)
+        lp.add_argument("--spoiler-deg", type=float, default=0.0)
+        lp.add_argument("--scas", action="store_true", help="with the shipped SCAS engaged")
+        if name == "linearize":
+            lp.add_argument("--states", choices=("all", "longitudinal", "lateral"),
+                            default="all")
+            lp.add_argument("--npz", metavar="FILE", help="also write A, B, C, D to FILE.npz")
+        else:
+            lp.add_argument("--class", dest="klass", choices=("I", "II", "III", "IV"),
+                            default="III", help="MIL-F-8785C aircraft class (default III)")
+            lp.add_argument("--category", choices=("A", "B", "C"), default="C",
+                            help="flight-phase category (default C: approach)")
+        lp.set_defaults(func=func)
     c = sub.add_parser("check", help="validate an aircraft data set")
     c.add_argument("aircraft")
     c.set_defaults(func=cmd_check)
