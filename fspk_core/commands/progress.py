@@ -73,7 +73,7 @@ class RunStatus:
         if self.tty:
             if self._bar is None:
                 self._bar = bar(self.run_frames, "frame", "fspk", self.stream,
-                                bar_format="{desc} {bar:16} {postfix}")
+                                bar_format="{desc} {bar:10} {postfix}")
             self._bar.n = min(run_frame, self.run_frames)
             self._bar.set_postfix_str(text, refresh=True)
         elif now - self._last_plain >= PLAIN_EVERY_S:
@@ -110,10 +110,11 @@ class RunStatus:
             e = deserialize(ev, TOPICS["events"])
             if e.kind != "reject":
                 what = json.loads(e.detail or "{}").get("what", "")
-                self.event = f"{e.kind}{' ' + what if what else ''} @ {int(e.frame)}"
+                self.event = f"{e.kind}{' ' + what if what else ''} @{int(e.frame)}"
         t = run_frame * self.dt
-        text = (f"t {t:5.1f}/{self.run_frames * self.dt:.0f} s  {rtf:>5}  {ph:<13} "
-                f"h {h:6.1f} m  V {tas / KT:5.1f} kt" + (f"  [{self.event}]" if self.event else ""))
+        # short enough for 100 columns with the bar and an event
+        text = (f"t {t:5.1f}/{self.run_frames * self.dt:.0f} s {rtf:>5} {ph:<13} "
+                f"h {h:6.1f} m V {tas / KT:5.1f} kt" + (f" [{self.event}]" if self.event else ""))
         return text, run_frame
 
     def close(self):
