@@ -3,7 +3,8 @@
 # (BEPOP -> BEPUP, OP:AI -> DP:AI, UVIND -> UWIND, DVIDCS -> DWDCS, NEEDL -> NEEDLE, X0 -> XO,
 # ...; docs/report-gaps.md); the report's parenthesised outputs (card inputs read back) are
 # outputs. tools/traceability_io.py turns this, config/pool.yaml and `carriers` below into
-# docs/traceability-io.md: which message field (or service, constant, flag) carries each.
+# docs/traceability.md (its second part): which message field (or service, constant, flag)
+# carries each.
 tasks:
   MOTION:
     section: airframe

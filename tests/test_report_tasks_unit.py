@@ -471,8 +471,8 @@ def test_the_engine_idles_at_f_tidl_and_bleeds_by_the_flap():
 
 
 def test_every_table_3_1_variable_has_its_carrier_in_the_traceability_page():
-    """docs/traceability-io.md: every input and output of every task of Table 3.1 with
-    what carries it, and the page is tools/traceability_io.py's output."""
+    """docs/traceability.md's second part: every input and output of every task of Table 3.1
+    with what carries it, and that part is tools/traceability_io.py's output."""
     import importlib.util
     from pathlib import Path
     spec = importlib.util.spec_from_file_location("traceability_io", "tools/traceability_io.py")
@@ -481,7 +481,9 @@ def test_every_table_3_1_variable_has_its_carrier_in_the_traceability_page():
     rows = tool.carrier_table()
     assert len({t for _, t, _, _, _ in rows}) == 36 and len(rows) > 900
     assert [(t, s) for _, t, _, s, by in rows if not by] == []
-    assert Path("docs/traceability-io.md").read_text() == tool.render(rows)
+    page = Path("docs/traceability.md").read_text()
+    assert tool.MARKER in page and page.split(tool.MARKER)[1] == tool.render(rows).split(
+        tool.MARKER)[1]
 
 
 # ---- any initial state (issue #20, first part) ----------------------------------------------

@@ -1,10 +1,12 @@
-"""docs/traceability-io.md: every input and output variable of every task of the report's
-Table 3.1 (config/table_3_1.yaml) with what carries it in fspk — the message field from
-config/pool.yaml (Table A-1), an aircraft constant, a flag, or the table's own `carriers`.
+"""docs/traceability.md's second part: every input and output variable of every task of the
+report's Table 3.1 (config/table_3_1.yaml) with what carries it in fspk — the message field
+from config/pool.yaml (Table A-1), an aircraft constant, a flag, or the table's own
+`carriers`. The part below the marker line is this script's; the part above is written by
+hand.
 
-    .venv/bin/python tools/traceability_io.py          # writes docs/traceability-io.md
+    .venv/bin/python tools/traceability_io.py          # rewrites that part
 
-tests/test_report_tasks_unit.py checks that every variable has a carrier and that the page
+tests/test_report_tasks_unit.py checks that every variable has a carrier and that the part
 is this script's output.
 """
 from __future__ import annotations
@@ -15,7 +17,8 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-DOC = ROOT / "docs" / "traceability-io.md"
+DOC = ROOT / "docs" / "traceability.md"
+MARKER = "<!-- below: made by tools/traceability_io.py from config/table_3_1.yaml -->"
 
 
 def carrier_table() -> list[tuple[str, str, str, str, str]]:
@@ -49,18 +52,17 @@ def carrier_table() -> list[tuple[str, str, str, str, str]]:
 
 
 def render(rows) -> str:
-    lines = ["# Traceability: every variable of Table 3.1 and what carries it",
+    lines = [MARKER, "", "## Every variable of Table 3.1 and what carries it",
              "",
              "Made by `tools/traceability_io.py` from config/table_3_1.yaml (the report's "
              "Table 3.1, transcribed) and config/pool.yaml (Table A-1 with each variable's "
              "message field). A field is `topic.field` under the aircraft's namespace; "
              "\"inside A -> B\" is a value one task hands the next within a section's node, "
-             "not published on its own. docs/traceability.md maps the tasks and equations to "
-             "the code.", ""]
+             "not published on its own.", ""]
     task = None
     for section, t, io, s, by in rows:
         if t != task:
-            lines += ["", f"## {t} ({section})", "", "| | variable | carried by |",
+            lines += ["", f"### {t} ({section})", "", "| | variable | carried by |",
                       "|---|---|---|"]
             task = t
         lines.append(f"| {io} | `{s}` | {by} |")
@@ -72,5 +74,6 @@ if __name__ == "__main__":
     missing = [(t, s) for _, t, _, s, by in rows if not by]
     if missing:
         sys.exit(f"no carrier for: {missing}")
-    DOC.write_text(render(rows))
+    hand = DOC.read_text().split(MARKER)[0]
+    DOC.write_text(hand + render(rows))
     print(f"wrote {DOC}: {len(rows)} variables")
