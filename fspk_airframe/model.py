@@ -30,10 +30,9 @@ class AirframeModel(SectionModel):
               InputSpec("gear", "gear/loads", 1),
               InputSpec("engine", "engine/outputs", 1),
               InputSpec("flags", "cockpit/flags", 1),
-              # TRIM:SET's DF:CP, DS:CP and SCAS / DCS inputs (Table 3.1), read in INIT
-              InputSpec("cockpit", "cockpit/controls", 1, optional=True),
-              InputSpec("scas", "autopilot/scas", 1, optional=True, untrusted=True),
-              InputSpec("dcs", "autopilot/dcs", 1, optional=True, untrusted=True))
+              # TRIM:SET's DF:CP, DS:CP and SCAS / DCS flap and spoiler (Table 3.1), read in
+              # INIT: the cockpit's output carries the autopilots' share it summed in
+              InputSpec("cockpit", "cockpit/controls", 1, optional=True))
     outputs = ("airframe/state", "airframe/air", "airframe/trim")
     lagged_outputs = ("airframe/forces",)
     commands = ("wind", "trim")
@@ -145,15 +144,12 @@ class AirframeModel(SectionModel):
         return out
 
     def _trim_configuration(self, inputs, flags):
-        """TRIM:SET's flap and spoiler from the cockpit or the request, less the engaged
-        autopilots' commands (TrimSet.configuration)."""
-        flap, spoiler = np.zeros(self.n), np.zeros(self.n)
-        for name, flag in (("scas", "SCAS"), ("dcs", "DCS")):
-            cmd = inputs.get(name)
-            if cmd is not None and flags.get(flag, 0) == 1:
-                flap = flap + np.nan_to_num(np.asarray(cmd["flap"], dtype=float))
-                spoiler = spoiler + np.nan_to_num(np.asarray(cmd["spoiler"], dtype=float))
-        self.trim.configuration(inputs.get("cockpit"), flap, spoiler, flags.get("MASTER", 1) == 1)
+        """TRIM:SET's flap and spoiler from the cockpit or the request, less what the
+        cockpit summed in from the engaged autopilots (TrimSet.configuration)."""
+        ck = inputs.get("cockpit")
+        z = np.zeros(self.n)
+        flap, spoiler = (z, z) if ck is None else (ck["autopilot_flap"], ck["autopilot_spoiler"])
+        self.trim.configuration(ck, flap, spoiler, flags.get("MASTER", 1) == 1)
 
     def _derivatives(self, aero, gear, engine):
         """Forces and derivatives at state k-1 from the inputs of frame k-1."""

@@ -16,7 +16,7 @@ import numpy as np
 import yaml
 
 from fspk_core.data.aircraft import Constants
-from fspk_core.contract.model import CommandError
+from fspk_core.contract.model import CommandError, number, switch
 from fspk_core.paths import CONFIG
 from fspk_core.numerics.units import DEG, FT, G0, KT, NM
 
@@ -56,15 +56,8 @@ class InitialValues:
             v = args.get(key, 0.0 if key != "tas_kt" else None)
             if v is None:
                 raise CommandError(f"{where}: tas_kt is required")
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise CommandError(f"{where}: {key} must be a finite number, got {v!r}")
-            if not lo <= v <= hi:
-                raise CommandError(f"{where}: {key} = {v:g} outside [{lo:g}, {hi:g}]")
-            values[key] = float(v)
-        fc = args.get("from_cockpit", False)
-        if not isinstance(fc, (bool, np.bool_)):
-            raise CommandError(f"{where}: from_cockpit must be true or false, got {fc!r}")
-        values["from_cockpit"] = bool(fc)
+            values[key] = number(f"{where}: {key}", v, lo, hi)
+        values["from_cockpit"] = switch(f"{where}: from_cockpit", args.get("from_cockpit", False))
         unknown = set(args) - set(cls.RANGES) - {"from_cockpit"}
         if unknown:
             raise CommandError(f"{where}: unknown key(s) {', '.join(sorted(unknown))}")
@@ -73,14 +66,6 @@ class InitialValues:
     @property
     def on_ground(self) -> bool:
         return self.tas_kt < GROUND_START_KT
-
-
-def _number(where, key, v, lo, hi):
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-        raise CommandError(f"{where}: {key} must be a finite number, got {v!r}")
-    if not lo <= v <= hi:
-        raise CommandError(f"{where}: {key} = {v:g} outside [{lo:g}, {hi:g}]")
-    return float(v)
 
 
 @dataclass(frozen=True)
@@ -133,12 +118,12 @@ class InitialState:
         if not body and "tas_kt" not in args:
             raise CommandError(f"{where}: a state start needs its velocity: u_m_s (v_m_s, "
                                f"w_m_s) or tas_kt (alpha_deg, beta_deg)")
-        values = {k: _number(where, k, args[k], lo, hi) for k, (lo, hi) in cls.RANGES.items()
-                  if k in args}
+        values = {k: number(f"{where}: {k}", args[k], lo, hi)
+                  for k, (lo, hi) in cls.RANGES.items() if k in args}
         if air:
-            tas = _number(where, "tas_kt", args.get("tas_kt"), 0.0, 600.0) * KT
-            a = _number(where, "alpha_deg", args.get("alpha_deg", 0.0), -180.0, 180.0) * DEG
-            b = _number(where, "beta_deg", args.get("beta_deg", 0.0), -90.0, 90.0) * DEG
+            tas = number(f"{where}: tas_kt", args.get("tas_kt"), 0.0, 600.0) * KT
+            a = number(f"{where}: alpha_deg", args.get("alpha_deg", 0.0), -180.0, 180.0) * DEG
+            b = number(f"{where}: beta_deg", args.get("beta_deg", 0.0), -90.0, 90.0) * DEG
             values.update(u_m_s=tas * math.cos(a) * math.cos(b), v_m_s=tas * math.sin(b),
                           w_m_s=tas * math.sin(a) * math.cos(b))
         return cls(**values)
@@ -156,10 +141,7 @@ class InitialState:
 def initial_values(args: dict, where: str = "initial"):
     """A scenario's `initial:`: a trim request (InitialValues) or, with `trim: false`, a full
     state (InitialState); every key checked, the two forms not mixed."""
-    trim = args.get("trim", True)
-    if not isinstance(trim, (bool, np.bool_)):
-        raise CommandError(f"{where}: trim must be true or false, got {trim!r}")
-    if trim:
+    if switch(f"{where}: trim", args.get("trim", True)):
         return InitialValues.from_request({k: v for k, v in args.items() if k != "trim"}, where)
     return InitialState.from_request(args, where)
 

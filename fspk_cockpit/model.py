@@ -288,7 +288,7 @@ class CockpitModel(SectionModel):
         lamps = (np.abs(throttle - trim["throttle_pct"]) > LAMP_THROTTLE_PCT,   # (vi)
                  np.abs(cmd["elevator"] - trim["elevator"]) > LAMP_ELEVATOR,
                  np.abs(cmd["stabilizer"] - trim["stabilizer"]) > LAMP_STABILIZER)
-        return cmd, levers, lamps
+        return cmd, levers, lamps, ap
 
     def _checked(self, cmd, ch, source):
         """An autopilot channel, clamped to what the surface or lever can do (counted)."""
@@ -337,8 +337,8 @@ class CockpitModel(SectionModel):
         stab = self.stabil(trim_stab, frame.dt, init)
         self.feel_trim(trim["elevator"], self._gears[0], frame.dt, init)
         pulse = {k: 0.0 for k in PULSE_KINDS.values()} if init else self.pulse_signals(frame.t)
-        cmd, levers, lamps = self.connector(pilot, pulse, trim, inputs["scas"], inputs["dcs"],
-                                            stab)
+        cmd, levers, lamps, ap = self.connector(pilot, pulse, trim, inputs["scas"],
+                                                inputs["dcs"], stab)
         surf = self.servo(cmd, frame.dt, init)
         # ENGINE reads THRLV alone: the FPC lever (FPCLV) is an output for a control law
         thr = levers["throttle"]
@@ -356,6 +356,7 @@ class CockpitModel(SectionModel):
             column_cp_deg=pilot["column"] / DEG, wheel_cp_deg=pilot["wheel"] / DEG,
             pedal_cp_cm=pilot["pedal"], throttle_cp_pct=pilot["throttle"],
             elevator_cp_deg=-gr_e * pilot["column"] / DEG,
+            autopilot_flap=ap["flap"], autopilot_spoiler=ap["spoiler"],
             feel_trim_deg=self.feel / DEG,
             flap_cp_deg=pilot["flap"] / DEG, speedbrake_cp_deg=pilot["speedbrake"] / DEG,
             stabilizer_cp_deg=stab / DEG, lamp_throttle=lamps[0], lamp_elevator=lamps[1],

@@ -8,6 +8,7 @@ unpack() reads a panel's words back into flags.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import cached_property
 
 import yaml
 
@@ -72,8 +73,10 @@ class FlagSet:
     def as_lists(self):
         return list(self.names), [self.values[n] for n in self.names]
 
+    @cached_property
     def positions(self) -> dict[str, tuple[int, int]]:
-        """Each flag's (word, bit): table order, 16 to a word, the reserved bits skipped."""
+        """Each flag's (word, bit): table order, 16 to a word, the reserved bits skipped
+        (the names are fixed at load: worked out once, read every frame by bits())."""
         out, slot = {}, 0
         for n in self.names:
             while (slot // WORD_BITS, slot % WORD_BITS) in self.reserved:
@@ -84,7 +87,7 @@ class FlagSet:
 
     def bits(self) -> list[int]:
         """The flags packed into words (K:PLS by its low bit: on/off) — the lamp words."""
-        pos = self.positions()
+        pos = self.positions
         words = [0] * (max(w for w, _ in pos.values()) + 1)
         for n, (w, b) in pos.items():
             if self.values[n]:
@@ -95,7 +98,7 @@ class FlagSet:
         """The writable on/off flags a panel's words set (the inverse of bits(); K:PLS, a
         number, and the read-only flags are not a panel's to set)."""
         out = {}
-        for n, (w, b) in self.positions().items():
+        for n, (w, b) in self.positions.items():
             if n in self.read_only or n == "K:PLS":
                 continue
             out[n] = (int(words[w]) >> b) & 1 if w < len(words) else 0

@@ -57,8 +57,7 @@ class InstrumentsModel(SectionModel):
               InputSpec("engine", "engine/outputs", 0),
               InputSpec("cockpit", "cockpit/controls", 0),
               InputSpec("flags", "cockpit/flags", 0),
-              InputSpec("forces", "airframe/forces", 1),
-              InputSpec("trim", "airframe/trim", 0, optional=True))
+              InputSpec("forces", "airframe/forces", 1))
     outputs = ("instruments/signals", "instruments/imu")
 
     def __init__(self, constants: Constants, n: int = 1, settings: dict | None = None):
@@ -72,7 +71,6 @@ class InstrumentsModel(SectionModel):
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         st, air, gear, aero = inputs["state"], inputs["air"], inputs["gear"], inputs["aero"]
         eng, ck, forces = inputs["engine"], inputs["cockpit"], inputs["forces"]
-        trim = inputs.get("trim")
         flags = flag_values(inputs["flags"])
         dt, reset = frame.dt, frame.init
         z = np.zeros(self.n)
@@ -149,13 +147,13 @@ class InstrumentsModel(SectionModel):
         ias = calibrated_airspeed(air["pressure"], air["mach"]) / KT
         ias_f = self.lag("ias", ias, dt, reset)
         roc = self.lag("roc", -zed / FT * 60.0, dt, reset)
-        # ZO: in INIT the altimeter is set to the trim's altitude (-Z0), where it starts
-        alt_ft = -ze / FT if trim is None or not reset else -np.asarray(trim["z0"]) / FT
+        # ZO, UO (TRIM:SET's): in INIT the state is the trim point (X0, Y0, Z0, U0, W0), so
+        # the altimeter's filter starts at -Z_E = -Z0 and the trim panel reads U0 as u
         alpha_ind = self.lag("alpha", air["alpha_ref_deg"], dt, reset)       # ALPR
         amax = self.lag("alpha_max", aero["alpha_max_deg"], dt, reset)      # ALPMX, filtered
         stall = (flags.get("STALL", 1) == 1) & (alpha_ind >= amax - self.s["stall_margin_deg"])
         out.update(ias_kt=ias_f, ias_digital_kt=np.rint(ias_f).astype(int), roc_ft_min=roc,
-                   alt_ind_ft=self.lag("alt", alt_ft, dt, reset), alpha_ind_deg=alpha_ind,
+                   alt_ind_ft=self.lag("alt", -ze / FT, dt, reset), alpha_ind_deg=alpha_ind,
                    alpha_max_ind_deg=amax, stall_warning=stall,
                    # BET:DG: the sideslip at the CG (UNIT:CNV's BETA), as Table 3.1 says
                    beta_ind_deg=self.lag("beta", out["beta_deg"], dt, reset),
@@ -179,7 +177,7 @@ class InstrumentsModel(SectionModel):
         # LED:AO, the trim panel's digital readout: the trim speed UO [kt] in INIT, the
         # turbulence's RMS sqrt(U:RMS) [m/s] in RUN
         if frame.drive == 0:
-            led = (np.asarray(trim["u0"]) if trim is not None else air["tas"]) / KT
+            led = np.asarray(st["u"]) / KT
         else:
             led = np.sqrt(np.maximum(np.asarray(air["u_rms"], dtype=float), 0.0))
         out.update(power_left=power_l, power_right=power_r, elevator_deg=elv,

@@ -318,7 +318,7 @@ def test_view_0_holds_the_forward_motion():
 # ---- the instruments (§9) -------------------------------------------------------------------
 
 def instruments(steps=1, drive=1, state=None, air=None, forces=None, cockpit=None, gear=None,
-                trim=None, flags=None):
+                flags=None):
     """The instruments model held at one input for `steps` frames; its last outputs."""
     from fspk_core.contract.model import FrameInfo
     from fspk_core.runtime.core import normalize
@@ -336,8 +336,7 @@ def instruments(steps=1, drive=1, state=None, air=None, forces=None, cockpit=Non
         engine=normalize("engine/outputs", dict(n_engines=4), 1),
         cockpit=normalize("cockpit/controls", cockpit or {}, 1),
         flags={"names": list(fl), "values": np.array([list(fl.values())])},
-        forces=normalize("airframe/forces", forces or {"a_z": -9.80665}, 1),
-        trim=None if trim is None else normalize("airframe/trim", trim, 1))
+        forces=normalize("airframe/forces", forces or {"a_z": -9.80665}, 1))
     for k in range(steps):
         out = m.step(FrameInfo(k=k, t=k * 0.02, dt=0.02, mode=0 if (k == 0 or drive == 0)
                                else 1), inputs)
@@ -381,7 +380,7 @@ def test_flow_ind_reads_the_cg_sideslip_and_filters_alpha_max():
                 air=normalize("airframe/air", {"tas": 40.0, "pressure": 101325.0}, 1),
                 gear=normalize("gear/loads", {}, 1), engine=normalize("engine/outputs",
                                                                       dict(n_engines=4), 1),
-                cockpit=normalize("cockpit/controls", {}, 1), forces=None, trim=None,
+                cockpit=normalize("cockpit/controls", {}, 1), forces=None,
                 flags={"names": ["INSTSW"], "values": np.array([[1]])})
     m.step(FrameInfo(0, 0.0, 0.02, mode=0), {**base, "aero": normalize(
         "aero/coefficients", dict(alpha_max_deg=14.0), 1)})
@@ -393,20 +392,18 @@ def test_flow_ind_reads_the_cg_sideslip_and_filters_alpha_max():
 def test_trim_ind_led_ground_lamp_and_the_cockpits_levers_in_init():
     """TRIM:IND (docs/report-gaps.md): in INIT with the cockpit connected the pointers show
     the levers DT:CP, DE:CP, DF:CP, DH:CP; in RUN the thrust and the surfaces. LED:AO reads
-    UO [kt] in INIT and sqrt(U:RMS) in RUN; GRND when a wheel is loaded. FLOW:IND's ZO sets
-    the altimeter in INIT."""
-    from fspk_core.numerics.units import DEG, FT
+    UO [kt] in INIT (the state's u: the trim point there) and sqrt(U:RMS) in RUN; GRND
+    when a wheel is loaded."""
+    from fspk_core.numerics.units import DEG
     ck = dict(throttle_cp_pct=40.0, elevator_cp_deg=-3.0, flap_cp_deg=60.0,
               stabilizer_cp_deg=-1.0, elevator=-1.0 * DEG, flap=80.0 * DEG, stabilizer=0.0)
-    trim = dict(u0=40.0, z0=-152.4)
-    init, _ = instruments(steps=1, drive=0, cockpit=ck, trim=trim,
-                          state=dict(z_e=-150.0, h=150.0))
+    init, _ = instruments(steps=1, drive=0, cockpit=ck, state=dict(u=40.0, z_e=-150.0,
+                                                                   h=150.0))
     assert init["power_left"][0] == pytest.approx(0.4) and init["elevator_deg"][0] == -3.0
     assert init["flap_deg"][0] == 60.0 and init["stabilizer_deg"][0] == -1.0
     assert init["led_ao"][0] == pytest.approx(40.0 / KT)
-    assert init["alt_ind_ft"][0] == pytest.approx(152.4 / FT)
     assert not init["ground"][0]
-    run, _ = instruments(steps=3, drive=1, cockpit=ck, trim=trim, air=dict(u_rms=2.25),
+    run, _ = instruments(steps=3, drive=1, cockpit=ck, air=dict(u_rms=2.25),
                          gear=dict(tire_force=np.array([0.0, 1000.0, 0.0])))
     assert run["elevator_deg"][0] == pytest.approx(-1.0) and run["flap_deg"][0] == 80.0
     assert run["led_ao"][0] == pytest.approx(1.5) and run["ground"][0]
@@ -517,7 +514,7 @@ def test_a_state_start_begins_exactly_at_the_given_state():
     ({"trim": False, "u_m_s": 50.0, "tas_kt": 90.0}, "not both"),
     ({"trim": False, "p_deg_s": 3.0}, "needs its velocity"),
     ({"trim": False, "u_m_s": float("nan")}, "u_m_s must be a finite number"),
-    ({"trim": False, "u_m_s": 50.0, "theta_deg": 95.0}, "theta_deg = 95 outside [-90, 90]"),
+    ({"trim": False, "u_m_s": 50.0, "theta_deg": 95.0}, "theta_deg must be a finite number in [-90, 90], got 95.0"),
     ({"trim": False, "u_m_s": 50.0, "gamma_deg": -3.0}, "unknown key(s) gamma_deg"),
     ({"trim": "no", "u_m_s": 50.0}, "trim must be true or false"),
     ({"tas_kt": 78.0, "p_deg_s": 3.0}, "unknown key(s) p_deg_s"),

@@ -18,7 +18,7 @@ import numpy as np
 
 from fspk_core.contract.model import SectionModel
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.units import DEG, KT
+from fspk_core.numerics.units import DEG, FT
 from fspk_core.runtime.core import MODE_INIT, CoreLoop
 
 STATES = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "h")
@@ -57,7 +57,7 @@ def trim_point(aircraft: str, tas_kt, gamma_deg, h_ft, flap_deg, spoiler_deg=0.0
     if not tr["converged"]:
         raise LinearizationError(f"the trim did not converge: {tr['status']}")
     x = dict(u=tr["U0"], v=0.0, w=tr["W0"], p=0.0, q=0.0, r=0.0, phi=0.0, theta=tr["theta0"],
-             psi=0.0, h=h_ft * 0.3048)
+             psi=0.0, h=h_ft * FT)
     u = dict(throttle_pct=tr["throttle"], elevator=tr.get("elevator", 0.0), aileron=0.0,
              rudder=0.0)
     return {"trim": tr, "x": x, "u": u, "flap": flap_deg * DEG, "spoiler": spoiler_deg * DEG,
@@ -110,8 +110,7 @@ def _evaluate(aircraft: str, point: dict, members: list[dict], scas: bool = Fals
     xdot = dict(u=f["u_dot"], v=f["v_dot"], w=f["w_dot"], p=f["p_dot"], q=f["q_dot"],
                 r=f["r_dot"], phi=st["phi_dot"], theta=st["theta_dot"], psi=st["psi_dot"],
                 h=-st["z_e_dot"])
-    y = dict(tas=air["tas"], alpha=np.radians(air["alpha_ref_deg"]),
-             beta=np.radians(air["beta_ref_deg"]))
+    y = dict(tas=air["tas"], alpha=air["alpha_ref_deg"] * DEG, beta=air["beta_ref_deg"] * DEG)
     return xdot, y
 
 

@@ -31,6 +31,8 @@ float64 speedbrake_cp_deg # DS:CP [deg]
 float64 stabilizer_cp_deg # DH:CP [deg]
 float64 elevator_cp_deg   # DE:CP the column's elevator through DE:GR [deg]
 float64 feel_trim_deg     # the feel-trim motor's column neutral (STABIL, Fig. 8.3) [deg]
+float64 autopilot_flap    # DFSCAS + DFDCS as CONNECTOR summed them in (engaged, clamped) [rad]
+float64 autopilot_spoiler # DSSCAS + DSDCS likewise [rad]
 bool lamp_throttle        # LAMP:T trim-set lamp
 bool lamp_elevator        # LAMP:E
 bool lamp_stabilizer      # LAMP:H
