@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+from fspk_core.numerics.limits import clamp
 
 
 class DelayLine:
@@ -27,8 +28,8 @@ class DelayLine:
     def at(self, delay_s):
         """The value delay_s ago (per aircraft), clamped to what the ring holds."""
         # a diverged batch member (NaN) reads the newest value rather than no index at all
-        lag = np.clip(np.nan_to_num(np.asarray(delay_s, dtype=float) / self.dt), 0.0,
-                      self.size - 1.001)
+        lag = clamp(np.nan_to_num(np.asarray(delay_s, dtype=float) / self.dt), 0.0,
+                    self.size - 1.001)
         i = np.floor(lag).astype(int)
         w = lag - i
         cols = np.arange(self.buf.shape[1])

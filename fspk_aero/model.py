@@ -14,6 +14,7 @@ from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import FrameInfo, SectionModel, flag_values
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import DEG
+from fspk_core.numerics.limits import clamp
 
 from .delay import DelayLine
 
@@ -114,7 +115,7 @@ class AeroModel(SectionModel):
         return [cl, cd, cm, cy, cr, cn], eps, sigma, amax                       # (6.3.17)
 
     def _flaps_up(self, flap):
-        return np.clip(1.0 - flap / self.c["USB20"], 0.0, 1.0)
+        return clamp(1.0 - flap / self.c["USB20"], 0.0, 1.0)
 
     def dynamic(self, flap, cj, alpha, mach, air):
         """TASK AERO:DYN (6.4.1)-(6.4.21)."""

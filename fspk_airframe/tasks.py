@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from fspk_core.numerics.units import G0, RAD2DEG
+from fspk_core.numerics.limits import clamp
 
 from .atmosphere import H_MAX, H_MIN, RHO0, atmosphere
 
@@ -59,8 +60,8 @@ def direction_cosines(phi, theta, psi, principal: bool = True):
     """TASK DCOSINE (4.3.1)-(4.3.9). With `principal` (the fixed-point frame), pitch and bank
     enter the trigonometry within +-pi/2, as the report's SINO/COSO serve principal values
     only; in floating point every attitude. Heading is unlimited."""
-    ph = np.clip(phi, -HALF_PI, HALF_PI) if principal else phi
-    th = np.clip(theta, -HALF_PI, HALF_PI) if principal else theta
+    ph = clamp(phi, -HALF_PI, HALF_PI) if principal else phi
+    th = clamp(theta, -HALF_PI, HALF_PI) if principal else theta
     cphi, sphi, cthe, sthe = np.cos(ph), np.sin(ph), np.cos(th), np.sin(th)
     cpsi, spsi = np.cos(psi), np.sin(psi)
     return dict(
@@ -105,7 +106,7 @@ def quaternion_cosines(quat):
              n1=2 * (q1 * q3 - q0 * q2), n2=2 * (q2 * q3 + q0 * q1),
              n3=q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3)
     phi = np.arctan2(d["n2"], d["n3"])
-    theta = np.arcsin(np.clip(-d["n1"], -1.0, 1.0))
+    theta = np.arcsin(clamp(-d["n1"], -1.0, 1.0))
     psi = np.arctan2(d["m1"], d["l1"])
     d.update(cphi=np.cos(phi), sphi=np.sin(phi), cthe=np.cos(theta), sthe=np.sin(theta),
              cpsi=np.cos(psi), spsi=np.sin(psi))
@@ -128,7 +129,7 @@ def airflow(s, wind, c, strict: bool = True):
     pa, qa, ra = s["p"] - wind["p_wind"], s["q"] - wind["q_wind"], s["r"] - wind["r_wind"]
     h = -s["z_e"]
     if not strict:
-        h = np.clip(np.nan_to_num(h, nan=0.0), H_MIN, H_MAX)
+        h = clamp(np.nan_to_num(h, nan=0.0), H_MIN, H_MAX)
     t, p, rho, cs = atmosphere(h)
     tas = np.sqrt(ua * ua + va * va + wa * wa)                        # (4.5.7)
     eas = np.sqrt(rho / RHO0) * tas                                   # (4.5.8)
@@ -153,9 +154,9 @@ def flow_angles(air, c, alpha_prev, beta_prev, dt, first: bool):
     # tan^-1(W/U) turns alpha by 180 deg when U_a < 0 (flow from behind: a tail wind at
     # taxi, a tumble); docs/report-gaps.md
     alpha_a = np.where(moving, np.arctan2(wa, ua), 0.0)                         # (4.6.1)
-    beta_a = np.where(moving, np.arcsin(np.clip(va / vt, -1, 1)), 0.0)          # (4.6.2)
+    beta_a = np.where(moving, np.arcsin(clamp(va / vt, -1, 1)), 0.0)          # (4.6.2)
     alpha = np.where(moving, np.arctan2(wa - xcg * qa, ua), 0.0)                # (4.6.3)
-    beta = np.where(moving, np.arcsin(np.clip((va + xcg * ra - zcg * pa) / vt, -1, 1)),
+    beta = np.where(moving, np.arcsin(clamp((va + xcg * ra - zcg * pa) / vt, -1, 1)),
                     0.0)                                                        # (4.6.4)
     ca, sa = np.cos(alpha_a), np.sin(alpha_a)
     pw = pa * ca + ra * sa                                                      # (4.6.5)

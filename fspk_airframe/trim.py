@@ -19,6 +19,7 @@ from fspk_core.data.aircraft import Constants
 from fspk_core.contract.model import CommandError, number, switch
 from fspk_core.paths import CONFIG
 from fspk_core.numerics.units import DEG, FT, G0, KT, NM
+from fspk_core.numerics.limits import clamp
 
 GROUND_START_KT = 30.0
 
@@ -242,8 +243,8 @@ class TrimSet:
             # begin drifting off the centre line
             theta = self.gamma + self.alpha
             xw, yw, zw = self.steady_wind
-            psi = np.arcsin(np.clip(-yw / np.maximum(self.v * np.cos(self.gamma), 1.0),
-                                    -0.5, 0.5)) + 0.0
+            psi = np.arcsin(clamp(-yw / np.maximum(self.v * np.cos(self.gamma), 1.0),
+                                  -0.5, 0.5)) + 0.0
             cps, sps = np.cos(psi), np.sin(psi)
             xh, yh = xw * cps + yw * sps, yw * cps - xw * sps      # the wind in heading axes
             ct, st = np.cos(theta), np.sin(theta)
@@ -272,15 +273,15 @@ class TrimSet:
         cm_res = qd * c["IY"] / np.maximum(air["qbar_s"] * c["MAC"], 1.0)
         self.residual = np.stack([deriv["u_dot"], deriv["w_dot"], qd, a_xw / G0])
         lo, hi = (x * DEG for x in g.get("alpha_limits_deg", (-10.0, 30.0)))
-        self.alpha = np.where(moving, np.clip(
+        self.alpha = np.where(moving, clamp(
             self.alpha + g["K_wO"] * (a_zw / G0) / np.maximum(self.v, 1.0), lo, hi), self.alpha)
-        self.throttle = np.where(moving, np.clip(self.throttle - g["K_dT"] * a_xw / G0,
-                                                 c["DT:MIN"], c["DT:MAX"]), self.throttle)
+        self.throttle = np.where(moving, clamp(self.throttle - g["K_dT"] * a_xw / G0,
+                                               c["DT:MIN"], c["DT:MAX"]), self.throttle)
         step = np.where(moving, g["K_cm"] * cm_res * DEG, 0.0)
         if c["T:MODE"] == 1.0:
-            self.stabilizer = np.clip(self.stabilizer + step, c["DH:MIN"], c["DH:MAX"])
+            self.stabilizer = clamp(self.stabilizer + step, c["DH:MIN"], c["DH:MAX"])
         else:
-            self.elevator = np.clip(self.elevator + step, c["DE:MIN"], c["DE:MAX"])
+            self.elevator = clamp(self.elevator + step, c["DE:MIN"], c["DE:MAX"])
         tol_acc = g["fixed_point_tol_acc"] if fixed_point else g["tol_acc"]
         tol_qdot = g["fixed_point_tol_qdot"] if fixed_point else g["tol_qdot"]
         ok = (np.abs(a_xw) < tol_acc) & (np.abs(a_zw) < tol_acc) & (np.abs(qd) < tol_qdot)

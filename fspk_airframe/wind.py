@@ -34,14 +34,30 @@ class NoiseGenerators:
         self.state = np.array(seeds, dtype=np.uint64)
 
     def normal(self) -> np.ndarray:
-        """One unit-variance sample per channel and aircraft, shape (n, 4)."""
-        total = np.zeros(self.state.shape)
-        s = self.state
-        for _ in range(12):
-            s = (s * np.uint64(LCG_A) + np.uint64(LCG_C)) & np.uint64(LCG_M - 1)
-            total += ((s >> np.uint64(16)) & np.uint64(0x7FFF)).astype(float) / 32768.0
-        self.state = s
-        return total - 6.0
+        """One unit-variance sample per channel and aircraft, shape (n, 4): the generator's
+        next twelve states at once, s_j = A_j s + C_j (the jump coefficients below, exact in
+        uint64: s, A_j < 2^31), their uniforms summed (multiples of 2^-15 below 12: exact in
+        any order, so the bits of twelve steps one after the other)."""
+        states = (_JUMP_A * self.state + _JUMP_C) & np.uint64(LCG_M - 1)
+        self.state = states[-1]
+        uniforms = ((states >> np.uint64(16)) & np.uint64(0x7FFF)).astype(float) / 32768.0
+        return uniforms.sum(axis=0) - 6.0
+
+
+def _jump_coefficients(steps: int):
+    """(A_j, C_j), j = 1..steps, of s_j = (A_j s_0 + C_j) mod M, shaped to broadcast
+    over (n, 4) states."""
+    a, c, out_a, out_c = 1, 0, [], []
+    for _ in range(steps):
+        a, c = (a * LCG_A) % LCG_M, (c * LCG_A + LCG_C) % LCG_M
+        out_a.append(a)
+        out_c.append(c)
+    shape = (steps, 1, 1)
+    return (np.array(out_a, dtype=np.uint64).reshape(shape),
+            np.array(out_c, dtype=np.uint64).reshape(shape))
+
+
+_JUMP_A, _JUMP_C = _jump_coefficients(12)
 
 
 def scale_lengths(h):

@@ -11,6 +11,7 @@ import numpy as np
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import DEG, G0, KT, NM
+from fspk_core.numerics.limits import clamp
 
 ZERO = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator", "aileron",
         "rudder")
@@ -133,33 +134,33 @@ class DcsModel(SectionModel):
         gamma = ins["gamma"]
         # the flare begins at a height of flare_tau seconds of the sink rate (at least
         # flare_height_m), and once begun it goes on
-        entry = ~self.flaring & (h_wheel < np.clip(self.flare_entry_s * sink + 2.0,
-                                                   self.flare_h, 20.0))
+        entry = ~self.flaring & (h_wheel < clamp(self.flare_entry_s * sink + 2.0,
+                                                 self.flare_h, 20.0))
         self.h_flare0 = np.where(entry, h_wheel, self.h_flare0)
         self.theta_flare0 = np.where(entry, s["theta"], self.theta_flare0)
         self.flaring |= entry
         flaring = self.flaring
         # fades from 1 at 30 m of wheel height to 0 at the flare: near the antenna the beam
         # grows too sensitive to follow, and the path is held instead
-        fade = np.clip((h_wheel - self.flare_h) / (30.0 - self.flare_h), 0.0, 1.0)
+        fade = clamp((h_wheel - self.flare_h) / (30.0 - self.flare_h), 0.0, 1.0)
         # -- flight path through the throttle: the beam, then an exponential flare of the sink
         # the beam error as a height (the DME range times the angle), corrected in
         # beam_tau_s: the same response at 500 ft and at 100 ft
         e_h = ins["distance_nm"] * NM * np.tan(ins["gs_error_deg"] * DEG)
-        gamma_cmd = -self.gs - fade * np.clip(e_h / (np.maximum(v, 20.0) * self.beam_tau),
-                                              -3 * DEG, 3 * DEG)
+        gamma_cmd = -self.gs - fade * clamp(e_h / (np.maximum(v, 20.0) * self.beam_tau),
+                                            -3 * DEG, 3 * DEG)
         # below the beam: the wheels' path to an aim point past the antenna (where the DME
         # range (9.2.2) says the antenna is), between 4 deg and the beam's angle + 0.5 deg
         range_m = ins["distance_nm"] * NM
         antenna_x = s["x_e"] + np.sqrt(np.maximum(range_m ** 2 - s["y_e"] ** 2
                                                   - s["h"] ** 2, 0.0))
         to_aim = np.maximum(antenna_x + self.aim_past_antenna - s["x_e"], 1.0)
-        gamma_aim = -np.clip(np.arctan2(np.maximum(h_wheel, 0.0), to_aim), 4 * DEG,
-                             self.gs + 0.5 * DEG)
+        gamma_aim = -clamp(np.arctan2(np.maximum(h_wheel, 0.0), to_aim), 4 * DEG,
+                           self.gs + 0.5 * DEG)
         gamma_cmd = fade * gamma_cmd + (1.0 - fade) * gamma_aim
         sink_cmd = np.maximum(self.flare_sink, np.maximum(h_wheel, 0.0) / self.flare_tau)
         gamma_cmd = np.where(flaring, np.maximum(gamma_cmd, -np.arcsin(
-            np.clip(sink_cmd / np.maximum(v, 1.0), 0, 1))), gamma_cmd)
+            clamp(sink_cmd / np.maximum(v, 1.0), 0, 1))), gamma_cmd)
         e_gamma = (gamma_cmd - gamma) / DEG
         # autothrottle feed-forward: an engine that stops hands its share of the trim
         # thrust to the running ones at once (the path error would find it seconds later)
@@ -168,11 +169,11 @@ class DcsModel(SectionModel):
         running = np.maximum(np.sum(np.asarray(eng["running"])[:, :4], axis=1), 1.0)
         ff = trim["throttle_pct"] * (n_eng / np.minimum(running, n_eng) - 1.0)
         demand = ff + k["k_gamma"] * e_gamma + self.i_gamma
-        throttle = np.clip(demand, -60, 40)
+        throttle = clamp(demand, -60, 40)
         # anti-windup: the integral holds while the throttle is at the stop it pushes against
         # (an engine out at full power), so it does not overshoot the path once it is back
         pushing = ((demand >= 40) & (e_gamma > 0)) | ((demand <= -60) & (e_gamma < 0))
-        self.i_gamma = np.where(pushing, self.i_gamma, np.clip(
+        self.i_gamma = np.where(pushing, self.i_gamma, clamp(
             self.i_gamma + k["ki_gamma"] * e_gamma * dt, -40, 40))
         # -- pitch: the trim attitude on the approach with a weak speed term (faster -> nose
         # up; with the throttle at its stop the speed gives way by up to 8 kt; a stiffer
@@ -183,34 +184,34 @@ class DcsModel(SectionModel):
         # above its schedule
         saturated = throttle >= 39.0
         v_ref = np.where(saturated, np.maximum(self.v_ref - 8 * KT, v), self.v_ref)
-        speed_term = np.clip(k["k_speed"] * DEG * (v - v_ref) / KT, -2 * DEG, 4 * DEG)
-        path_term = np.clip(k["k_path"] * (gamma_cmd - gamma), -2 * DEG, 3 * DEG)
+        speed_term = clamp(k["k_speed"] * DEG * (v - v_ref) / KT, -2 * DEG, 4 * DEG)
+        path_term = clamp(k["k_path"] * (gamma_cmd - gamma), -2 * DEG, 3 * DEG)
         theta_approach = self.theta_ref + fade * speed_term + path_term
-        progress = np.clip((self.h_flare0 - h_wheel) / np.maximum(self.h_flare0 - 1.0, 1.0),
-                           0.0, 1.0)
+        progress = clamp((self.h_flare0 - h_wheel) / np.maximum(self.h_flare0 - 1.0, 1.0),
+                         0.0, 1.0)
         theta_flare = self.theta_flare0 + progress * (
-            np.maximum(self.theta_td, self.theta_flare0) - self.theta_flare0) + np.clip(
+            np.maximum(self.theta_td, self.theta_flare0) - self.theta_flare0) + clamp(
             k["k_sink"] * DEG * (sink - sink_cmd), 0.0, 4 * DEG)
         theta_cmd = np.where(flaring, theta_flare, theta_approach)
         e_theta = (s["theta"] - theta_cmd) / DEG
-        self.i_theta = np.clip(self.i_theta + k["ki_theta"] * e_theta * dt, -10, 10)
+        self.i_theta = clamp(self.i_theta + k["ki_theta"] * e_theta * dt, -10, 10)
         k_theta = np.where(flaring, k["k_theta_flare"], k["k_theta"])   # the flare is short
-        elevator = np.clip(k_theta * e_theta + self.i_theta, -25, 15) * DEG   # DE:MIN -25
+        elevator = clamp(k_theta * e_theta + self.i_theta, -25, 15) * DEG   # DE:MIN -25
         # -- track: bank toward the centre line, a damped second-order loop on the offset
         # (y'' = g tan phi): phi = -(w^2 y + 2 zeta w y' + ki int y) / g, less bank near the
         # ground, and in the flare at most flare_bank_max_deg (3 deg let gusts drift it 6 m)
-        self.i_y = np.clip(self.i_y + s["y_e"] * dt, -200.0, 200.0)
+        self.i_y = clamp(self.i_y + s["y_e"] * dt, -200.0, 200.0)
         bank_max = np.where(flaring, self.flare_bank_max,
-                            np.clip(k["bank_max"] * (h_wheel + 10.0) / 60.0, 5 * DEG,
-                                    k["bank_max"]))
+                            clamp(k["bank_max"] * (h_wheel + 10.0) / 60.0, 5 * DEG,
+                                  k["bank_max"]))
         # in the flare, wing low into the sideslip the decrab leaves (a crosswind from the
         # left: beta < 0, bank left), or the side force drifts it downwind
-        phi_cmd = np.clip(-(k["k_y"] * s["y_e"] + k["k_ydot"] * s["y_e_dot"]
-                            + k["ki_y"] * self.i_y) / G0
-                          + np.where(flaring, k["k_wing_low"] * air["beta_body"], 0.0),
-                          -bank_max, bank_max)
+        phi_cmd = clamp(-(k["k_y"] * s["y_e"] + k["k_ydot"] * s["y_e_dot"]
+                          + k["ki_y"] * self.i_y) / G0
+                        + np.where(flaring, k["k_wing_low"] * air["beta_body"], 0.0),
+                        -bank_max, bank_max)
         e_phi = (phi_cmd - s["phi"]) / DEG
-        self.i_phi = np.clip(self.i_phi + k["ki_phi"] * e_phi * dt, -60, 60)
+        self.i_phi = clamp(self.i_phi + k["ki_phi"] * e_phi * dt, -60, 60)
         # an engine out: feed-forward of the thrust asymmetry (left minus right over the
         # total; 1/3 with an outboard engine out) to the wheel and the rudder, at once, as the
         # autothrottle's (the loops' integrals would take seconds, and drift the track)
@@ -219,20 +220,20 @@ class DcsModel(SectionModel):
         asym = (t_eng[:, :half].sum(axis=1) - t_eng[:, half:].sum(axis=1)) / np.maximum(
             t_eng.sum(axis=1), 1.0)
         # roll through the wheel channel, so that the roll spoilers join the ailerons
-        wheel = np.clip(k["k_phi"] * e_phi + self.i_phi - k["k_asym_wheel"] * asym, -90, 90)
+        wheel = clamp(k["k_phi"] * e_phi + self.i_phi - k["k_asym_wheel"] * asym, -90, 90)
         beta = air["beta_body"] / DEG
-        self.i_beta = np.clip(self.i_beta + k["ki_beta"] * beta * dt, -20, 20)
+        self.i_beta = clamp(self.i_beta + k["ki_beta"] * beta * dt, -20, 20)
         # sideslip to the right (beta > 0) is removed by yawing right: delta_r < 0; in the
         # flare the nose is brought to the runway heading (decrab). No integral by default
         # (ki_beta 0): nulling every gust's sideslip turns the aircraft into each side gust,
         # and it drifts with the air mass (centre line at first contact: 90 -> 95/100)
-        rudder = np.clip(-(k["k_beta"] * beta + self.i_beta) + k["k_asym_rudder"] * asym
-                         + np.where(flaring, k["k_psi"] * s["psi"] / DEG, 0.0), -25, 25) * DEG
+        rudder = clamp(-(k["k_beta"] * beta + self.i_beta) + k["k_asym_rudder"] * asym
+                       + np.where(flaring, k["k_psi"] * s["psi"] / DEG, 0.0), -25, 25) * DEG
         # -- direct lift: the spoilers about the trim's bias (the scenario's spoiler_deg)
         # answer the path error at once, where the engines take 1.5 s; with the throttle at
         # its stop they are stowed, for the lift and the drag they cost
         bias = trim["spoiler"]
-        dlc = np.where(saturated, -bias, np.clip(-k["k_dlc"] * e_gamma * DEG, -bias, bias))
+        dlc = np.where(saturated, -bias, clamp(-k["k_dlc"] * e_gamma * DEG, -bias, bias))
         # -- after touchdown: spoilers up, the nose lowered gently, then idle; wings level,
         # keep straight
         after = self.touched
@@ -244,15 +245,15 @@ class DcsModel(SectionModel):
         nose_down = np.asarray(gear["on_ground"])[:, 0]
         self.nose_s = np.where(after & (nose_down | (self.nose_s > 0)),
                                self.nose_s + frame.dt, 0.0)
-        to_idle = np.clip(self.nose_s / max(self.idle_ramp, frame.dt), 0.0, 1.0)
+        to_idle = clamp(self.nose_s / max(self.idle_ramp, frame.dt), 0.0, 1.0)
         out["throttle_pct"] = np.where(after, -trim["throttle_pct"] * to_idle, throttle)
         out["spoiler"] = np.where(after, self.lift_dump - bias, dlc)     # lift dump
         # the nose lowered at derotation_deg_s from the touchdown attitude, the elevator
         # holding it there (a nose wheel dropped from 5-6 deg breaks its leg)
         lowered = np.maximum(self.theta_touch - self.derotation * self.ground_s, -1.0 * DEG)
-        derotate = np.clip(k["k_theta_flare"] * (s["theta"] - lowered) / DEG, -25, 15) * DEG
+        derotate = clamp(k["k_theta_flare"] * (s["theta"] - lowered) / DEG, -25, 15) * DEG
         out["elevator"] = np.where(after, derotate, elevator)
         out["wheel_deg"] = np.where(after, -4.0 * s["phi"] / DEG, wheel)
-        out["rudder"] = np.where(after, np.clip(3.0 * s["psi"] / DEG + 0.2 * s["y_e"]
-                                                + 1.0 * s["y_e_dot"], -25, 25) * DEG, rudder)
+        out["rudder"] = np.where(after, clamp(3.0 * s["psi"] / DEG + 0.2 * s["y_e"]
+                                              + 1.0 * s["y_e_dot"], -25, 25) * DEG, rudder)
         return {"autopilot/dcs": out}

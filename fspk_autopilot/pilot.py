@@ -13,6 +13,7 @@ from fspk_core.data.aircraft import Constants
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import KT, RAD2DEG
+from fspk_core.numerics.limits import clamp
 
 # the rotation's column per degree of pitch error and per deg/s of pitch rate (normalised
 # column: 1 is full aft)
@@ -82,8 +83,8 @@ class PilotModel(SectionModel):
             # with the pitch rate so the attitude is reached without overshoot
             rot, st = self.rotate, inputs["state"]
             vr = rot["vr_kt"] * KT
-            pull = np.clip(rot["gain_per_deg"] * (rot["pitch_deg"] - st["theta"] * RAD2DEG)
-                           - rot["rate_gain_per_deg_s"] * st["q"] * RAD2DEG, -1.0, 1.0)
+            pull = clamp(rot["gain_per_deg"] * (rot["pitch_deg"] - st["theta"] * RAD2DEG)
+                         - rot["rate_gain_per_deg_s"] * st["q"] * RAD2DEG, -1.0, 1.0)
             self.rotating = self.rotating | (inputs["air"]["eas"] >= vr)
             out["column"] = np.where(self.rotating, pull, out["column"])
         gear = inputs["gear"]
@@ -98,7 +99,7 @@ class PilotModel(SectionModel):
             k_psi, k_y, k_ydot, most = self.k_steer
             st = inputs["state"]
             tiller = -(k_psi * st["psi"] * RAD2DEG + k_y * st["y_e"] + k_ydot * st["y_e_dot"])
-            out["steering"] = np.where(mains, np.clip(tiller, -most, most), out["steering"])
+            out["steering"] = np.where(mains, clamp(tiller, -most, most), out["steering"])
         out["brake_left"] = brakes
         out["brake_right"] = brakes
         return {"cockpit/pilot": out}

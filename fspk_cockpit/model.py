@@ -15,6 +15,7 @@ from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, Ser
                                       switch)
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import DEG
+from fspk_core.numerics.limits import clamp
 
 from .switch import FlagSet
 
@@ -138,7 +139,7 @@ class CockpitModel(SectionModel):
         brakes = (np.zeros(self.n), np.zeros(self.n))
         if pilot is not None:
             for k in PILOT:
-                raw[k] = np.clip(pilot[k], -1.0, 1.0)
+                raw[k] = clamp(pilot[k], -1.0, 1.0)
             brakes = (pilot["brake_left"].astype(float), pilot["brake_right"].astype(float))
         a = 1.0 - np.exp(-dt / self.tau)                  # LAG:1 noise filter
         for k in PILOT:
@@ -154,22 +155,22 @@ class CockpitModel(SectionModel):
             column=dband(two_sided(f["column"], c["DC:MAX"], c["DC:MIN"]), c["DC:DB"]),
             wheel=dband(f["wheel"] * c["DW:MAX"], c["DW:DB"]),
             pedal=dband(two_sided(f["pedal"], c["DP:MAX"], c["DP:MIN"]), c["DP:DB"]),
-            throttle=dband(c["DT:MIN"] + np.clip(f["throttle"], 0, 1) * (c["DT:MAX"] - c["DT:MIN"])
+            throttle=dband(c["DT:MIN"] + clamp(f["throttle"], 0, 1) * (c["DT:MAX"] - c["DT:MIN"])
                            - c["DT:MIN"], c["DT:DB"]) + c["DT:MIN"],
             fpc=dband(two_sided(f["fpc"], c["FP:MAX"], c["FP:MIN"]), c["FP:DB"]),
-            speedbrake=dband(np.clip(f["speedbrake"], 0, 1) * c["DS:MAX"], c["DS:DB"]),
+            speedbrake=dband(clamp(f["speedbrake"], 0, 1) * c["DS:MAX"], c["DS:DB"]),
             aileron_trim=dband(f["aileron_trim"] * c["AT:MAX"], c["AT:DB"]),
             rudder_trim=dband(f["rudder_trim"] * c["RT:MAX"], c["RT:DB"]),
             steering=f["steering"] * self.steer_max,
             brake_left=brakes[0] * self.brake_max, brake_right=brakes[1] * self.brake_max)
-        out["column"] = np.clip(out["column"], c["DC:MIN"], c["DC:MAX"])      # LIMIT
-        out["pedal"] = np.clip(out["pedal"], c["DP:MIN"], c["DP:MAX"])
-        flap_target = self.t["FLAP_LEVER"](np.clip(f["flap_lever"], 0.0, 1.0))  # F:USBCP
+        out["column"] = clamp(out["column"], c["DC:MIN"], c["DC:MAX"])      # LIMIT
+        out["pedal"] = clamp(out["pedal"], c["DP:MIN"], c["DP:MAX"])
+        flap_target = self.t["FLAP_LEVER"](clamp(f["flap_lever"], 0.0, 1.0))  # F:USBCP
         if init or self.flap_cmd is None:
             self.flap_cmd = flap_target
         else:                                              # R:FLP flap setting rate
             step = c["R:FLP"] * dt
-            self.flap_cmd = self.flap_cmd + np.clip(flap_target - self.flap_cmd, -step, step)
+            self.flap_cmd = self.flap_cmd + clamp(flap_target - self.flap_cmd, -step, step)
         out["flap"] = self.flap_cmd
         # F:DEGR, F:DAGR, F:DRGR: the gear ratios as functions of V_EAS
         out["gears"] = (self.t["DE_GR"](eas), self.t["DA_GR"](eas), self.t["DR_GR"](eas))
@@ -189,7 +190,7 @@ class CockpitModel(SectionModel):
             return self.stab
         up, dn = self.flags["BEPUP"], self.flags["BEPDN"]
         rate = self.trim_rate * (float(dn) - float(up))   # trailing edge up = leading edge down
-        self.stab = np.clip(self.stab + rate * dt, c["DH:MIN"], c["DH:MAX"])
+        self.stab = clamp(self.stab + rate * dt, c["DH:MIN"], c["DH:MAX"])
         return self.stab
 
     def feel_trim(self, trim_elevator, gear_e, dt, init):
@@ -202,13 +203,13 @@ class CockpitModel(SectionModel):
         c, fl = self.c, self.flags
         target = -np.asarray(trim_elevator, dtype=float) / np.maximum(gear_e, 1e-6)
         if init or self.feel is None:
-            self.feel = np.clip(target, c["DC:MIN"], c["DC:MAX"])
+            self.feel = clamp(target, c["DC:MIN"], c["DC:MAX"])
             fl.set(["TMULK", "TMON", "TMFWD"], [0, 0, 0])
             return self.feel
         asked = (fl["FELUP"] - fl["FELDN"]) if fl["MASTER"] == 1 else 0
         runs = asked != 0 and fl["TMRET"] == 1
         if runs:                           # FELUP: neutral aft (column +) = nose up
-            self.feel = np.clip(self.feel + asked * self.feel_rate * dt, c["DC:MIN"], c["DC:MAX"])
+            self.feel = clamp(self.feel + asked * self.feel_rate * dt, c["DC:MIN"], c["DC:MAX"])
         fl.set(["TMULK", "TMON", "TMFWD"], [int(asked != 0), int(runs), int(runs and asked < 0)])
         return self.feel
 
@@ -250,15 +251,15 @@ class CockpitModel(SectionModel):
                 for ch in CHANNELS:
                     ap[ch] = ap[ch] + self._checked(cmd, ch, source)
         # (iv) input limits on the six levers
-        column = np.clip(hp["column"] + pulse["column"], c["DC:MIN"], c["DC:MAX"])
-        wheel = np.clip(hp["wheel"] + pulse["wheel"] + ap["wheel_deg"] * DEG,
-                        -c["DW:MAX"], c["DW:MAX"])
-        pedal = np.clip(hp["pedal"] + pulse["pedal"], c["DP:MIN"], c["DP:MAX"])
-        throttle = np.clip(hp["throttle"] + pulse["throttle"] + ap["throttle_pct"],
-                           c["DT:MIN"], c["DT:MAX"])
-        fpc = np.clip(hp["fpc"] + pulse["fpc"], c["FP:MIN"], c["FP:MAX"])
-        speedbrake = np.clip(hp["speedbrake"] + pulse["speedbrake"] + ap["spoiler"],
-                             c["DS:MIN"], c["DS:MAX"])
+        column = clamp(hp["column"] + pulse["column"], c["DC:MIN"], c["DC:MAX"])
+        wheel = clamp(hp["wheel"] + pulse["wheel"] + ap["wheel_deg"] * DEG,
+                      -c["DW:MAX"], c["DW:MAX"])
+        pedal = clamp(hp["pedal"] + pulse["pedal"], c["DP:MIN"], c["DP:MAX"])
+        throttle = clamp(hp["throttle"] + pulse["throttle"] + ap["throttle_pct"],
+                         c["DT:MIN"], c["DT:MAX"])
+        fpc = clamp(hp["fpc"] + pulse["fpc"], c["FP:MIN"], c["FP:MAX"])
+        speedbrake = clamp(hp["speedbrake"] + pulse["speedbrake"] + ap["spoiler"],
+                           c["DS:MIN"], c["DS:MAX"])
         gr_e, gr_a, gr_r = self._gears
         mix = self.t["SPOILER_MIX"]                                      # (v) F:SPMITX
         # column aft (+) pitches up: elevator trailing edge up, delta_e negative. Connected,
@@ -274,8 +275,8 @@ class CockpitModel(SectionModel):
         neutral = -gr_e * self.feel if connected else trim["elevator"] + z
         cmd = dict(
             flap=hp["flap"] + pulse["flap"] + ap["flap"],
-            stabilizer=np.clip(stab + pulse["stabilizer"] + ap["stabilizer"],
-                               c["DH:MIN"], c["DH:MAX"]),
+            stabilizer=clamp(stab + pulse["stabilizer"] + ap["stabilizer"],
+                             c["DH:MIN"], c["DH:MAX"]),
             elevator=neutral + pilot_e - gr_e * (column - hp["column"]) + pulse["elevator"]
             + ap["elevator"],
             aileron=pilot_a + gr_a * (wheel - hp["wheel"]) + pulse["aileron"] + ap["aileron"],
@@ -299,7 +300,7 @@ class CockpitModel(SectionModel):
                  "elevator": max(abs(c["DE:MAX"]), abs(c["DE:MIN"])), "aileron": c["DA:MAX"],
                  "rudder": c["DR:MAX"]}[ch]
         v = np.asarray(cmd[ch], dtype=float)
-        out = np.clip(v, -limit, limit)
+        out = clamp(v, -limit, limit)
         if np.any(out != v):
             self.clamped += 1
             self.warnings.append((source, ch, float(np.ravel(v)[0]),
@@ -317,12 +318,12 @@ class CockpitModel(SectionModel):
                 "aileron": (c["R:AIL"], -c["DA:MAX"], c["DA:MAX"]),
                 "rudder": (c["R:RUD"], -c["DR:MAX"], c["DR:MAX"])}
         if init or self.positions is None:
-            self.positions = {k: np.clip(cmd[k], lo, hi) for k, (_, lo, hi) in spec.items()}
+            self.positions = {k: clamp(cmd[k], lo, hi) for k, (_, lo, hi) in spec.items()}
             return self.positions
         for k, (rate, lo, hi) in spec.items():
             prev = self.positions[k]
             d1, d2 = prev - rate * dt, prev + rate * dt
-            self.positions[k] = np.clip(np.clip(cmd[k], d1, d2), lo, hi)
+            self.positions[k] = clamp(clamp(cmd[k], d1, d2), lo, hi)
         return self.positions
 
     # ---- the frame ------------------------------------------------------------------

@@ -8,6 +8,7 @@ tau_down, and K_EF = delta_T_m / delta_th_m (7.1.6) carries the transition to th
 from __future__ import annotations
 
 import numpy as np
+from fspk_core.numerics.limits import clamp
 
 from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec, switch
@@ -83,7 +84,7 @@ class EngineModel(SectionModel):
         c = self.c
         air, cockpit = inputs["air"], inputs["cockpit"]
         throttle = np.asarray(cockpit["throttle_engine_pct"], dtype=float).reshape(-1, 4) / 100.0
-        throttle = np.where(self.slots, np.clip(throttle, 0.0, 1.0), 0.0)
+        throttle = np.where(self.slots, clamp(throttle, 0.0, 1.0), 0.0)
         # the lever's travel spans idle (F:TIDL) to full thrust; a failed engine has no fuel
         idle = np.asarray(self.idle(air["mach"]), dtype=float).reshape(-1, 1)
         throttle = np.where(self.slots, idle + (1.0 - idle) * throttle, 0.0)
@@ -105,7 +106,7 @@ class EngineModel(SectionModel):
             rows = np.arange(self.n)
             th_m = throttle[rows, m]
             ratio = np.where(th_m > 1e-6, self.level[rows, m] / np.maximum(th_m, 1e-6), 0.0)
-            k_ef = np.where(has, np.clip(ratio, 0.0, 1.0), 1.0)
+            k_ef = np.where(has, clamp(ratio, 0.0, 1.0), 1.0)
         qs = np.asarray(air["qbar_s"], dtype=float)
         cap = CJ_CAP_FACTOR * c["CJBND"]
 

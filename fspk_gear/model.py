@@ -17,6 +17,7 @@ from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import G0
+from fspk_core.numerics.limits import clamp
 
 SUBSTEPS = 8
 LEGS = ("N", "L", "R")
@@ -107,7 +108,7 @@ class GearModel(SectionModel):
     def tire_force(self, y):
         """(5.2.4)-(5.2.6); zero off the ground; past T:MAX on the slope at T:MAX (the
         bottoming stop's damping is added in step, where the deflection rate is known)."""
-        yc = np.clip(y, 0.0, self.tire_max)
+        yc = clamp(y, 0.0, self.tire_max)
         f = self._per_leg(self.t["TIRE_NOSE"], self.t["TIRE_MAIN"], yc)
         f = f + self._k_past_max * np.maximum(y - self.tire_max, 0.0)
         return np.where(y > 0.0, f, 0.0)
@@ -139,7 +140,7 @@ class GearModel(SectionModel):
         unloads = (y > 0.0) & (fv + c * (dx_rate - v) < 0.0)
         if unloads.any():
             v = np.where(unloads, self._oleo_rate(-fs, k_oleo * h, x), v)
-        self.x = np.clip(x + v * h, 0.0, self.oleo_max)     # O:NOSE / O:MAX: a rigid stop
+        self.x = clamp(x + v * h, 0.0, self.oleo_max)     # O:NOSE / O:MAX: a rigid stop
         self.xdot = (self.x - x) / h
 
     def _oleo_rate(self, e, linear, x):
@@ -292,10 +293,10 @@ class GearModel(SectionModel):
         if frame.drive:
             d = d + np.stack([ug, vg], axis=1) * frame.dt
         limit = np.stack([fx_max, fy_max], axis=1)
-        d = np.clip(d, -limit / self.k_grip, limit / self.k_grip)
+        d = clamp(d, -limit / self.k_grip, limit / self.k_grip)
         d = np.where((load > 0.0)[:, None, :], d, 0.0)
         self.grip = d
-        f = np.clip(-(self.k_grip * d + self.c_grip * np.stack([ug, vg], axis=1)), -limit, limit)
+        f = clamp(-(self.k_grip * d + self.c_grip * np.stack([ug, vg], axis=1)), -limit, limit)
         return f[:, 0], f[:, 1]
 
     def _settle(self, dx):

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from fspk_core.numerics.units import G0, KMH
+from fspk_core.numerics.limits import clamp
 
 EPS_DEFAULT = 1.0 / 12.0        # s^-1: erection from 30 deg in 2 minutes (the paper)
 A_DEFAULT = math.radians(3.0)   # rad: full-open angle; eps a = 0.00436 rad/s is the slope
@@ -26,7 +27,7 @@ A_DEFAULT = math.radians(3.0)   # rad: full-open angle; eps a = 0.00436 rad/s is
 
 
 def sat(e, a):
-    return np.clip(e, -a, a)
+    return clamp(e, -a, a)
 
 
 def regime(theta, x, y, a, theta_y=0.0) -> str:

@@ -13,6 +13,7 @@ from fspk_core.contract.model import FrameInfo, SectionModel, flag_values
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import FT, G0, KT, NM, RAD2DEG
+from fspk_core.numerics.limits import clamp
 
 from .gyro_horizon import GyroHorizon
 
@@ -104,8 +105,8 @@ class InstrumentsModel(SectionModel):
         loc_valid = ((to_loc > 0.0) & (to_loc < cov["range_nm"] * NM)
                      & (np.abs(d_loc) <= cov["loc_azimuth_deg"]))
         full = cov["full_scale_dots"]
-        dots_gs = np.clip(self.lag("beam", d_gs / 0.5, dt, reset), -full, full)   # (9.2.6)
-        dots_loc = np.clip(d_loc / 1.0, -full, full)                             # (9.2.7)
+        dots_gs = clamp(self.lag("beam", d_gs / 0.5, dt, reset), -full, full)   # (9.2.6)
+        dots_loc = clamp(d_loc / 1.0, -full, full)                             # (9.2.7)
         xcp = self.c["X:CP"]
         if forces is not None:
             ay, az = forces["a_y"], forces["a_z"]
@@ -195,7 +196,7 @@ class InstrumentsModel(SectionModel):
                "USB:AO": out["flap_deg"], "SPB:AO": out["spoiler_deg"],
                "LED:AO": out["led_ao"]}
         names = list(raw)
-        analog = np.stack([np.clip(np.ravel(raw[k])[:self.n] / self.scale[k], -1, 1)
+        analog = np.stack([clamp(np.ravel(raw[k])[:self.n] / self.scale[k], -1, 1)
                            * (1.0 if on else 0.0) for k in names], axis=1)
         out.update(analog_names=names, analog=analog)
         # sensor_msgs/Imu for ecosystem tools: body rates and specific force at the CG

@@ -9,6 +9,7 @@ from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import KT, RAD2DEG
+from fspk_core.numerics.limits import clamp
 
 
 class VisualModel(SectionModel):
@@ -45,7 +46,7 @@ class VisualModel(SectionModel):
                 tau = tau_pitch if k == "theta" else self.s["tau_s"]
                 self.filt[k] = self.filt[k] + (1 - np.exp(-frame.dt / tau)) * (v - self.filt[k])
         fs = self.s["full_scale"]
-        vd = {k: np.clip(self.filt[k] / fs[k], -1.0, 1.0) for k in raw}
+        vd = {k: clamp(self.filt[k] / fs[k], -1.0, 1.0) for k in raw}
         return {"visual/eyepoint": dict(
             x_eye=x, y_eye=y, z_eye=z, theta_eye=theta, phi_eye=phi, psi_eye=psi,
             x_vd=vd["x"], y_vd=vd["y"], z_vd=vd["z"], theta_vd=vd["theta"], phi_vd=vd["phi"],

@@ -111,3 +111,22 @@ def test_dryden_rms_and_spectrum():
     rv = np.mean(v[lag:] * v[:-lag]) / np.mean(v * v)
     x = 60.0 * lag * dt / lu
     assert rv == pytest.approx((1 - x / 2) * np.exp(-x), abs=0.05)
+
+
+def test_noise_generators_jump_twelve_steps_with_the_sequential_generators_bits():
+    """The twelve congruential steps a sample sums, taken at once (jump coefficients), give
+    the bits of taking them one after another (§4.10 (ii)), state and sample."""
+    from fspk_airframe.wind import LCG_A, LCG_C, LCG_M, NoiseGenerators
+    rng = np.random.default_rng(3)
+    gen = NoiseGenerators(50, rng.integers(0, LCG_M, size=(50, 4)).astype(np.uint64))
+    state = [int(s) for s in gen.state.ravel()]
+    for _ in range(30):
+        sample = gen.normal().ravel()
+        for i, s in enumerate(state):
+            total = 0.0
+            for _ in range(12):
+                s = (s * LCG_A + LCG_C) % LCG_M
+                total += ((s >> 16) & 0x7FFF) / 32768.0
+            state[i] = s
+            assert sample[i] == total - 6.0
+        assert gen.state.ravel().tolist() == state

@@ -128,3 +128,11 @@ def test_field_quantizer_converts_units_and_counts_overflows():
     m["tas"] = -300.0
     fq.apply(m)
     assert fq.overflows == {"TAS": 2}
+
+
+def test_clamp_is_np_clip_nan_included():
+    from fspk_core.numerics.limits import clamp
+    x = np.array([-np.inf, -2.0, -1.0, -0.0, 0.0, 0.5, 1.0, 3.0, np.inf, np.nan])
+    for lo, hi in ((-1.0, 1.0), (0, 1), (np.full(10, -0.5), 2.0)):
+        a, b = clamp(x, lo, hi), np.clip(x, lo, hi)
+        assert a.dtype == b.dtype and np.array_equal(a, b, equal_nan=True)

@@ -61,14 +61,16 @@ def refly_command(scn: Scenario, vary: dict, i: int) -> str:
     return shlex.join(cmd)
 
 
-def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
-    """The CoreLoop of n members and their (initial values, seeds)."""
+def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None, first: int = 0):
+    """The CoreLoop of n members, members first..first+n-1 of the batch `vary` spreads, and
+    their (initial values, seeds)."""
     from fspk_airframe.trim import InitialState, initial_values
     from fspk_core.runtime.registry import build_plugin, plugin_class
 
     from fspk_core.data.aircraft import load_constants
     from fspk_core.commands.assembly import section_models
-    vary = vary or {}
+    seed_of = {i: member_seed(scn, vary or {}, first + i) for i in range(n)}
+    vary = {k: v[first:first + n] for k, v in (vary or {}).items()}
     c = load_constants(scn.aircraft, scn.loading)
     base = initial_values(scn.initial)
     if isinstance(base, InitialState) and any(k.startswith("initial.") for k in vary):
@@ -81,7 +83,7 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
             if key.startswith("initial."):
                 iv = replace(iv, **{key.split(".", 1)[1]: float(values[i])})
         initials.append(iv)
-        seed = member_seed(scn, vary, i)
+        seed = seed_of[i]
         seeds.append(scn.seeds if seed is None else seeds_for(seed))
     models = section_models(c, initials, n, seeds=np.array(seeds, dtype=np.uint64),
                             flags=scn.flags, runway=scn.runway)
@@ -100,11 +102,9 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None):
     return loop, initials, seeds
 
 
-def fly(loop: CoreLoop, scn: Scenario, record: bool = True, progress: bool = False):
+def fly(loop: CoreLoop, scn: Scenario, record: bool = True, on_run_frame=None):
     """The graph's frame schedule in-process; returns per-topic (frames, N[, ...]) series.
-    `progress`: a bar of the RUN frames on a terminal (commands/progress)."""
-    from fspk_core.commands.progress import bar
-    shown = bar(scn.run_frames, "frame", f"batch of {loop.n}", enabled=progress)
+    `on_run_frame()` is called after each RUN frame (a progress bar's count)."""
     series = {t: {f: [] for f in fields} for t, fields in RECORD.items()} if record else None
     frames, modes = [], []
     run_left = scn.run_frames
@@ -120,7 +120,8 @@ def fly(loop: CoreLoop, scn: Scenario, record: bool = True, progress: bool = Fal
         loop.frame(mode)
         if mode == MODE_RUN:
             run_left -= 1
-            shown.update(1)
+            if on_run_frame:
+                on_run_frame()
         if record:
             frames.append(k)
             modes.append(mode)
@@ -128,7 +129,6 @@ def fly(loop: CoreLoop, scn: Scenario, record: bool = True, progress: bool = Fal
                 vals = loop.get(t, k)
                 for f in fields:
                     series[t][f].append(vals[f])
-    shown.close()
     if not record:
         return None
     out = {"frame": {"frame": np.array(frames), "mode": np.array(modes)}}
@@ -158,15 +158,14 @@ def member_events(loop: CoreLoop):
     return crashes, limits
 
 
-def run_batch(scn: Scenario, n: int, vary: dict, out: Path, progress: bool = False,
-              command: str = "") -> dict:
-    """Fly the members, write batch.csv, batch.json, the pictures and report.html."""
-    loop, initials, seeds = build(scn, n, vary)
+def fly_members(scn: Scenario, vary: dict, first: int, n: int, on_run_frame=None):
+    """Members first..first+n-1 flown in one CoreLoop: (their batch.csv rows, the frames
+    flown, the wall seconds of the frames)."""
+    loop, _, seeds = build(scn, n, vary, first)
     t0 = time.perf_counter()
     with np.errstate(all="ignore"):
-        series = fly(loop, scn, progress=progress)
+        series = fly(loop, scn, on_run_frame=on_run_frame)
     wall = time.perf_counter() - t0
-    out.mkdir(parents=True, exist_ok=True)
     rows = []
     crashes, limits = member_events(loop)
     gs_x = glide_slope_x_m(scn)
@@ -178,16 +177,36 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path, progress: bool = Fal
         end = min(crash[0] + DEFAULT_WINDOW if crash else loop.k, bad[0] - 1 if bad else loop.k)
         with np.errstate(all="ignore"):
             m = metrics(member(series, i, end), scn.runway, scn.dt, gs_x)
-        row = {"member": i, **{k: float(v[i]) for k, v in vary.items()},
+        g = first + i
+        row = {"member": g, **{k: float(v[g]) for k, v in vary.items()},
                "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bad is not None,
                "diverged_frame": bad[0] if bad else "", "diverged_field": bad[1] if bad else "",
                "crash": crash[1] if crash else "", "crash_frame": crash[0] if crash else "",
                "limits": "; ".join(f"{what} (frame {k})" for k, what in limits.get(i, [])),
-               "refly": refly_command(scn, vary, i)}
+               "refly": refly_command(scn, vary, g)}
         for ch in scn.checks:
             row[f"check:{ch.name}"] = ch.judge(m.get(ch.metric)) and bad is None and not crash
         row.update({k: v for k, v in m.items()})
         rows.append(row)
+    return rows, loop.k, wall
+
+
+def run_batch(scn: Scenario, n: int, vary: dict, out: Path, progress: bool = False,
+              command: str = "", workers: int | None = None) -> dict:
+    """Fly the members (on `workers` processes, None: one per core), write batch.csv,
+    batch.json, the pictures and report.html."""
+    from fspk_core.commands.progress import bar
+    from fspk_core.commands.workers import run_slices, worker_count
+    count = worker_count(n, workers)
+    shown = bar(scn.run_frames, "frame", f"batch of {n}"
+                + (f" on {count} processes" if count > 1 else ""), enabled=progress)
+    parts = run_slices(fly_members, (scn, vary), n, count, shown)
+    shown.close()
+    rows = [r for part_rows, _, _ in parts for r in part_rows]
+    wall = max(w for _, _, w in parts)
+    frames = max(k for _, k, _ in parts)
+    out.mkdir(parents=True, exist_ok=True)
+    gs_x = glide_slope_x_m(scn)
     keys = list(dict.fromkeys(k for r in rows for k in r))
     with open(out / "batch.csv", "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
@@ -198,8 +217,9 @@ def run_batch(scn: Scenario, n: int, vary: dict, out: Path, progress: bool = Fal
     diverged = sum(r["diverged"] for r in rows)
     summary = {"scenario": scn.name, "n": n, "vary": {k: [float(v[0]), float(v[-1])]
                                                       for k, v in vary.items()},
-               "frames": int(loop.k), "wall_s": wall,
-               "aircraft_frames_per_s": n * loop.k / wall, "members_passing": passed,
+               "frames": int(frames), "wall_s": wall, "processes": count,
+               "aircraft_frames_per_s": sum(len(r) * k for r, k, _ in parts) / wall,
+               "members_passing": passed,
                "members_crashed": crashed, "members_diverged": diverged}
     from fspk_core.commands.report import write_batch_report
     summary["report"] = str(write_batch_report(out, summary, rows, scn, gs_x, command))

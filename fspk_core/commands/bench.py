@@ -1,8 +1,9 @@
 """`fspk bench`: fspk's speeds side by side with JSBSim's, in one run (docs/performance.md).
 
 core_fps: one aircraft through every section model in-process (no ROS); batch_aircraft_fps:
-N aircraft at once; composed_fps / graph_fps: the full graph (the approach scenario) in one
-process / as separate processes, also with fixed-point emulation; jsbsim_steps_per_s:
+N aircraft at once, on the processes `fspk batch` would fly them on (commands/workers);
+composed_fps / graph_fps: the full graph (the approach scenario) in one process / as
+separate processes, also with fixed-point emulation; jsbsim_steps_per_s:
 JSBSim's 737 trimmed in level flight at its 120 Hz (installed into the venv on first use).
 """
 from __future__ import annotations
@@ -23,20 +24,31 @@ DT = 0.02
 
 
 def _core(n: int, frames: int) -> float:
+    """Aircraft-frames/s of n aircraft, on as many processes as `fspk batch` would use."""
+    from fspk_core.commands.scenario import load_scenario
+    from fspk_core.commands.workers import run_slices, worker_count
+    count = worker_count(n)
+    walls = run_slices(_timed_frames, (load_scenario(SCENARIO), frames), n, count,
+                       synchronized=True)
+    return n * frames / max(walls)
+
+
+def _timed_frames(scn, frames: int, first: int, n: int, on_run_frame, wait) -> float:
+    """Wall seconds of `frames` RUN frames of members first..first+n-1, trimmed first."""
     from fspk_core.commands.batch import build
     from fspk_core.runtime.core import MODE_INIT, MODE_RUN
-    from fspk_core.commands.scenario import load_scenario
-    scn = load_scenario(SCENARIO)
-    loop, _, _ = build(scn, n)
+    loop, _, _ = build(scn, n, first=first)
     with np.errstate(all="ignore"):
         for _ in range(100):
             loop.frame(MODE_INIT)
             if loop.get("airframe/trim")["converged"].all():
                 break
+        wait()
         t0 = time.perf_counter()
         for _ in range(frames):
             loop.frame(MODE_RUN)
-    return n * frames / (time.perf_counter() - t0)
+            on_run_frame()
+    return time.perf_counter() - t0
 
 
 def _graph(composed: bool, fixed_point: bool, seconds: float) -> float:

@@ -316,6 +316,8 @@ def cmd_batch(args):
     from fspk_core.commands.scenario import ScenarioError, load_scenario
     if not 1 <= args.n <= 100000:
         raise InputError(f"--n must be 1..100000, got {args.n}")
+    if args.workers is not None and not 1 <= args.workers <= 256:
+        raise InputError(f"--workers must be 1..256, got {args.workers}")
     if Path(args.out).exists() and not Path(args.out).is_dir():
         raise InputError(f"--out {args.out}: exists and is not a folder")
     try:
@@ -323,11 +325,13 @@ def cmd_batch(args):
         validate(scn)                     # every event against the aircraft, as fspk run
         vary = parse_vary(args.vary or [], args.n)
         summary = run_batch(scn, args.n, vary, Path(args.out), progress=True,
-                            command=shlex.join(["fspk", *sys.argv[1:]]))
+                            command=shlex.join(["fspk", *sys.argv[1:]]), workers=args.workers)
     except (ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     print(f"fspk: {summary['n']} aircraft x {summary['frames']} frames in "
-          f"{summary['wall_s']:.1f} s ({summary['aircraft_frames_per_s']:.0f} aircraft-frames/s)"
+          f"{summary['wall_s']:.1f} s on {summary['processes']} process"
+          f"{'es' if summary['processes'] > 1 else ''} "
+          f"({summary['aircraft_frames_per_s']:.0f} aircraft-frames/s)"
           f"; {summary['members_passing']} pass every check, {summary['members_crashed']} "
           f"crashed, {summary['members_diverged']} diverged -> {Path(args.out) / 'batch.csv'}"
           f"\n  report: {summary['report']}")
@@ -394,6 +398,9 @@ def build_parser():
                     help="spread a value over the members (initial.tas_kt, wind.sigma_u, seed...)")
     bt.add_argument("--duration", type=float)
     bt.add_argument("--out", required=True)
+    bt.add_argument("--workers", type=int, metavar="K",
+                    help="processes to fly the members on (default one per core; at most one "
+                         "per 200 members)")
     bt.set_defaults(func=cmd_batch)
     bn = sub.add_parser("bench", help="speeds of fspk and of JSBSim, side by side")
     bn.add_argument("--quick", action="store_true", help="short runs (a smoke test)")

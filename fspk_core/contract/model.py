@@ -148,7 +148,13 @@ def drain(model, attr: str) -> list:
 
 
 def non_finite(values: dict):
-    """(field, value) of the first non-finite float field of a model's values, or None."""
+    """(field, value) of the first non-finite float field of a model's values, or None.
+    Every float field is checked in one call (a call per field cost more than the check at
+    N = 1), and looked at one by one only when something is not finite."""
+    floats = [a.ravel() for a in (np.asarray(v) for v in values.values()
+                                  if not isinstance(v, str)) if a.dtype.kind == "f"]
+    if not floats or np.isfinite(np.concatenate(floats)).all():
+        return None
     for name, v in values.items():
         a = np.asarray(v) if not isinstance(v, str) else None
         if a is not None and a.dtype.kind == "f":
