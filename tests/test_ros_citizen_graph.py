@@ -69,6 +69,11 @@ def tuned_run(tmp_path_factory):
     try:
         assert all(c.wait_for_services(timeout_sec=60) for c in clients.values())
         answers["list"] = call("/fspk/wing_leveler", lambda c: c.list_parameters())
+        answers["sim_time"] = call("/fspk/wing_leveler",
+                                   lambda c: c.get_parameters(["use_sim_time"]))
+        answers["subscribed"] = {name for name, _ in
+                                 node.get_subscriber_names_and_types_by_node("wing_leveler",
+                                                                             "/fspk")}
         answers["describe"] = call("/fspk/wing_leveler",
                                    lambda c: c.describe_parameters(["k_phi"]))
         answers["bad"] = call("/fspk/wing_leveler", lambda c: c.set_parameters(
@@ -107,6 +112,9 @@ def tuned_run(tmp_path_factory):
 def test_parameters_are_listed_set_in_a_run_refused_and_replayed(tuned_run, tmp_path):
     out, answers, summary = tuned_run
     assert {"k_phi", "k_p", "use_sim_time"} <= set(answers["list"].result.names)
+    # on simulated time, kept from its frame ticks: no /clock subscription of its own
+    assert answers["sim_time"].values[0].bool_value is True
+    assert "/fspk/frame" in answers["subscribed"] and "/clock" not in answers["subscribed"]
     d = answers["describe"].descriptors[0]
     assert d.type == 3 and not d.read_only and "next frame" in d.description
     assert not answers["bad"].results[0].successful
@@ -340,3 +348,30 @@ def test_the_shipped_foxglove_layout_and_rviz_config_name_what_the_bag_has(tuned
         for tf in deserialize(raw, "tf2_msgs/msg/TFMessage").transforms:
             tf_frames |= {tf.header.frame_id, tf.child_frame_id}
     assert frames <= tf_frames, frames - tf_frames
+
+
+def test_a_node_clock_from_frames_keeps_use_sim_time_without_a_clock_subscription():
+    """ros.clock_from_frames / set_sim_time on a real rclpy node: the clock reads the time
+    set, use_sim_time false gives wall time and true the simulated time again, and the node
+    never subscribes to /clock."""
+    import rclpy
+    from rclpy.parameter import Parameter
+
+    from fspk_core.runtime import ros
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        node = rclpy.create_node("timed", context=ctx, **ros.node_options("/fspk"))
+        assert [s.topic_name for s in node.subscriptions] == ["/clock"]   # rclpy's own
+        ros.clock_from_frames(node)
+        assert not list(node.subscriptions)
+        ros.set_sim_time(node, 12_340_000_000)
+        assert node.get_clock().now().nanoseconds == 12_340_000_000
+        node.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, False)])
+        assert node.get_clock().now().nanoseconds > 1_600_000_000 * 10 ** 9   # wall time
+        node.set_parameters([Parameter("use_sim_time", Parameter.Type.BOOL, True)])
+        assert node.get_clock().now().nanoseconds == 12_340_000_000
+        assert not list(node.subscriptions)
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)

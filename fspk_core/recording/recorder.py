@@ -48,6 +48,7 @@ class RecorderNode(Node):
                  bag_path=None, flush_every: int = 50, context=None, extra: tuple = (),
                  launched=None):
         super().__init__("recorder", context=context, **ros.node_options(namespace))
+        ros.clock_from_frames(self)      # the node's clock: its frame ticks' time
         from fspk_msgs.msg import Done, Roster
         self.ns = namespace
         self.spec = recorder_spec(gated)
@@ -192,6 +193,7 @@ class RecorderNode(Node):
             frame_raw = got["frame"]
             t_ns = self._frame_time(k, frame_raw)
             self.last_t_ns = t_ns
+            ros.set_sim_time(self, t_ns)
             for topic_ in self.order:
                 raw_ = got[topic_]
                 if raw_ is None:

@@ -90,6 +90,7 @@ class ClockNode(Node):
     def __init__(self, config: ClockConfig, *, namespace: str = "/fspk", context=None):
         config.check()
         super().__init__("clock", context=context, **ros.node_options(namespace))
+        ros.clock_from_frames(self)      # the node's clock: the time it publishes
         from fspk_msgs.msg import Checkpoint, Done, Event, Frame, Roster, TrimValues
         from fspk_msgs.srv import ClockControl, JoinRoster
         self.cfg = config
@@ -488,6 +489,7 @@ class ClockNode(Node):
         clock = Clock()
         clock.clock.sec, clock.clock.nanosec = divmod(t_ns, 1_000_000_000)
         self.clock_pub.publish(clock)
+        ros.set_sim_time(self, t_ns)
 
     def _publish_roster(self, first_frame: int, end: str = ""):
         self.roster_version += 1

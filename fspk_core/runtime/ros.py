@@ -40,6 +40,25 @@ def node_options(namespace: str) -> dict:
             "cli_args": [] if clock == "/clock" else ["--ros-args", "-r", f"/clock:={clock}"]}
 
 
+def clock_from_frames(node):
+    """A node that holds the simulated time itself (a participant from its frame ticks, the
+    clock node from what it publishes, the recorder from the /clock it records) keeps its ROS
+    clock on it by `set_sim_time`, instead of the /clock subscription use_sim_time gives every
+    node: that subscription is a delivery and a Python callback per frame in every process
+    (graph 56 -> 65-69 frames/s without it, docs/performance.md). use_sim_time stays true and
+    settable (false: wall time); rclpy has no public way to keep the parameter and drop the
+    subscription, hence its time source's detach_node (the clocks stay attached to it)."""
+    node._time_source.detach_node()
+
+
+def set_sim_time(node, t_ns: int):
+    """The node's ROS clock at simulated time t_ns (when use_sim_time is true)."""
+    from rclpy.clock import ClockType
+    from rclpy.time import Time
+    node.get_clock().set_ros_time_override(Time(nanoseconds=int(t_ns),
+                                                clock_type=ClockType.ROS_TIME))
+
+
 def stamp(header, t_ns: int, frame_id: str):
     """A std_msgs/Header at simulated time t_ns in a named frame (every stamp of the graph)."""
     header.stamp.sec, header.stamp.nanosec = divmod(int(t_ns), 1_000_000_000)

@@ -45,6 +45,7 @@ class SectionNode(Node):
         self.finite_outputs = finite_outputs
         super().__init__(self.participant.replace("/", "_"), context=context,
                          **ros.node_options(namespace))
+        ros.clock_from_frames(self)      # the node's clock: its frame ticks' time
         self.ns = namespace
         self.model_cls = model_cls
         self.model = model
@@ -278,6 +279,7 @@ class SectionNode(Node):
                           fixed_point=f["fixed_point"], run_frame=f["run_frame"])
         t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
         self._t_ns = t_ns
+        ros.set_sim_time(self, t_ns)
         overflows, encoded, end = 0, [], ""
         try:
             due = list(self._scheduled.pop(k, ()))
