@@ -51,6 +51,7 @@ class AirframeModel(SectionModel):
         self.ab_attitude = AB2()
         self.state = self.trim.state()
         self.quat = tasks.quaternion_of(self.state["phi"], self.state["theta"], self.state["psi"])
+        self._quat_cosines = (None, None)   # (quaternion, its DCOSINE), computed once
         self.principal = False     # DCOSINE's principal values: the fixed-point frame only
         self.prev_air = None
         self.view = True
@@ -181,7 +182,8 @@ class AirframeModel(SectionModel):
             fq = tasks.quaternion_rates(self.quat, s["p"], s["q"], s["r"])
             quat = self.ab_attitude.step(self.quat, fq, dt)
             self.quat = quat / np.sqrt(np.sum(quat * quat, axis=0))
-            _, (phi, theta, psi) = tasks.quaternion_cosines(self.quat)
+            d, (phi, theta, psi) = tasks.quaternion_cosines(self.quat)
+            self._quat_cosines = (self.quat, d)           # DCOSINE of this frame, once
             # heading stays continuous (unlimited, as EULER's): the turn since the last frame
             psi = e[2] + tasks.turn_between(e[2], psi)
             e = np.stack([phi, theta, psi])
@@ -207,7 +209,10 @@ class AirframeModel(SectionModel):
         st = self.state
         if self.principal:
             return tasks.direction_cosines(st["phi"], st["theta"], st["psi"], principal=True)
-        d, _ = tasks.quaternion_cosines(self.quat)
+        quat, d = self._quat_cosines
+        if quat is not self.quat:      # the attitude was set anew (not integrated)
+            d, _ = tasks.quaternion_cosines(self.quat)
+            self._quat_cosines = (self.quat, d)
         return d
 
     def _reset_integrators(self):

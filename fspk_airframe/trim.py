@@ -344,10 +344,11 @@ class TrimSet:
 
     def values(self) -> dict:
         conv = self.converged
+        point = self.state()
         return dict(converged=conv, on_ground=np.full(self.n, self.initial.on_ground),
                     status=self.status[0],
-                    u0=self.state()["u"], w0=self.state()["w"],
-                    theta0=self.state()["theta"], x0=self.x0, y0=self.y0, z0=self.z0,
+                    u0=point["u"], w0=point["w"],
+                    theta0=point["theta"], x0=self.x0, y0=self.y0, z0=self.z0,
                     throttle_pct=self.throttle, elevator=self.elevator,
                     stabilizer=self.stabilizer, flap=self.flap, spoiler=self.spoiler,
                     residual_u_dot=self.residual[0], residual_w_dot=self.residual[1],

@@ -78,6 +78,13 @@ class CockpitModel(SectionModel):
         self.pulse = None              # (kind name, amplitude SI, width s, start t)
         # A:PLS (in its kind's unit) and T:PLS [s] of the last pulse command: what KICK fires
         self.pulse_amplitude, self.pulse_width = PULSE_DEFAULT
+        c = constants
+        # what each autopilot channel may command: the surface's or the lever's limit
+        self.channel_limit = {
+            "wheel_deg": c["DW:MAX"] / DEG, "throttle_pct": c["DT:MAX"], "flap": c["DF:MAX"],
+            "spoiler": c["DS:MAX"], "stabilizer": max(abs(c["DH:MAX"]), abs(c["DH:MIN"])),
+            "elevator": max(abs(c["DE:MAX"]), abs(c["DE:MIN"])), "aileron": c["DA:MAX"],
+            "rudder": c["DR:MAX"]}
         self.clamped = 0
         self.warnings = []
 
@@ -293,12 +300,7 @@ class CockpitModel(SectionModel):
 
     def _checked(self, cmd, ch, source):
         """An autopilot channel, clamped to what the surface or lever can do (counted)."""
-        c = self.c
-        limit = {"wheel_deg": c["DW:MAX"] / DEG, "throttle_pct": c["DT:MAX"],
-                 "flap": c["DF:MAX"], "spoiler": c["DS:MAX"],
-                 "stabilizer": max(abs(c["DH:MAX"]), abs(c["DH:MIN"])),
-                 "elevator": max(abs(c["DE:MAX"]), abs(c["DE:MIN"])), "aileron": c["DA:MAX"],
-                 "rudder": c["DR:MAX"]}[ch]
+        limit = self.channel_limit[ch]
         v = np.asarray(cmd[ch], dtype=float)
         out = clamp(v, -limit, limit)
         if np.any(out != v):

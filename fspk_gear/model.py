@@ -251,19 +251,26 @@ class GearModel(SectionModel):
                         **{k: round(float(v[i]), 4) for k, v in {**where, **values}.items()}}
                 self.events.append((kind, args))
 
-        for j, name in enumerate(self.point_names):
-            hit = (depth[:, j] < 0.0) & ~self.struck[:, j]
-            report("crash", f"{name} strike", hit)
-            self.struck[:, j] |= depth[:, j] < 0.0
+        # each kind's points or legs looked at one by one only when one of them has it (the
+        # usual frame has none: 18 searches of empty masks cost a tenth of the step)
+        below = depth < 0.0
+        hit = below & ~self.struck
+        if hit.any():
+            for j, name in enumerate(self.point_names):
+                report("crash", f"{name} strike", hit[:, j])
+        self.struck |= below
         collapse = (load > self.ultimate_load) & ~self.collapsed
-        for j, leg in enumerate(LEGS):
-            report("crash", f"gear {leg} collapse (load above 1.5 x limit)", collapse[:, j],
-                   load_n=load[:, j])
+        if collapse.any():
+            for j, leg in enumerate(LEGS):
+                report("crash", f"gear {leg} collapse (load above 1.5 x limit)", collapse[:, j],
+                       load_n=load[:, j])
         self.collapsed |= collapse
         over = load > self.limit_load
-        for j, leg in enumerate(LEGS):
-            report("limit", f"gear {leg} load above its limit", over[:, j] & ~self.over_load[:, j],
-                   load_n=load[:, j])
+        fresh = over & ~self.over_load
+        if fresh.any():
+            for j, leg in enumerate(LEGS):
+                report("limit", f"gear {leg} load above its limit", fresh[:, j],
+                       load_n=load[:, j])
         self.over_load = over
         if self.runway is not None:
             wx = s["x_e"][:, None] + s["l1"][:, None] * self.lx + s["l2"][:, None] * self.ly \

@@ -196,8 +196,8 @@ class InstrumentsModel(SectionModel):
                "USB:AO": out["flap_deg"], "SPB:AO": out["spoiler_deg"],
                "LED:AO": out["led_ao"]}
         names = list(raw)
-        analog = np.stack([clamp(np.ravel(raw[k])[:self.n] / self.scale[k], -1, 1)
-                           * (1.0 if on else 0.0) for k in names], axis=1)
+        analog = clamp(np.stack([np.ravel(raw[k])[:self.n] / self.scale[k] for k in names],
+                                axis=1), -1, 1) * (1.0 if on else 0.0)
         out.update(analog_names=names, analog=analog)
         # sensor_msgs/Imu for ecosystem tools: body rates and specific force at the CG
         fx = forces["a_x"] if forces is not None else z

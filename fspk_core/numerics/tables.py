@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from bisect import bisect_right
+from functools import lru_cache
 
 import numpy as np
 
@@ -75,7 +76,7 @@ class _Grid:
         self.offsets = [sum(step[d] for d in range(n) if (c >> d) & 1) for c in range(1 << n)]
         self.offsets_arr = np.array(self.offsets, dtype=np.intp)
         self.inner = [a[1:-1] for a in axes]
-        self.locate = [_zero if one else _locator(a.tolist())
+        self.locate = [_zero if one else _locator(tuple(a.tolist()))
                        for one, a in zip(self.single, axes)]
         self.point = _unrolled(self) if n <= 3 else self._generic_point
 
@@ -147,15 +148,25 @@ def _zero(x):
     return 0, 0.0
 
 
-def _locator(bp: list[float]):
-    """x -> (cell index, fraction in the cell), x clamped to the breakpoints."""
-    inner, first, last = bp[1:-1], bp[0], bp[-1]
+@lru_cache(maxsize=None)
+def _locator(bp: tuple[float, ...]):
+    """x -> (cell index, fraction in the cell), x clamped to the breakpoints. One locator
+    per distinct breakpoint list, shared by every table on it, keeping its last answer: a
+    section looks its tables up at the same inputs on the same axes (the aero section 77
+    lookups a frame, most at flap, C_J and alpha), so most calls are one comparison. A zero
+    is always worked out (its sign can change the fraction's); NaN never equals the last x."""
+    inner, first, last = list(bp[1:-1]), bp[0], bp[-1]
+    memo = [None, None]
 
     def locate(x):
+        if x == memo[0] and x != 0.0:
+            return memo[1]
         xc = min(max(x, first), last)
         i = bisect_right(inner, xc)
         lo = bp[i]
-        return i, (xc - lo) / (bp[i + 1] - lo)
+        out = i, (xc - lo) / (bp[i + 1] - lo)
+        memo[0], memo[1] = x, out
+        return out
     return locate
 
 
