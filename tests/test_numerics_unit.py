@@ -136,3 +136,44 @@ def test_clamp_is_np_clip_nan_included():
     for lo, hi in ((-1.0, 1.0), (0, 1), (np.full(10, -0.5), 2.0)):
         a, b = clamp(x, lo, hi), np.clip(x, lo, hi)
         assert a.dtype == b.dtype and np.array_equal(a, b, equal_nan=True)
+
+
+def test_shared_locators_answer_each_lookup_as_a_fresh_one():
+    """The locators tables share keep their last answer; a lookup after others on the
+    same breakpoints — the same x, a changed one, a zero of the other sign, NaN, out of
+    range — gives the bits of the interpolation worked out on its own, at one point and for
+    a batch."""
+    from bisect import bisect_right
+    axis, other = [-1.0, 0.0, 0.5, 2.0], [0.0, 1.0]
+    values = np.arange(8.0).reshape(4, 2) - 3.0
+    a = Table("a", (np.array(axis),), np.array([3.0, -1.0, 2.0, 5.0]))
+    b = Table("b", (np.array(axis), np.array(other)), values)
+
+    def alone(x, y):                  # the lookup's arithmetic, in its order, nothing kept
+        def cell(bp, v):
+            vc = min(max(v, bp[0]), bp[-1])
+            i = bisect_right(bp[1:-1], vc)
+            return i, (vc - bp[i]) / (bp[i + 1] - bp[i])
+        (i, t), (j, r) = cell(axis, x), cell(other, y)
+        a0 = values[i, j] * (1.0 - t) + values[i + 1, j] * t
+        a1 = values[i, j + 1] * (1.0 - t) + values[i + 1, j + 1] * t
+        return a0 * (1.0 - r) + a1 * r
+
+    def bits(v):
+        return np.asarray(v, dtype=float).view(np.int64)
+    for x in (0.25, 0.25, -0.0, 0.0, -0.0, 7.0, 7.0, -3.0, 0.25):
+        a(x)
+        assert bits(b(x, 0.3)) == bits(alone(x, 0.3)), x
+    assert np.isnan(b(np.nan, 0.3))
+    y = np.array([0.5, 0.2, 0.9])
+    for x in ([0.25, -0.0, 1.0], [0.25, -0.0, 1.0], [0.25, 0.0, 1.0], [7.0, 0.1, -2.5],
+              [7.0, 0.1, -2.5], [0.3, 0.1, 2.5]):
+        x = np.array(x)
+        a(x)
+        want = [alone(xi, yi) for xi, yi in zip(x, y)]
+        assert np.array_equal(bits(b(x, y)), bits(want)), x
+    nan = np.array([np.nan, 0.1, 2.5])
+    a(nan)
+    first, again = b(nan, y), b(nan, y)              # worked out, then the kept answer
+    assert np.isnan(first[0]) and np.isnan(again[0])
+    assert np.array_equal(bits(first[1:]), bits(again[1:]))

@@ -75,9 +75,10 @@ class _Grid:
         step = [0 if one else st for one, st in zip(self.single, self.strides)]
         self.offsets = [sum(step[d] for d in range(n) if (c >> d) & 1) for c in range(1 << n)]
         self.offsets_arr = np.array(self.offsets, dtype=np.intp)
-        self.inner = [a[1:-1] for a in axes]
         self.locate = [_zero if one else _locator(tuple(a.tolist()))
                        for one, a in zip(self.single, axes)]
+        self.locate_many = [None if one else _batch_locator(tuple(a.tolist()))
+                            for one, a in zip(self.single, axes)]
         self.point = _unrolled(self) if n <= 3 else self._generic_point
 
     def __call__(self, x, in_scale=None, out_scale=1.0):
@@ -128,14 +129,12 @@ class _Grid:
             shape = xs[0].shape
         base = np.zeros(shape, dtype=np.intp)
         ts = []
-        for d, axis in enumerate(self.axes):
-            if self.single[d]:
+        for d, locate in enumerate(self.locate_many):
+            if locate is None:
                 ts.append(np.zeros(shape))
                 continue
-            xc = np.minimum(np.maximum(xs[d], axis[0]), axis[-1])
-            i = np.searchsorted(self.inner[d], xc, side="right")
-            lo = axis[i]
-            ts.append((xc - lo) / (axis[i + 1] - lo))
+            i, t = locate(xs[d])
+            ts.append(t)
             base = base + i * self.strides[d]
         vals = self.flat[base[None] + self.offsets_arr.reshape((-1,) + (1,) * len(shape))]
         for t in ts:
@@ -166,6 +165,30 @@ def _locator(bp: tuple[float, ...]):
         lo = bp[i]
         out = i, (xc - lo) / (bp[i + 1] - lo)
         memo[0], memo[1] = x, out
+        return out
+    return locate
+
+
+@lru_cache(maxsize=None)
+def _batch_locator(bp: tuple[float, ...]):
+    """The batch form of _locator: x (an array) -> (cell indices, fractions), shared by the
+    tables on these breakpoints and keeping its last answer, reused when x has the last
+    x's bits exactly (NaN, a zero's sign and all: the same arithmetic would give the same
+    bits). The answer's arrays are shared: read, never written."""
+    axis = np.array(bp)
+    inner, first, last = axis[1:-1], axis[0], axis[-1]
+    memo = [None, None]
+
+    def locate(x):
+        seen = memo[0]
+        if seen is not None and seen.shape == x.shape and np.array_equal(
+                seen.view(np.int64), x.view(np.int64)):
+            return memo[1]
+        xc = np.minimum(np.maximum(x, first), last)
+        i = np.searchsorted(inner, xc, side="right")
+        lo = axis[i]
+        out = i, (xc - lo) / (axis[i + 1] - lo)
+        memo[0], memo[1] = x.copy(), out
         return out
     return locate
 
