@@ -11,19 +11,22 @@ class DelayLine:
         self.dt = dt
         self.size = int(np.ceil(max_delay_s / dt)) + 2
         initial = np.asarray(initial, dtype=float)
-        self.buf = np.repeat(initial[None], self.size, axis=0)   # buf[0] = newest
+        # a ring: the value j frames older than the newest is row (head + j) % size; a push
+        # moves head back one row (np.roll copied the whole ring every frame)
+        self.buf = np.repeat(initial[None], self.size, axis=0)
+        self.head = 0
         self.n = initial.shape
 
     def push(self, value):
-        self.buf = np.roll(self.buf, 1, axis=0)
-        self.buf[0] = value
+        self.head = (self.head - 1) % self.size
+        self.buf[self.head] = value
 
     def as_if_changing(self, rate):
         """The past values moved along a steady ramp of `rate` per second (per aircraft):
         the history a value changing at that rate leaves, up to the frame the next push is
         for (the newest value held is one frame older than that)."""
-        ages = (np.arange(self.size) + 1.0)[:, None] * self.dt
-        self.buf = self.buf - ages * np.asarray(rate, dtype=float)[None, :]
+        age = (np.arange(self.size) - self.head) % self.size + 1.0
+        self.buf = self.buf - (age * self.dt)[:, None] * np.asarray(rate, dtype=float)[None, :]
 
     def at(self, delay_s):
         """The value delay_s ago (per aircraft), clamped to what the ring holds."""
@@ -33,4 +36,5 @@ class DelayLine:
         i = np.floor(lag).astype(int)
         w = lag - i
         cols = np.arange(self.buf.shape[1])
-        return (1 - w) * self.buf[i, cols] + w * self.buf[i + 1, cols]
+        newer, older = (self.head + i) % self.size, (self.head + i + 1) % self.size
+        return (1 - w) * self.buf[newer, cols] + w * self.buf[older, cols]
