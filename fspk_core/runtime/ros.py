@@ -42,10 +42,10 @@ def node_options(namespace: str) -> dict:
 
 def clock_from_frames(node):
     """A node that holds the simulated time itself (a participant from its frame ticks, the
-    clock node from what it publishes, the recorder from the /clock it records) keeps its ROS
+    clock node from what it publishes, the recorder from the frame it writes) keeps its ROS
     clock on it by `set_sim_time`, instead of the /clock subscription use_sim_time gives every
     node: that subscription is a delivery and a Python callback per frame in every process
-    (graph 56 -> 65-69 frames/s without it, docs/performance.md). use_sim_time stays true and
+    (22.5 -> 20.7 ms of CPU a frame without it, docs/performance.md). use_sim_time stays true and
     settable (false: wall time); rclpy has no public way to keep the parameter and drop the
     subscription, hence its time source's detach_node (the clocks stay attached to it)."""
     node._time_source.detach_node()
