@@ -99,3 +99,44 @@ def test_strings_from_the_batch_convention():
     assert plain["analog_names"] == ["asi", "vsi"] and plain["analog"] == [1.0, 2.0]
     trim = Codec("fspk_msgs/msg/TrimValues")
     assert trim.plain(0, 0, {"status": np.array(["converged"])})["status"] == "converged"
+
+
+@pytest.mark.parametrize("field, value", [("thrust", np.nan), ("k_ef", np.inf),
+                                          ("thrust_engine", [[1.0, -np.inf, 0.0, 0.0]])])
+def test_finite_finds_a_non_finite_float_in_one_sum(field, value):
+    codec = Codec("fspk_msgs/msg/EngineOutputs")
+    assert codec.finite(codec.plain(0, 0, {"thrust": np.array([2.0e5])}))
+    assert not codec.finite(codec.plain(0, 0, {field: np.array(value, dtype=float).reshape(
+        (1, -1) if field == "thrust_engine" else (1,))}))
+
+
+def test_readers_of_the_same_bytes_share_one_decoding():
+    codec = Codec("fspk_msgs/msg/EngineOutputs")
+    plain = codec.plain(4, 0, {"thrust": np.array([3.0])})
+    first = codec.values(codec.encode(plain))
+    assert codec.values(codec.encode(plain)) is first        # equal bytes: decoded once
+    plain["thrust"] = 4.0
+    assert codec.values(codec.encode(plain))["thrust"] == 4.0 and first["thrust"] == 3.0
+
+
+def _output_checker(finite_outputs=True):
+    """A section node's output check without a node (unit test): what `_plain_output` uses."""
+    from types import SimpleNamespace
+    from fspk_core.runtime.section import SectionNode
+    topic = "engine/outputs"
+    node = SimpleNamespace(_codec={topic: Codec("fspk_msgs/msg/EngineOutputs")},
+                           _frame_ids={topic: "fspk/body"}, finite_outputs=finite_outputs)
+    return lambda values: SectionNode._plain_output(node, topic, 5, 100_000_000, values)
+
+
+def test_a_non_finite_output_is_named_and_a_huge_finite_one_published():
+    check = _output_checker()
+    with pytest.raises(ValueError, match="output engine/outputs field c_j is nan"):
+        check({"thrust": np.array([1.0]), "c_j": np.array([np.nan])})
+    # the one-sum check overflows here; the field-by-field look finds every value finite
+    huge = check({"thrust": np.array([1.5e308]), "f_g_max": np.array([1.5e308])})
+    assert huge["thrust"] == 1.5e308 and huge["frame"] == 5
+    # an integer field given NaN is named as a non-finite value, not as int()'s error
+    with pytest.raises(ValueError, match="field failed_engine is nan"):
+        check({"failed_engine": np.array([np.nan])})
+    assert _output_checker(False)({"c_j": np.array([np.inf])})["c_j"] == np.inf

@@ -16,6 +16,7 @@ shape (1,), a fixed or variable array (1, L); strings (and string arrays) stay a
 """
 from __future__ import annotations
 
+import math
 import re
 import struct
 from functools import lru_cache
@@ -28,6 +29,12 @@ PRIMITIVES = {"double": "d", "float": "f", "int8": "b", "uint8": "B", "octet": "
 ENCAPSULATION = b"\x00\x01\x00\x00"   # CDR, little-endian
 _ARRAY = re.compile(r"^(.+)\[(\d+)\]$")
 _SEQUENCE = re.compile(r"^sequence<([^,>]+)(?:, \d+)?>$")
+
+
+_STAMP_KEYS = ("header.stamp.sec", "header.stamp.nanosec", "header.frame_id", "frame")
+# How `Codec.plain` converts a field (compared by identity)
+_SCALAR, _ARRAY_FIELD, _LEAVES, _STRINGS = "scalar", "array", "leaves", "strings"
+_CASTS = {"f": float, "b": bool, "i": int, "u": int}
 
 
 class CodecError(ValueError):
@@ -112,6 +119,7 @@ class Codec:
             self.segments.append((kind, name, PRIMITIVES.get(typ)))
         if run:
             self.segments.append(_Run(run))
+        self._last = (None, None)                # (raw, values) of the last message decoded
         # What a model sees: top-level fields but the header and the frame; a nested
         # message (sensor_msgs' vectors) as one array of its fields.
         self.kinds = {}                          # field -> (dtype or "string", array?, leaves)
@@ -125,6 +133,21 @@ class Codec:
                 self.kinds[top] = (dtype, True, leaves + [name])
             else:
                 self.kinds[name] = (dtype, length is not None, None)
+        # how `plain` converts each field: one of the kinds below, the cast or dtype, leaves
+        self._plans = {}
+        for name, (dtype, array, leaves) in self.kinds.items():
+            if leaves:
+                self._plans[name] = (_LEAVES, dtype, leaves)
+            elif dtype == "string":
+                self._plans[name] = (_STRINGS, array, None)
+            elif array:
+                self._plans[name] = (_ARRAY_FIELD, dtype, None)
+            else:
+                self._plans[name] = (_SCALAR, _CASTS[dtype.kind], None)
+        self._float_scalars = [n for n, t, length in items if t in ("double", "float")
+                               and length is None]
+        self._float_arrays = [n for n, t, length in items if t in ("double", "float")
+                              and length is not None]
         # immutable: `plain` copies this dict shallowly for every message
         self.defaults = {n: ("" if t == "string" else () if length == -1 else
                              (_zero(t),) * length if length else _zero(t))
@@ -132,13 +155,20 @@ class Codec:
 
     # ---- decoding -------------------------------------------------------------------
     def values(self, raw: bytes) -> dict:
-        """Every field as a Python value (arrays as tuples or lists), header included."""
+        """Every field as a Python value (arrays as tuples or lists), header included. The
+        dict is shared with the next caller that passes the same bytes (the readers of a
+        topic in one process each get the message: it is decoded once): read, never write."""
+        last_raw, last_values = self._last
+        if raw == last_raw:
+            return last_values
         if raw[:2] != ENCAPSULATION[:2]:
             raise CodecError(f"{self.type_name}: not little-endian CDR")
         try:
-            return self._values(raw)
+            values = self._values(raw)
         except (struct.error, UnicodeDecodeError) as e:
             raise CodecError(f"{self.type_name}: unreadable message ({e})") from None
+        self._last = (raw, values)
+        return values
 
     def _values(self, raw: bytes) -> dict:
         out, pos = {}, 0
@@ -192,29 +222,41 @@ class Codec:
         every field present; fields the model leaves out keep their zero value."""
         out = dict(self.defaults)
         sec, nanosec = divmod(int(stamp_ns), 1_000_000_000)
-        stamp = {"header.stamp.sec": sec, "header.stamp.nanosec": nanosec,
-                 "header.frame_id": frame_id, "frame": int(frame)}
-        out.update({k: v for k, v in stamp.items() if k in out})
-        kinds = self.kinds
+        for key, v in zip(_STAMP_KEYS, (sec, nanosec, frame_id, int(frame))):
+            if key in out:
+                out[key] = v
+        plans = self._plans
         for name, v in values.items():
-            if name not in kinds:
+            plan = plans.get(name)
+            if plan is None:
                 continue
-            dtype, array, leaves = kinds[name]
-            if leaves:
+            how, dtype, leaves = plan
+            if how is _SCALAR:
+                out[name] = dtype(v.item(0) if v.__class__ is np.ndarray else v)
+            elif how is _ARRAY_FIELD:
+                a = np.asarray(v)
+                a = a[0] if a.ndim == 2 else a
+                out[name] = (a if a.dtype == dtype else a.astype(dtype)).tolist()
+            elif how is _LEAVES:
                 a = np.asarray(v, dtype=dtype)
                 for leaf, x in zip(leaves, (a[0] if a.ndim == 2 else a).tolist()):
                     out[leaf] = x
-            elif dtype == "string":
-                if isinstance(v, np.ndarray) and v.ndim == (2 if array else 1):
+            else:                                   # strings
+                if isinstance(v, np.ndarray) and v.ndim == (2 if dtype else 1):
                     v = v[0]
-                out[name] = [str(x) for x in v] if array else str(v)
-            elif not array:
-                out[name] = _cast(dtype, v[0] if isinstance(v, np.ndarray) and v.ndim else v)
-            else:
-                a = np.asarray(v)
-                a = a[0] if a.ndim == 2 else a
-                out[name] = a.astype(dtype).tolist()
+                out[name] = [str(x) for x in v] if dtype else str(v)
         return out
+
+    def finite(self, plain: dict) -> bool:
+        """Whether every float of a message's plain values is finite, in one sum (NaN and
+        infinities carry through it). A sum of finite values beyond the float range also
+        says False: the caller then looks field by field."""
+        total = 0.0
+        for name in self._float_scalars:
+            total += plain[name]
+        for name in self._float_arrays:
+            total += sum(plain[name])
+        return math.isfinite(total)
 
     def encode(self, plain: dict) -> bytes:
         parts, pos = [ENCAPSULATION], 0
@@ -341,10 +383,3 @@ def done(frame: int, participant: str, compute_s: float = 0.0, overflows: int = 
 def _zero(typ: str):
     return False if typ == "boolean" else 0.0 if typ in ("double", "float") else 0
 
-
-def _cast(dtype: np.dtype, v):
-    if dtype.kind == "f":
-        return float(v)
-    if dtype.kind == "b":
-        return bool(v)
-    return int(v)

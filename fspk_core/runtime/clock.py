@@ -179,6 +179,9 @@ class ClockNode(Node):
             # every layout and on every machine.
             self.end_frame = k + self.cfg.window
             self.result.crash, self._end_culprit = msg["end"], name
+        # Only the slowest participant's Done can complete a frame: the others' need no poll
+        # (the clock's timer polls for deadlines anyway).
+        slowest = self.done_upto[name] == min(self.done_upto.values())
         if k == READY:
             self.ready.add(name)
         elif k > self.done_upto[name]:          # (a restarted participant redoes frames)
@@ -192,7 +195,8 @@ class ClockNode(Node):
                 self.result.overflows[name] = (self.result.overflows.get(name, 0)
                                                + msg["overflows"])
             self._prune_checkpoints(name)
-        self.poll()
+        if slowest or k == READY or msg["end"]:
+            self.poll()
 
     def _on_checkpoint(self, msg):
         name = msg.participant

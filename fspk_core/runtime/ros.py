@@ -6,7 +6,9 @@ import itertools
 import os
 import random
 
+from rclpy.clock import ClockType
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
+from rclpy.time import Time
 
 from fspk_core.runtime.topics import PROFILES, clock_topic
 
@@ -53,8 +55,6 @@ def clock_from_frames(node):
 
 def set_sim_time(node, t_ns: int):
     """The node's ROS clock at simulated time t_ns (when use_sim_time is true)."""
-    from rclpy.clock import ClockType
-    from rclpy.time import Time
     node.get_clock().set_ros_time_override(Time(nanoseconds=int(t_ns),
                                                 clock_type=ClockType.ROS_TIME))
 

@@ -306,12 +306,8 @@ class SectionNode(Node):
                 if kind == "crash" and not end:
                     end = f"crash: {args['what']} (frame {k}, {self.participant})"
             for topic, values in outputs.items():
-                bad = non_finite(values) if self.finite_outputs else None
-                if bad:
-                    raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
                 stamp = k - 1 if topic in self.lagged else k
-                plain = self._codec[topic].plain(stamp, t_ns - (k - stamp) * dt_ns,
-                                                 values, self._frame_ids[topic])
+                plain = self._plain_output(topic, stamp, t_ns - (k - stamp) * dt_ns, values)
                 if frame.fixed_point:
                     overflows += self._quant[topic].apply(plain)
                 encoded.append((topic, self._codec[topic].encode(plain)))
@@ -328,6 +324,22 @@ class SectionNode(Node):
             self._recent.pop(k - MAX_WINDOW - 1, None)
             self._checkpoint(k)
         self._send_done(k, time.perf_counter() - start, overflows, end)
+
+    def _plain_output(self, topic: str, stamp: int, t_ns: int, values: dict) -> dict:
+        """An output's plain values, checked finite (a non-finite one is named and never
+        published): one sum over the message's floats, field by field only when it fails."""
+        out = self._codec[topic]
+        try:
+            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic])
+        except (ValueError, OverflowError):          # int(NaN), int(inf): named below
+            plain = None
+        if self.finite_outputs and (plain is None or not out.finite(plain)):
+            bad = non_finite({f: v for f, v in values.items() if f in out.kinds})
+            if bad:
+                raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
+        if plain is None:                            # not a non-finite value: its own error
+            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic])
+        return plain
 
     def after_frame(self, frame: FrameInfo, t_ns: int):
         """Called once a frame's outputs are out, before its Done: a node that publishes
