@@ -130,8 +130,8 @@ def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path, start_run):
 def test_sigkill_then_bag_recover(tmp_path, start_run):
     p = start_run(tmp_path / "kill")
     wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 3_000_000)
-    nodes = children(p)
-    assert len(nodes) >= 7, nodes                                # the sections' processes
+    nodes = descendants(p)
+    assert len(nodes) >= 8, nodes               # the node server and the sections' processes
     p.kill()
     p.wait(timeout=30)
     t0 = time.monotonic()
@@ -147,29 +147,34 @@ def test_sigkill_then_bag_recover(tmp_path, start_run):
 
 
 def _processes():
-    """(pid, parent pid, argv) of every process."""
+    """(pid, parent pid, name) of every process (the name ps shows: comm)."""
     for d in filter(str.isdigit, os.listdir("/proc")):
         try:
-            cmd = Path(f"/proc/{d}/cmdline").read_bytes().split(b"\0")
-            parent = int(Path(f"/proc/{d}/stat").read_text().rsplit(")", 1)[1].split()[1])
+            stat = Path(f"/proc/{d}/stat").read_text()
+            parent = int(stat.rsplit(")", 1)[1].split()[1])
+            name = stat[stat.index("(") + 1:stat.rindex(")")]
         except (OSError, ValueError, IndexError):
             continue
-        yield int(d), parent, cmd
+        yield int(d), parent, name
 
 
-def children(run: subprocess.Popen) -> list[int]:
-    return [pid for pid, parent, _ in _processes() if parent == run.pid]
+def descendants(run: subprocess.Popen) -> list[int]:
+    """Every process below this `fspk run`: its node server and the nodes it forked."""
+    procs = list(_processes())
+    servers = [pid for pid, parent, _ in procs if parent == run.pid]
+    return servers + [pid for pid, parent, _ in procs if parent in servers]
 
 
 def node_pid(run: subprocess.Popen, participant: str, timeout=60.0) -> int:
     """The pid of the node process that this `fspk run` started for `participant` (not
-    another test's: the suite runs on two workers)."""
+    another test's: the suite runs on two workers): named fspk-<participant>, forked by
+    the run's node server."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
-        for pid, parent, cmd in _processes():
-            if (parent == run.pid and b"fspk_core.runtime.node_main" in cmd
-                    and cmd[cmd.index(b"fspk_core.runtime.node_main") + 2]
-                    == participant.encode()):
+        procs = list(_processes())
+        servers = {pid for pid, parent, _ in procs if parent == run.pid}
+        for pid, parent, name in procs:
+            if parent in servers and name == f"fspk-{participant}"[:15]:
                 return pid
         time.sleep(0.1)
     raise AssertionError(f"no node process of {participant}")

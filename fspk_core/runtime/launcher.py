@@ -1,17 +1,16 @@
-"""Start the clock and a set of nodes, as separate processes (default) or all in one
-process (composed), fly until the clock finishes, and shut everything down with no orphan.
+"""Start the clock and a set of nodes, as separate processes (default; forked by the node
+server, fspk_core.runtime.node_server) or all in one process (composed), fly until the clock
+finishes, and shut everything down with no orphan.
 """
 from __future__ import annotations
 
 import json
 import os
 import signal
-import subprocess
-import sys
 import time
 from dataclasses import dataclass, field
 
-from fspk_core.runtime import ros
+from fspk_core.runtime import node_server, ros
 from fspk_core.runtime.clock import ClockConfig, ClockNode, RunResult
 from fspk_core.contract.protocol import ParticipantSpec, check_acyclic, same_frame_producers
 from fspk_core.runtime.registry import child_pythonpath, factory, participant_spec
@@ -49,7 +48,7 @@ class Launcher:
         self.watchers = list(watchers)   # make(namespace, context) -> Node, not on the roster
         self.log_dir = log_dir
         self.on_start = on_start       # called with the launcher once the clock exists
-        self.procs: dict[str, subprocess.Popen] = {}
+        self.procs: dict[str, node_server.ForkedNode] = {}
         self.restarts = restarts       # policy hold: restarts of a died process, each
         self._stop = False
         self.isolated = isolated       # a private domain (tests, benchmarks), DESIGN §8
@@ -103,15 +102,14 @@ class Launcher:
         self.executor.add_node(node)
 
     def _spawn(self, n: NodeSpec, rejoin: bool = False):
-        cmd = [sys.executable, "-m", "fspk_core.runtime.node_main", n.kind, n.participant, self.ns,
-               json.dumps(n.options)] + (["--rejoin"] if rejoin else [])
-        out = None
+        argv = [n.kind, n.participant, self.ns, json.dumps(n.options)] + (
+            ["--rejoin"] if rejoin else [])
+        log = None
         if self.log_dir:
             os.makedirs(self.log_dir, exist_ok=True)
-            out = open(os.path.join(self.log_dir, f"{n.participant}.log"), "a" if rejoin else "w")
+            log = os.path.join(self.log_dir, f"{n.participant}.log")
         env = dict(os.environ, PYTHONPATH=child_pythonpath(os.environ))
-        self.procs[n.participant] = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT
-                                                     if out else None, env=env)
+        self.procs[n.participant] = node_server.start(argv, env, log, append=rejoin)
 
     def _on_signal(self, signum, _frame):
         self._stop = True
@@ -134,7 +132,7 @@ class Launcher:
         """A died node ends the run (policy abort), or is started again and rejoins the
         running frame from its last checkpoint (policy hold, up to `restarts` times)."""
         for name, proc in list(self.procs.items()):
-            code = proc.poll()
+            code = proc.exitcode
             if code is None or self.clock.finished:
                 continue
             done = self.clock.done_upto.get(name, -1)
@@ -155,15 +153,13 @@ class Launcher:
 
     def _teardown(self):
         for proc in self.procs.values():
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGTERM)
+            proc.terminate()                           # SIGTERM: the node ends its run
         deadline = time.monotonic() + 5.0
         for proc in self.procs.values():
-            try:
-                proc.wait(timeout=max(0.1, deadline - time.monotonic()))
-            except subprocess.TimeoutExpired:
+            proc.join(timeout=max(0.1, deadline - time.monotonic()))
+            if proc.exitcode is None:
                 proc.kill()
-                proc.wait()
+                proc.join()
         if self.executor is not None:
             for node in self._local_nodes:
                 self.executor.remove_node(node)

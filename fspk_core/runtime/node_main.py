@@ -1,4 +1,5 @@
-"""One node process: the launcher's children and `fspk node`.
+"""One node process: the launcher's children (forked by fspk_core.runtime.node_server) and
+`fspk node`.
 
 python -m fspk_core.runtime.node_main KIND PARTICIPANT NAMESPACE OPTIONS_JSON [--rejoin]
 (--rejoin: this process replaces a died one and resumes the running frame, policy hold).
@@ -11,7 +12,7 @@ import signal
 import sys
 
 
-def _die_with_parent():
+def die_with_parent():
     """Linux: killed by the kernel when the launcher dies, so no node outlives its run.
     SIGKILL, not SIGTERM: a launcher that dies has no run left to end gracefully (it stops
     its nodes itself before a normal exit), and a SIGTERM needs the node's Python to run —
@@ -22,6 +23,14 @@ def _die_with_parent():
     try:
         libc = ctypes.CDLL("libc.so.6", use_errno=True)
         libc.prctl(1, signal.SIGKILL)   # PR_SET_PDEATHSIG
+    except OSError:
+        pass
+
+
+def name_process(name: str):
+    """The process's name as ps, top and pgrep show it (Linux: 15 characters)."""
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(15, name[:15].encode())  # PR_SET_NAME
     except OSError:
         pass
 
@@ -92,7 +101,7 @@ def main(argv=None):
     kind, participant, namespace, options = argv[0], argv[1], argv[2], json.loads(argv[3])
     import os
     parent = os.getppid()
-    _die_with_parent()
+    die_with_parent()
     serve(kind, participant, namespace, options, rejoin="--rejoin" in argv[4:], parent=parent)
 
 
