@@ -133,7 +133,8 @@ class Codec:
                 self.kinds[top] = (dtype, True, leaves + [name])
             else:
                 self.kinds[name] = (dtype, length is not None, None)
-        # how `plain` converts each field: one of the kinds below, the cast or dtype, leaves
+        # how `plain` converts each field: (kind, its argument, leaves), the argument being a
+        # scalar's cast, an array's dtype, the leaves' dtype or whether strings are an array
         self._plans = {}
         for name, (dtype, array, leaves) in self.kinds.items():
             if leaves:
@@ -230,21 +231,21 @@ class Codec:
             plan = plans.get(name)
             if plan is None:
                 continue
-            how, dtype, leaves = plan
-            if how is _SCALAR:
-                out[name] = dtype(v.item(0) if v.__class__ is np.ndarray else v)
+            how, arg, leaves = plan
+            if how is _SCALAR:                      # element 0 of the batch, cast
+                out[name] = arg(v.item(0) if v.__class__ is np.ndarray else v)
             elif how is _ARRAY_FIELD:
                 a = np.asarray(v)
                 a = a[0] if a.ndim == 2 else a
-                out[name] = (a if a.dtype == dtype else a.astype(dtype)).tolist()
+                out[name] = (a if a.dtype == arg else a.astype(arg)).tolist()
             elif how is _LEAVES:
-                a = np.asarray(v, dtype=dtype)
+                a = np.asarray(v, dtype=arg)
                 for leaf, x in zip(leaves, (a[0] if a.ndim == 2 else a).tolist()):
                     out[leaf] = x
-            else:                                   # strings
-                if isinstance(v, np.ndarray) and v.ndim == (2 if dtype else 1):
+            else:                                   # a string, or strings if arg
+                if isinstance(v, np.ndarray) and v.ndim == (2 if arg else 1):
                     v = v[0]
-                out[name] = [str(x) for x in v] if dtype else str(v)
+                out[name] = [str(x) for x in v] if arg else str(v)
         return out
 
     def finite(self, plain: dict) -> bool:

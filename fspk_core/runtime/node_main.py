@@ -13,13 +13,14 @@ import sys
 
 
 def die_with_parent():
-    """Linux: killed by the kernel when the launcher dies, so no node outlives its run.
+    """Linux: killed by the kernel when the parent dies (a node's: the node server; the
+    server's: the launcher), so no node outlives its run.
     SIGKILL, not SIGTERM: a launcher that dies has no run left to end gracefully (it stops
     its nodes itself before a normal exit), and a SIGTERM needs the node's Python to run —
     an orphan spinning in the executor's C++ wait with the GIL held kept a SIGTERM and the
     watchdog thread waiting for minutes, busy at 60 % of a core (a CI run of
-    test_sigkill_then_bag_recover). The launcher spawns from its main thread, whose exit is
-    the process's."""
+    test_sigkill_then_bag_recover). The launcher starts the server from its main thread,
+    whose exit is the process's, and the server forks from its only Python thread."""
     try:
         libc = ctypes.CDLL("libc.so.6", use_errno=True)
         libc.prctl(1, signal.SIGKILL)   # PR_SET_PDEATHSIG

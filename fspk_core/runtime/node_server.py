@@ -27,6 +27,7 @@ import sys
 import time
 import traceback
 
+
 class ForkedNode:
     """A node process forked by the server: what the launcher needs of a subprocess."""
 
@@ -132,26 +133,27 @@ def start(argv: list[str], env: dict, log: str | None = None, append: bool = Fal
 # ---- the server ---------------------------------------------------------------------
 def _child(request: dict) -> int:
     """In the forked child: this run's environment, folder, path and log, then the node;
-    returns its exit status."""
-    os.environ.clear()
-    os.environ.update(request["env"])
-    os.chdir(request["cwd"])
-    sys.path[:] = request["path"]
-    null = os.open(os.devnull, os.O_RDONLY)
-    os.dup2(null, 0)
-    os.close(null)
-    log = request["log"]
-    if log:
-        flags = os.O_WRONLY | os.O_CREAT | (os.O_APPEND if request["append"] else os.O_TRUNC)
-        fd = os.open(log, flags, 0o644)
-        os.dup2(fd, 1)
-        os.dup2(fd, 2)
-        os.close(fd)
-    else:
-        os.dup2(2, 1)                      # stdout is the server's pipe to the launcher
-    from fspk_core.runtime import node_main
-    node_main.name_process(f"fspk-{request['argv'][1]}")
+    returns its exit status (what fails is printed: to the log, or before it is open to the
+    launcher's stderr)."""
     try:
+        os.environ.clear()
+        os.environ.update(request["env"])
+        os.chdir(request["cwd"])
+        sys.path[:] = request["path"]
+        null = os.open(os.devnull, os.O_RDONLY)
+        os.dup2(null, 0)
+        os.close(null)
+        os.dup2(2, 1)                      # stdout was the server's pipe to the launcher
+        log = request["log"]
+        if log:
+            flags = os.O_WRONLY | os.O_CREAT | (os.O_APPEND if request["append"] else
+                                                os.O_TRUNC)
+            fd = os.open(log, flags, 0o644)
+            os.dup2(fd, 1)
+            os.dup2(fd, 2)
+            os.close(fd)
+        from fspk_core.runtime import node_main
+        node_main.name_process(f"fspk-{request['argv'][1]}")
         node_main.main(request["argv"])
         return 0
     except SystemExit as e:
