@@ -49,7 +49,9 @@ def write_plots(series, events, out_dir: Path, title: str, dt: float, first_run_
             axes[0].annotate(text, (tm, 1.0), xycoords=("data", "axes fraction"),
                              fontsize=6, color="red", rotation=90, va="top", ha="right")
         axes[-1].set_xlabel("time from the end of the trim [s]", fontsize=8)
-        fig.tight_layout(rect=(0, 0, 1, 0.97))
+        # fixed margins: tight_layout drew every sheet a second time (a run's five sheets
+        # 5.4 -> 2.5 s)
+        fig.subplots_adjust(left=0.11, right=0.98, bottom=0.05, top=0.95, hspace=0.3)
         path = out_dir / f"{name}.png"
         fig.savefig(path, dpi=90)
         plt.close(fig)
