@@ -171,10 +171,9 @@ def node_pid(run: subprocess.Popen, participant: str, timeout=60.0) -> int:
     the run's node server."""
     t0 = time.monotonic()
     while time.monotonic() - t0 < timeout:
-        procs = list(_processes())
-        servers = {pid for pid, parent, _ in procs if parent == run.pid}
-        for pid, parent, name in procs:
-            if parent in servers and name == f"fspk-{participant}"[:15]:
+        names = {pid: name for pid, _, name in _processes()}
+        for pid in descendants(run):
+            if names.get(pid) == f"fspk-{participant}"[:15]:
                 return pid
         time.sleep(0.1)
     raise AssertionError(f"no node process of {participant}")
