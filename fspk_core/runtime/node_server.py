@@ -184,11 +184,7 @@ def serve():
                 request = json.loads(line)
                 pid = os.fork()
                 if pid == 0:                # the child never returns into this loop
-                    code = 1
-                    try:
-                        code = _child(request)
-                    finally:
-                        os._exit(code)
+                    os._exit(_child(request))
                 _report({"pid": pid})
         while True:
             try:
