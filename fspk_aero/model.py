@@ -63,6 +63,12 @@ class AeroModel(SectionModel):
         self.n = n
         self.t = tables or load_tables(constants.directory, "aero.json")
         self.t.require(REQUIRED)
+        # the tables each frame looks up at one point, by their axes (TableSet.group: the
+        # cell found once for all; every value the bits of its own table)
+        by_axes: dict[tuple, list] = {}
+        for name, axes in REQUIRED.items():
+            by_axes.setdefault(axes, []).append(name)
+        self.at = {axes: self.t.group(*names) for axes, names in by_axes.items()}
         self.eps_line = None
         self.sigma_line = None
         c = constants
@@ -78,54 +84,49 @@ class AeroModel(SectionModel):
         model's alpha-dot column, fspk_core/commands/linear.py; INIT frames hold it steady)."""
         self.eps_line.as_if_changing(rate)
 
-    def wingbody(self, flap, cj, cj_aeo, alpha, beta, beta_a, mach, k_ef, failed_left):
-        """TASK WINGBODY (6.3.1)-(6.3.17) with the engine-failure transition (6.3 (iii))."""
-        t = self.t
-        aeo = [t["CL_WB"](flap, cj, alpha), t["CD_WB"](flap, cj, alpha),
-               t["CM_WB"](flap, cj, alpha), t["CY_WB"](flap, cj, alpha, beta),
-               t["CR_WB"](flap, cj, alpha, beta), t["CN_WB"](flap, cj, alpha, beta)]
-        amax_aeo = t["ALPHA_MAX"](flap, cj_aeo)
-        dsig_aeo = t["DSIGMA_J"](flap, cj_aeo)
+    def wingbody(self, a, a_oei, j, m, flap, cj_aeo, alpha, beta, beta_a, k_ef, failed_left):
+        """TASK WINGBODY (6.3.1)-(6.3.17) with the engine-failure transition (6.3 (iii)).
+        a, a_oei, j, m: the tables' values at (flap, C_J, alpha), (flap, C_J,AEO, alpha),
+        (flap, C_J,AEO) and Mach."""
+        aeo = [a["CL_WB"], a["CD_WB"], a["CM_WB"], a["CY_WB"], a["CR_WB"], a["CN_WB"]]
+        amax_aeo = j["ALPHA_MAX"]
+        dsig_aeo = j["DSIGMA_J"]
         w = 1.0 - k_ef
         if np.any(w > 0):
             # right-engine-out data, mirrored for a left engine (beta -> -beta, lateral sign)
             sgn = np.where(failed_left, -1.0, 1.0)
-            b_o = beta * sgn
-            oei = [t["CL_WB_OEI"](flap, cj_aeo, alpha), t["CD_WB_OEI"](flap, cj_aeo, alpha),
-                   t["CM_WB_OEI"](flap, cj_aeo, alpha),
-                   sgn * t["CY_WB_OEI"](flap, cj_aeo, alpha, b_o),
-                   sgn * t["CR_WB_OEI"](flap, cj_aeo, alpha, b_o),
-                   sgn * t["CN_WB_OEI"](flap, cj_aeo, alpha, b_o)]
+            b = self.at[REQUIRED["CY_WB_OEI"]](flap, cj_aeo, alpha, beta * sgn)
+            oei = [a_oei["CL_WB_OEI"], a_oei["CD_WB_OEI"], a_oei["CM_WB_OEI"],
+                   sgn * b["CY_WB_OEI"], sgn * b["CR_WB_OEI"], sgn * b["CN_WB_OEI"]]
             coef = [a + w * (o - a) for a, o in zip(aeo, oei)]
-            amax = amax_aeo + w * (t["ALPHA_MAX_OEI"](flap, cj_aeo) - amax_aeo)
-            dsig = dsig_aeo + w * (sgn * t["DSIGMA_J_OEI"](flap, cj_aeo) - dsig_aeo)
+            amax = amax_aeo + w * (j["ALPHA_MAX_OEI"] - amax_aeo)
+            dsig = dsig_aeo + w * (sgn * j["DSIGMA_J_OEI"] - dsig_aeo)
         else:
             coef, amax, dsig = aeo, amax_aeo, dsig_aeo
         # Mach corrections, flaps up only (6.3.7)-(6.3.12); faded out by the 2nd flap setting
         up = self._flaps_up(flap)
         cl, cd, cm, cy, cr, cn = coef
-        cl = (1 + up * t["DK_CL_M"](mach)) * cl + up * t["D_CL_M"](mach)       # (6.3.7)
-        cd = cd + up * t["D_CD_M"](mach)                                        # (6.3.8)
-        cm = cm + up * (t["DK_CM_M"](mach) * alpha / DEG + t["D_CM_M"](mach))   # (6.3.9)
-        cy = (1 + up * t["DK_CY_M"](mach)) * cy                                 # (6.3.10)
-        cr = (1 + up * t["DK_CR_M"](mach)) * cr                                 # (6.3.11)
-        cn = (1 + up * t["DK_CN_M"](mach)) * cn                                 # (6.3.12)
-        eps = t["EPS_WB"](flap, cj, alpha)                                      # (6.3.13)
-        sigma = t["SIGMA_BETA"](flap, cj_aeo) * beta_a + dsig                   # (6.3.14)-(6.3.16)
+        cl = (1 + up * m["DK_CL_M"]) * cl + up * m["D_CL_M"]                   # (6.3.7)
+        cd = cd + up * m["D_CD_M"]                                              # (6.3.8)
+        cm = cm + up * (m["DK_CM_M"] * alpha / DEG + m["D_CM_M"])               # (6.3.9)
+        cy = (1 + up * m["DK_CY_M"]) * cy                                       # (6.3.10)
+        cr = (1 + up * m["DK_CR_M"]) * cr                                       # (6.3.11)
+        cn = (1 + up * m["DK_CN_M"]) * cn                                       # (6.3.12)
+        eps = a["EPS_WB"]                                                       # (6.3.13)
+        sigma = j["SIGMA_BETA"] * beta_a + dsig                                 # (6.3.14)-(6.3.16)
         return [cl, cd, cm, cy, cr, cn], eps, sigma, amax                       # (6.3.17)
 
     def _flaps_up(self, flap):
         return clamp(1.0 - flap / self.c["USB20"], 0.0, 1.0)
 
-    def dynamic(self, flap, cj, alpha, mach, air):
-        """TASK AERO:DYN (6.4.1)-(6.4.21)."""
-        t = self.t
+    def dynamic(self, a, m, flap, air):
+        """TASK AERO:DYN (6.4.1)-(6.4.21). a, m: the tables at (flap, C_J, alpha), Mach."""
         up = self._flaps_up(flap)
-        clq, clad = t["CLQ"](mach), t["CLAD"](mach)                             # (6.4.1)-(6.4.2)
-        cmq, cmad = t["CMQ"](mach), t["CMAD"](mach)                             # (6.4.3)-(6.4.4)
+        clq, clad = m["CLQ"], m["CLAD"]                                         # (6.4.1)-(6.4.2)
+        cmq, cmad = m["CMQ"], m["CMAD"]                                         # (6.4.3)-(6.4.4)
         lat = {}
         for name in ("CYP", "CRP", "CNP", "CYR", "CRR", "CNR"):                  # (6.4.5)-(6.4.16)
-            lat[name] = (1 + up * t[f"DK_{name}_M"](mach)) * t[name](flap, cj, alpha)
+            lat[name] = (1 + up * m[f"DK_{name}_M"]) * a[name]
         ph, qh, rh, ah = air["p_hat"], air["q_hat"], air["r_hat"], air["alpha_hat"]
         return [clq * qh + clad * ah,                                           # (6.4.17)
                 np.zeros_like(qh),
@@ -136,19 +137,20 @@ class AeroModel(SectionModel):
 
     def ground(self, h, cj, alpha, on):
         """TASK GROUND (6.9.1)-(6.9.5), switched by GRNSW."""
-        c, t = self.c, self.t
+        c = self.c
         hbar = (h + c["ZWING"] - c["ZCG"]) / c["MAC"]                            # (6.9.5)
         hbar = np.maximum(hbar, 0.0)
-        out = [t["CL_GE"](hbar, cj, alpha), t["CD_GE"](hbar, cj, alpha),
-               t["CM_GE"](hbar, cj, alpha)]                                      # (6.9.1)-(6.9.3)
-        eps = t["EPS_GE"](hbar, cj, alpha)                                       # (6.9.4)
+        g = self.at[REQUIRED["CL_GE"]](hbar, cj, alpha)
+        out = [g["CL_GE"], g["CD_GE"], g["CM_GE"]]                               # (6.9.1)-(6.9.3)
+        eps = g["EPS_GE"]                                                        # (6.9.4)
         if not on:
             out = [np.zeros_like(x) for x in out]
             eps = np.zeros_like(eps)
         return out, eps
 
-    def htail(self, flap, cj, alpha, alpha_a, mach, eps_h, air, elevator, stabilizer, on):
-        """TASK HTAIL (6.5.1)-(6.5.14). eps_h: the downwash at the tail (delayed)."""
+    def htail(self, a, m, alpha_a, eps_h, air, elevator, stabilizer, on):
+        """TASK HTAIL (6.5.1)-(6.5.14). eps_h: the downwash at the tail (delayed); a, m: the
+        tables at (flap, C_J, alpha), Mach."""
         c, t = self.c, self.t
         x_ha = c["XH"] * np.cos(self.omega_h - alpha_a) / np.cos(self.omega_h)     # (6.5.2)
         z_ha = c["XH"] * np.sin(self.omega_h - alpha_a) / np.cos(self.omega_h)     # (6.5.3)
@@ -157,10 +159,11 @@ class AeroModel(SectionModel):
                    + self.delta_alpha_h)                                           # (6.5.1)
         clt0 = t["CLT"](np.zeros_like(elevator), alpha_h)
         clt_de = t["CLT"](elevator, alpha_h)                                       # (6.5.6)
-        clt = ((1 + t["DK_CLELV_M"](mach)) * (clt_de - clt0)
-               + (1 + t["DK_CLH_M"](mach)) * clt0)                                 # (6.5.10)
-        cdt = t["CD0_T"](elevator) + t["KIND_T"](elevator) * clt * clt             # (6.5.7)-(6.5.9)
-        qh = t["QH_RATIO"](flap, cj, alpha)                                        # (6.5.14)
+        clt = ((1 + m["DK_CLELV_M"]) * (clt_de - clt0)
+               + (1 + m["DK_CLH_M"]) * clt0)                                       # (6.5.10)
+        e = self.at[REQUIRED["CD0_T"]](elevator)
+        cdt = e["CD0_T"] + e["KIND_T"] * clt * clt                                 # (6.5.7)-(6.5.9)
+        qh = a["QH_RATIO"]                                                         # (6.5.14)
         k = qh * c["SH"] / c["S"] * (1.0 if on else 0.0)
         ce, se = np.cos(eps_h), np.sin(eps_h)
         d_cl = (clt * ce - cdt * se) * k                                           # (6.5.11)
@@ -168,8 +171,9 @@ class AeroModel(SectionModel):
         d_cm = (d_cd * z_ha - d_cl * x_ha) / c["MAC"]                              # (6.5.13)
         return [d_cl, d_cd, d_cm], qh, alpha_h, x_ha
 
-    def vtail(self, flap, cj_aeo, alpha, beta, beta_a, mach, sigma_v, air, rudder, on):
-        """TASK VTAIL (6.6.1)-(6.6.18). sigma_v: the sidewash at the fin (delayed)."""
+    def vtail(self, a_oei, m, flap, beta, beta_a, sigma_v, air, rudder, on):
+        """TASK VTAIL (6.6.1)-(6.6.18). sigma_v: the sidewash at the fin (delayed); a_oei, m:
+        the tables at (flap, C_J,AEO, alpha), Mach."""
         c, t = self.c, self.t
         x_va = c["XV"] * np.cos(self.omega_v - air["alpha_body"]) / np.cos(self.omega_v)  # (6.6.2)
         # (6.6.3) as printed reads z_V sin(...); x_V sin(...) is the rotation (cf. 6.5.3)
@@ -183,40 +187,42 @@ class AeroModel(SectionModel):
         sgn = np.where(pos, 1.0, -1.0)
         cnv = sgn * t["CNV"](mag, sgn * alpha_v)                                   # (6.6.7)-(6.6.8)
         cnv0 = t["CNV"](np.zeros_like(mag), alpha_v)
-        cnv = (1 + t["DK_CNRUD_M"](mach)) * (cnv - cnv0) + cnv0                    # (6.6.9)
-        qv = t["QV_RATIO"](flap, cj_aeo, alpha)                                    # (6.6.13)
+        cnv = (1 + m["DK_CNRUD_M"]) * (cnv - cnv0) + cnv0                          # (6.6.9)
+        qv = a_oei["QV_RATIO"]                                                     # (6.6.13)
         k = qv * c["SV"] / c["S"] * (1.0 if on else 0.0)
         d_cy = cnv * k                                                             # (6.6.10)
         d_cl = d_cy * z_va / c["SPAN"]                                             # (6.6.11)
         d_cn = -d_cy * x_va / c["SPAN"]                                            # (6.6.12)
         clv = cnv * np.cos(alpha_v)                                                # (6.6.18)
-        cxv = (-(t["CD0_V"](mag) + t["KIND_V"](mag) * clv * clv) * np.cos(alpha_v)
+        r = self.at[REQUIRED["CD0_V"]](mag)
+        cxv = (-(r["CD0_V"] + r["KIND_V"] * clv * clv) * np.cos(alpha_v)
                + clv * np.sin(alpha_v))                                            # (6.6.15)-(6.6.17)
         d_cd = -cxv * k                                                            # (6.6.14)
         return [d_cd, d_cy, d_cl, d_cn], qv, alpha_v, x_va
 
-    def spoiler(self, flap, cj_l, cj_r, alpha, mach, sp_l, sp_r, stalled):
-        """TASK SPOILER (6.7.1)-(6.7.12): left-spoiler data for both sides."""
-        t = self.t
+    def spoiler(self, m, flap, cj_l, cj_r, alpha, sp_l, sp_r, stalled):
+        """TASK SPOILER (6.7.1)-(6.7.12): left-spoiler data for both sides; m: the tables
+        at Mach."""
         up = self._flaps_up(flap)
+        side = self.at[REQUIRED["CL_SP"]]
+        left, right = side(flap, cj_l, alpha, sp_l), side(flap, cj_r, alpha, sp_r)
         out = []
         for name, sign in (("CL_SP", 1), ("CD_SP", 1), ("CM_SP", 1), ("CY_SP", -1),
                            ("CR_SP", -1), ("CN_SP", -1)):
-            f = t[name]
-            v = f(flap, cj_l, alpha, sp_l) + sign * f(flap, cj_r, alpha, sp_r)     # (6.7.1)-(6.7.6)
-            v = (1 + up * t[f"DK_{name}_M"](mach)) * v                             # (6.7.7)-(6.7.12)
+            v = left[name] + sign * right[name]                                    # (6.7.1)-(6.7.6)
+            v = (1 + up * m[f"DK_{name}_M"]) * v                                   # (6.7.7)-(6.7.12)
             out.append(v)
         out[4] = np.where(stalled, 0.0, out[4])     # rolling and yawing zeroed past alpha_max
         out[5] = np.where(stalled, 0.0, out[5])
         return out
 
-    def aileron(self, cj_aeo, alpha, mach, ail):
-        """TASK AILERON (6.8.1)-(6.8.7)."""
-        t = self.t
-        return [t["CD_AIL"](cj_aeo, alpha, ail),                                   # (6.8.1)
-                (1 + t["DK_CYAIL_M"](mach)) * t["CY_AIL"](cj_aeo, alpha, ail),     # (6.8.2), (6.8.5)
-                (1 + t["DK_CRAIL_M"](mach)) * t["CR_AIL"](cj_aeo, alpha, ail),     # (6.8.3), (6.8.6)
-                (1 + t["DK_CNAIL_M"](mach)) * t["CN_AIL"](cj_aeo, alpha, ail)]     # (6.8.4), (6.8.7)
+    def aileron(self, m, cj_aeo, alpha, ail):
+        """TASK AILERON (6.8.1)-(6.8.7); m: the tables at Mach."""
+        v = self.at[REQUIRED["CD_AIL"]](cj_aeo, alpha, ail)
+        return [v["CD_AIL"],                                                       # (6.8.1)
+                (1 + m["DK_CYAIL_M"]) * v["CY_AIL"],                               # (6.8.2), (6.8.5)
+                (1 + m["DK_CRAIL_M"]) * v["CR_AIL"],                               # (6.8.3), (6.8.6)
+                (1 + m["DK_CNAIL_M"]) * v["CN_AIL"]]                               # (6.8.4), (6.8.7)
 
     # ---- the frame ------------------------------------------------------------------
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
@@ -233,9 +239,15 @@ class AeroModel(SectionModel):
         failed = np.asarray(eng["failed_engine"]).astype(int)
         n_e = np.asarray(eng["n_engines"]).astype(int)
         failed_left = (failed > 0) & (failed - 1 < (n_e - 1) / 2.0)
-        wb, eps_wb, sigma, amax = self.wingbody(flap, cj, cj_aeo, alpha, beta, beta_a, mach,
-                                                eng["k_ef"], failed_left)
-        dyn = self.dynamic(flap, cj, alpha, mach, air)
+        at = self.at
+        m = at[("mach",)](mach)
+        a = at[("flap", "cj", "alpha")](flap, cj, alpha)
+        a.update(at[("flap", "cj", "alpha", "beta")](flap, cj, alpha, beta))
+        a_oei = at[("flap", "cj_aeo", "alpha")](flap, cj_aeo, alpha)
+        j = at[("flap", "cj_aeo")](flap, cj_aeo)
+        wb, eps_wb, sigma, amax = self.wingbody(a, a_oei, j, m, flap, cj_aeo, alpha, beta,
+                                                beta_a, eng["k_ef"], failed_left)
+        dyn = self.dynamic(a, m, flap, air)
         ge, eps_ge = self.ground(inputs["state"]["h"], cj, alpha, flags.get("GRNSW", 1) == 1)
         eps = eps_wb + eps_ge                                                   # (6.1.5)
         if self.eps_line is None or frame.init:
@@ -246,15 +258,15 @@ class AeroModel(SectionModel):
             self.sigma_line.push(sigma)
         v = np.maximum(air["tas"], 1.0)
         ht, qh, alpha_h, x_ha = self.htail(
-            flap, cj, alpha, alpha_a, mach, self.eps_line.at(self._delay_h(alpha_a, v)), air,
+            a, m, alpha_a, self.eps_line.at(self._delay_h(alpha_a, v)), air,
             ck["elevator"], ck["stabilizer"], c["J:HRZ"] == 1)
         vt, qv, alpha_v, x_va = self.vtail(
-            flap, cj_aeo, alpha, beta, beta_a, mach, self.sigma_line.at(
+            a_oei, m, flap, beta, beta_a, self.sigma_line.at(
                 self._delay_v(air["alpha_body"], v)), air, ck["rudder"], c["J:VRT"] == 1)
         stalled = alpha > amax
-        sp = self.spoiler(flap, eng["c_j_left"], eng["c_j_right"], alpha, mach,
+        sp = self.spoiler(m, flap, eng["c_j_left"], eng["c_j_right"], alpha,
                           ck["spoiler_left"], ck["spoiler_right"], stalled)
-        ail = self.aileron(cj_aeo, alpha, mach, ck["aileron"])
+        ail = self.aileron(m, cj_aeo, alpha, ck["aileron"])
         user = inputs.get("user")
         u = [user[k] if user is not None else 0.0 for k in
              ("d_c_l", "d_c_d", "d_c_m", "d_c_y", "d_c_roll", "d_c_n")]

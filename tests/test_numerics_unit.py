@@ -177,3 +177,45 @@ def test_shared_locators_answer_each_lookup_as_a_fresh_one():
     first, again = b(nan, y), b(nan, y)              # worked out, then the kept answer
     assert np.isnan(first[0]) and np.isnan(again[0])
     assert np.array_equal(bits(first[1:]), bits(again[1:]))
+
+
+def test_table_group_gives_each_tables_own_bits(tmp_path):
+    """TableSet.group: tables on the same breakpoints share the cell, the others are looked
+    up alone; every value is the bits (and the shape and type) of its table called alone,
+    at one point (floats, numpy scalars, one-element arrays) and for a batch, with the unit
+    conversion of each table, clamped or NaN."""
+    import json
+    from fspk_core.data.aircraft import load_tables
+    ax = [{"name": "alpha", "unit": "deg", "breakpoints": [-5.0, 0.0, 10.0, 20.0]},
+          {"name": "cj", "unit": "-", "breakpoints": [0.0, 1.0, 2.0]}]
+    other = [dict(ax[0], breakpoints=[-5.0, 5.0, 20.0]), ax[1]]
+    radians = [dict(ax[0], unit="rad", breakpoints=[-0.1, 0.0, 0.2, 0.4]), ax[1]]
+    rng = np.random.default_rng(3)
+
+    def table(axes, unit):
+        return {"axes": axes, "unit": unit,
+                "values": rng.uniform(-2, 2, [len(a["breakpoints"]) for a in axes]).tolist()}
+    doc = {"tables": {"A": table(ax, "-"), "B": table(ax, "deg"), "C": table(ax, "ft"),
+                      "D": table(other, "-"), "E": table(radians, "-")}}
+    (tmp_path / "t.json").write_text(json.dumps(doc))
+    t = load_tables(tmp_path, "t.json")
+    shared, mixed, units = t.group("A", "B", "C"), t.group("A", "D", "B"), t.group("A", "E")
+    assert [g.shared for g in shared.parts] == [True]
+    assert [g.shared for g in mixed.parts] == [False]
+    assert len(units.parts) == 2            # other axis units: each table alone
+
+    def same(got, want):
+        assert type(got) is type(want) and np.shape(got) == np.shape(want)
+        assert np.asarray(got).tobytes() == np.asarray(want).tobytes()
+    alpha = np.concatenate([rng.uniform(-0.2, 0.4, 50), [np.nan, -0.0, 0.0, 1.0]])
+    cj = np.concatenate([rng.uniform(-0.5, 2.5, 50), [1.0, -0.0, 0.0, np.nan]])
+    for group in (shared, mixed, units):
+        got = group(alpha, cj)
+        for name in group.names:
+            same(got[name], t[name](alpha, cj))
+        for a, c in zip(alpha, cj):
+            for x in ((a, c), (np.float64(a), c), (np.array([a]), np.array([c])),
+                      (np.array([a]), c)):
+                got = group(*x)
+                for name in group.names:
+                    same(got[name], t[name](*x))

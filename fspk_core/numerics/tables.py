@@ -79,47 +79,33 @@ class _Grid:
                        for one, a in zip(self.single, axes)]
         self.locate_many = [None if one else _batch_locator(tuple(a.tolist()))
                             for one, a in zip(self.single, axes)]
-        self.point = _unrolled(self) if n <= 3 else self._generic_point
+        self.collapse = _COLLAPSE.get(n, _collapse_generic)
 
     def __call__(self, x, in_scale=None, out_scale=1.0):
         """One point (scalars or arrays of one element: the result has the largest of their
         shapes) or a batch. Arguments are divided by `in_scale`, the result multiplied by
         `out_scale` (unit conversion), on either path in the same order."""
-        xs = []
-        shape = ()
-        for v in x:
-            if v.__class__ is np.ndarray:
-                if v.size != 1:
-                    return self.batch(x, in_scale, out_scale)
-                if v.ndim > len(shape):
-                    shape = v.shape
-                xs.append(v.item())
-            else:
-                xs.append(float(v))
-        if in_scale is not None:
-            xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
-        out = self.point(xs)
+        xs, shape = _point_args(x, in_scale)
+        if xs is None:
+            return self.batch(x, in_scale, out_scale)
+        base, ts = self.cell(xs)
+        out = self.collapse(self.flat_list, self.offsets, base, ts)
         if out_scale != 1.0:
             out = out * out_scale
-        if shape == (1,):
-            return np.array([out])
-        return np.full(shape, out) if shape else np.float64(out)
+        return _shaped(out, shape)
 
-    def _generic_point(self, xs):
+    def cell(self, xs):
+        """A point's cell: (flat offset of its lower corner, the fraction along each axis)."""
         base = 0
         ts = []
         for d, loc in enumerate(self.locate):
             i, t = loc(xs[d])
             ts.append(t)
             base += i * self.strides[d]
-        flat = self.flat_list
-        vals = [flat[base + o] for o in self.offsets]
-        for t in ts:
-            u = 1.0 - t
-            vals = [vals[j] * u + vals[j + 1] * t for j in range(0, len(vals), 2)]
-        return vals[0]
+        return base, ts
 
-    def batch(self, x, in_scale=None, out_scale=1.0):
+    def cells(self, x, in_scale):
+        """The batch form of `cell`: (lower corners' flat offsets, fractions, batch shape)."""
         xs = [np.asarray(v, dtype=float) for v in x]
         if in_scale is not None:
             xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
@@ -136,11 +122,85 @@ class _Grid:
             i, t = locate(xs[d])
             ts.append(t)
             base = base + i * self.strides[d]
-        vals = self.flat[base[None] + self.offsets_arr.reshape((-1,) + (1,) * len(shape))]
+        return base, ts, shape
+
+    def batch(self, x, in_scale=None, out_scale=1.0):
+        base, ts, shape = self.cells(x, in_scale)
+        return self.gather(self.flat, self.corners(base, shape), ts, out_scale)
+
+    def corners(self, base, shape):
+        """The flat indices of the cells' 2^n corners, (corner, *shape)."""
+        return base[None] + self.offsets_arr.reshape((-1,) + (1,) * len(shape))
+
+    @staticmethod
+    def gather(flat, corners, ts, out_scale=1.0):
+        """A batch's values: its cells' corners collapsed one axis at a time."""
+        vals = flat[corners]
+        shape = corners.shape[1:]
         for t in ts:
             pairs = vals.reshape((-1, 2) + shape)
             vals = pairs[:, 0] * (1.0 - t) + pairs[:, 1] * t
         return vals[0] if out_scale == 1.0 else vals[0] * out_scale
+
+
+class Group:
+    """Tables on the same breakpoints looked up at the same point: the cell is found once
+    for all of them (the aero section looks 30 tables up at Mach and 11 at (flap, C_J,
+    alpha) each frame). Each value is the one its own table gives, bit for bit: the same
+    corners, collapsed in the same order. Each table still gathers its own corners: at ten
+    thousand aircraft one gather of every table's corners at once (a (tables, corners, N)
+    array) runs 4-7x slower, its temporaries out of the cache (docs/performance.md).
+    Tables whose breakpoints differ are looked up one by one."""
+
+    def __init__(self, grids, in_scale=None, out_scales=None):
+        self.grids = list(grids)
+        self.in_scale = in_scale
+        self.out_scales = list(out_scales or [1.0] * len(self.grids))
+        first = self.grids[0]
+        self.shared = all(len(g.axes) == len(first.axes) and all(
+            np.array_equal(a, b) for a, b in zip(g.axes, first.axes)) for g in self.grids)
+        self.grid = first
+
+    def __call__(self, *x) -> list:
+        if not self.shared:
+            return [g(x, self.in_scale, s) for g, s in zip(self.grids, self.out_scales)]
+        grid = self.grid
+        xs, shape = _point_args(x, self.in_scale)
+        if xs is None:
+            base, ts, shape = grid.cells(x, self.in_scale)
+            corners = grid.corners(base, shape)
+            return [grid.gather(g.flat, corners, ts, s)
+                    for g, s in zip(self.grids, self.out_scales)]
+        base, ts = grid.cell(xs)
+        collapse, offsets = grid.collapse, grid.offsets
+        return [_shaped(collapse(g.flat_list, offsets, base, ts) * s if s != 1.0 else
+                        collapse(g.flat_list, offsets, base, ts), shape)
+                for g, s in zip(self.grids, self.out_scales)]
+
+
+def _point_args(x, in_scale):
+    """(the arguments as floats, divided by in_scale; the largest of their shapes), or
+    (None, None) when one is an array of more than one element (a batch)."""
+    xs = []
+    shape = ()
+    for v in x:
+        if v.__class__ is np.ndarray:
+            if v.size != 1:
+                return None, None
+            if v.ndim > len(shape):
+                shape = v.shape
+            xs.append(v.item())
+        else:
+            xs.append(float(v))
+    if in_scale is not None:
+        xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
+    return xs, shape
+
+
+def _shaped(out: float, shape):
+    if shape == (1,):
+        return np.array([out])
+    return np.full(shape, out) if shape else np.float64(out)
 
 
 def _zero(x):
@@ -193,48 +253,40 @@ def _batch_locator(bp: tuple[float, ...]):
     return locate
 
 
-def _unrolled(grid):
-    """The point lookup of a 1-, 2- or 3-D table written out: the generic loop's arithmetic,
-    in its order (so the bits stay the batch path's), without its lists (2-4x faster)."""
-    f, o = grid.flat_list, grid.offsets
-    s, loc = grid.strides, grid.locate
-    if grid.n == 1:
-        l0, = loc
-        o0, o1 = o
+def _collapse_generic(f, o, base, ts):
+    vals = [f[base + c] for c in o]
+    for t in ts:
+        u = 1.0 - t
+        vals = [vals[j] * u + vals[j + 1] * t for j in range(0, len(vals), 2)]
+    return vals[0]
 
-        def point(xs):
-            i, t = l0(xs[0])
-            return f[i + o0] * (1.0 - t) + f[i + o1] * t
-    elif grid.n == 2:
-        l0, l1 = loc
-        s0, s1 = s
-        o0, o1, o2, o3 = o
 
-        def point(xs):
-            i, t = l0(xs[0])
-            j, r = l1(xs[1])
-            b = i * s0 + j * s1
-            u = 1.0 - t
-            a0 = f[b + o0] * u + f[b + o1] * t
-            a1 = f[b + o2] * u + f[b + o3] * t
-            return a0 * (1.0 - r) + a1 * r
-    else:
-        l0, l1, l2 = loc
-        s0, s1, s2 = s
-        o0, o1, o2, o3, o4, o5, o6, o7 = o
+def _collapse_1(f, o, b, ts):
+    t, = ts
+    return f[b + o[0]] * (1.0 - t) + f[b + o[1]] * t
 
-        def point(xs):
-            i, t = l0(xs[0])
-            j, r = l1(xs[1])
-            k, q = l2(xs[2])
-            b = i * s0 + j * s1 + k * s2
-            u = 1.0 - t
-            a0 = f[b + o0] * u + f[b + o1] * t
-            a1 = f[b + o2] * u + f[b + o3] * t
-            a2 = f[b + o4] * u + f[b + o5] * t
-            a3 = f[b + o6] * u + f[b + o7] * t
-            v = 1.0 - r
-            c0 = a0 * v + a1 * r
-            c1 = a2 * v + a3 * r
-            return c0 * (1.0 - q) + c1 * q
-    return point
+
+def _collapse_2(f, o, b, ts):
+    t, r = ts
+    u = 1.0 - t
+    a0 = f[b + o[0]] * u + f[b + o[1]] * t
+    a1 = f[b + o[2]] * u + f[b + o[3]] * t
+    return a0 * (1.0 - r) + a1 * r
+
+
+def _collapse_3(f, o, b, ts):
+    t, r, q = ts
+    u = 1.0 - t
+    a0 = f[b + o[0]] * u + f[b + o[1]] * t
+    a1 = f[b + o[2]] * u + f[b + o[3]] * t
+    a2 = f[b + o[4]] * u + f[b + o[5]] * t
+    a3 = f[b + o[6]] * u + f[b + o[7]] * t
+    v = 1.0 - r
+    c0 = a0 * v + a1 * r
+    c1 = a2 * v + a3 * r
+    return c0 * (1.0 - q) + c1 * q
+
+
+# The corner values of a point collapsed one axis at a time, written out for 1-3 axes (the
+# generic loop's arithmetic in its order, so the bits stay the batch path's, 2-4x faster).
+_COLLAPSE = {1: _collapse_1, 2: _collapse_2, 3: _collapse_3}

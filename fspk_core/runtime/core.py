@@ -32,10 +32,25 @@ def _plan(topic: str):
     return tuple(plan)
 
 
+_FSPK = {t for t, typ in TOPICS.items() if typ.startswith("fspk_msgs/")}
+
+
+@lru_cache(maxsize=None)
+def _float_fields(topic: str) -> tuple[str, ...]:
+    """The float fields of a topic's message (normalize makes them float64 arrays)."""
+    return tuple(f for f, kind, dtype, _ in _plan(topic) if kind == "number"
+                 and dtype.kind == "f")
+
+
+@lru_cache(maxsize=None)
+def _sequences(topic: str) -> tuple[str, ...]:
+    return tuple(f for f, kind, _, _ in _plan(topic) if kind == "sequence")
+
+
 def normalize(topic: str, values: dict, n: int) -> dict:
     """A model's output as its message would carry it: every field present, numeric
     fields as float64 / bool / int arrays with the batch axis first."""
-    if not TOPICS[topic].startswith("fspk_msgs/"):
+    if topic not in _FSPK:
         return values
     out = {}
     for field, kind, dtype, length in _plan(topic):
@@ -117,12 +132,18 @@ class CoreLoop:
 
     def _check_finite(self, k: int, section: str, topic: str, values: dict):
         """Name each member's first non-finite output (the node's error, per member). The
-        message's float fields are checked in one call (at N = 1 a call per field cost
-        more than the check), and looked at one by one only when something is not finite."""
-        floats = [v.ravel() for v in values.values()
-                  if isinstance(v, np.ndarray) and v.dtype.kind == "f" and v.ndim
-                  and v.shape[0] == self.n]
-        if not floats or np.isfinite(np.concatenate(floats)).all():
+        message's float fields are summed in one call (at N = 1 a call per field cost more
+        than the check; a sum is one pass where isfinite and all are two), and looked at
+        one by one only when the sum is not finite (a NaN or an infinity among them, or
+        finite values whose sum overflows)."""
+        if topic in _FSPK:
+            floats = [values[f] for f in _float_fields(topic)]
+            floats += [v for f in _sequences(topic) if (v := values[f]).dtype.kind == "f"
+                       and v.shape[0] == self.n]
+        else:
+            floats = [v for v in values.values() if isinstance(v, np.ndarray)
+                      and v.dtype.kind == "f" and v.ndim and v.shape[0] == self.n]
+        if not floats or np.isfinite(np.concatenate(floats, axis=None).sum()):
             return
         for name, v in values.items():
             if isinstance(v, np.ndarray) and v.dtype.kind == "f" and v.ndim \
