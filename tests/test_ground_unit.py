@@ -7,7 +7,7 @@ from fspk_airframe import tasks
 from fspk_core.commands.drop_test import drop_test, sink_rates
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import MODE_RUN
-from fspk_core.runtime.core import CoreLoop
+from fspk_core.runtime.core import CoreLoop, normalize
 from fspk_gear.model import GearModel
 
 from .helpers import QSTOL
@@ -118,19 +118,60 @@ def test_a_normal_touchdown_is_no_event_and_each_event_is_named_once():
 
 
 class _Poisoned(SectionModel):
-    """Publishes a NaN for member 1 of 3 from frame 5 on."""
+    """Publishes a NaN for member 1 from frame 5 on, and huge finite values (their sum
+    overflows) for every member from frame 2 on."""
     name = "poisoned"
     outputs = ("autopilot/scas",)
 
+    def __init__(self, n):
+        self.n = n
+
     def step(self, frame, inputs):
-        v = np.zeros(3)
+        v = np.zeros(self.n)
         if frame.k >= 5:
             v[1] = np.nan
-        return {"autopilot/scas": {"elevator": v}}
+        huge = np.full(self.n, 1e308 if frame.k >= 2 else 0.0)
+        return {"autopilot/scas": {"elevator": v, "aileron": huge, "rudder": huge}}
 
 
-def test_the_core_loop_names_each_members_first_non_finite_output():
-    loop = CoreLoop([_Poisoned()], n=3)
-    for _ in range(8):
-        loop.frame(MODE_RUN)
+@pytest.mark.parametrize("n", [3, 100])       # the check's sum end to end / a field at a time
+def test_the_core_loop_names_each_members_first_non_finite_output(n):
+    loop = CoreLoop([_Poisoned(n)], n=n)
+    with np.errstate(over="ignore"):          # as the batch runs it (commands/batch.py)
+        for _ in range(8):
+            loop.frame(MODE_RUN)
     assert loop.non_finite == {1: (5, "poisoned autopilot/scas.elevator")}
+
+
+class _Stateful(SectionModel):
+    """Returns its state array, a view of it and a fresh result, then changes its state in
+    place."""
+    name = "stateful"
+    outputs = ("autopilot/scas",)
+
+    def __init__(self):
+        self.state = np.zeros((1, 2))
+
+    def step(self, frame, inputs):
+        fresh = self.state[:, 0] + 1.0
+        return {"autopilot/scas": {"elevator": self.state[:, 0], "aileron": self.state[:, 1],
+                                   "rudder": fresh}}
+
+    def after(self):
+        self.state += 10.0
+
+
+def test_the_core_loop_keeps_what_a_model_returned_though_it_changes_its_state():
+    """normalize keeps a fresh result without a copy and copies what the model still holds
+    (its state, a view of it): the history keeps each frame's values."""
+    m = _Stateful()
+    loop = CoreLoop([m], n=1)
+    for _ in range(3):
+        loop.frame(MODE_RUN)
+        m.after()
+    got = [loop.history["autopilot/scas"][k] for k in (1, 2)]
+    assert [g["elevator"][0] for g in got] == [10.0, 20.0]
+    assert [g["rudder"][0] for g in got] == [11.0, 21.0]
+    held = np.zeros(1)
+    out = normalize("autopilot/scas", {"elevator": held, "rudder": held * 1.0}, 1)
+    assert out["elevator"] is not held and out["elevator"][0] == 0.0

@@ -4,6 +4,7 @@ benchmarks and the check that the graph computes what the models compute.
 """
 from __future__ import annotations
 
+import sys
 from functools import lru_cache
 
 import numpy as np
@@ -63,8 +64,12 @@ def normalize(topic: str, values: dict, n: int) -> dict:
             shape = (n,) if length is None else (n, length)
             if v is None:
                 out[field] = np.zeros(shape, dtype=dtype)
-            elif isinstance(v, np.ndarray) and v.shape == shape and v.dtype == dtype:
-                out[field] = v.copy()
+            elif v.__class__ is np.ndarray and v.shape == shape and v.dtype == dtype:
+                # kept as it is when nothing else holds it (only `values`, `v` and
+                # getrefcount's argument: a fresh result); the model's state, or a view of
+                # it, it may change later and is copied (at N = 10 000 the copies of every
+                # field took 2.5 ms of an 80 ms frame)
+                out[field] = v if v.base is None and sys.getrefcount(v) == 3 else v.copy()
             else:
                 out[field] = np.broadcast_to(np.asarray(v).astype(dtype), shape).copy()
     return out
@@ -132,10 +137,9 @@ class CoreLoop:
 
     def _check_finite(self, k: int, section: str, topic: str, values: dict):
         """Name each member's first non-finite output (the node's error, per member). The
-        message's float fields are summed in one call (at N = 1 a call per field cost more
-        than the check; a sum is one pass where isfinite and all are two), and looked at
-        one by one only when the sum is not finite (a NaN or an infinity among them, or
-        finite values whose sum overflows)."""
+        message's float fields are summed (a sum is one pass where isfinite and all are
+        two), and looked at one by one only when the sum is not finite (a NaN or an
+        infinity among them, or finite values whose sum overflows)."""
         if topic in _FSPK:
             floats = [values[f] for f in _float_fields(topic)]
             floats += [v for f in _sequences(topic) if (v := values[f]).dtype.kind == "f"
@@ -143,7 +147,13 @@ class CoreLoop:
         else:
             floats = [v for v in values.values() if isinstance(v, np.ndarray)
                       and v.dtype.kind == "f" and v.ndim and v.shape[0] == self.n]
-        if not floats or np.isfinite(np.concatenate(floats, axis=None).sum()):
+        if not floats:
+            return
+        if self.n <= 64:        # a few aircraft: one sum of the fields put end to end
+            total = np.concatenate(floats, axis=None).sum()
+        else:                   # many: a sum a field (the copy end to end costs twice that)
+            total = sum(v.sum() for v in floats)
+        if np.isfinite(total):
             return
         for name, v in values.items():
             if isinstance(v, np.ndarray) and v.dtype.kind == "f" and v.ndim \
