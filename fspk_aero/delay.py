@@ -31,8 +31,8 @@ class DelayLine:
     def at(self, delay_s):
         """The value delay_s ago (per aircraft), clamped to what the ring holds."""
         # a diverged batch member (NaN) reads the newest value rather than no index at all
-        lag = clamp(np.nan_to_num(np.asarray(delay_s, dtype=float) / self.dt), 0.0,
-                    self.size - 1.001)
+        lag = np.asarray(delay_s, dtype=float) / self.dt
+        lag = clamp(np.where(np.isnan(lag), 0.0, lag), 0.0, self.size - 1.001)   # inf clamped
         i = np.floor(lag).astype(int)
         w = lag - i
         cols = np.arange(self.buf.shape[1])

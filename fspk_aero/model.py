@@ -15,6 +15,7 @@ from fspk_core.contract.model import FrameInfo, SectionModel, flag_values
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import DEG
 from fspk_core.numerics.limits import clamp
+from fspk_core.numerics.stacking import columns
 
 from .delay import DelayLine
 
@@ -92,7 +93,7 @@ class AeroModel(SectionModel):
         amax_aeo = j["ALPHA_MAX"]
         dsig_aeo = j["DSIGMA_J"]
         w = 1.0 - k_ef
-        if np.any(w > 0):
+        if (w > 0).any():
             # right-engine-out data, mirrored for a left engine (beta -> -beta, lateral sign)
             sgn = np.where(failed_left, -1.0, 1.0)
             b = self.at[REQUIRED["CY_WB_OEI"]](flap, cj_aeo, alpha, beta * sgn)
@@ -284,7 +285,7 @@ class AeroModel(SectionModel):
         c_n = wb[5] + dyn[5] + vt[3] + sp[5] + ail[3] + u[5] + dcn_cg            # (6.2.3)
 
         def six(cl=z, cd=z, cm=z, cy=z, cr=z, cn=z):
-            return np.stack(np.broadcast_arrays(cl, cd, cm, cy, cr, cn), axis=-1)
+            return columns([cl, cd, cm, cy, cr, cn])
         return {"aero/coefficients": dict(
             c_l=c_l, c_d=c_d, c_m=c_m, c_y=c_y, c_roll=c_roll, c_n=c_n, epsilon=eps,
             alpha_max_deg=amax / DEG, sidewash_deg=sigma / DEG, q_h_ratio=qh,

@@ -39,7 +39,7 @@ _P_BASES = _layer_pressures()
 def atmosphere(h):
     """(T [K], p [Pa], rho [kg/m^3], a [m/s]) at geometric altitude h [m]."""
     h = np.asarray(h, dtype=float)
-    if np.any(h < H_MIN) or np.any(h > H_MAX) or not np.all(np.isfinite(h)):
+    if not ((h >= H_MIN) & (h <= H_MAX)).all():     # NaN and infinities fail it too
         bad = h[(h < H_MIN) | (h > H_MAX) | ~np.isfinite(h)].ravel()[0]
         raise AtmosphereError(f"altitude {bad:g} m outside the standard atmosphere's "
                               f"{H_MIN:g} .. {H_MAX:g} m")
@@ -49,7 +49,7 @@ def atmosphere(h):
     for i, (h0, t0, lam) in enumerate(_BASES):
         top = _BASES[i + 1][0] if i + 1 < len(_BASES) else np.inf
         sel = (z < top) if i == 0 else ((z >= h0) & (z < top))
-        if not np.any(sel):
+        if not sel.any():
             continue
         dz = z[sel] - h0
         if lam == 0.0:

@@ -16,6 +16,7 @@ from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, Ser
                                       number, switch)
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import KT
+from fspk_core.numerics.stacking import rows
 
 from . import tasks
 from .trim import InitialValues, TrimSet, load_trim_gains
@@ -167,12 +168,12 @@ class AirframeModel(SectionModel):
     def _integrate(self, deriv, dt):
         s, _ = self._rates
         st = self.state
-        x = np.stack([st[k] for k in ("u", "v", "w", "p", "q", "r")])
-        f = np.stack([deriv[k] for k in ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")])
-        e = np.stack([st[k] for k in ("phi", "theta", "psi")])
-        fe = np.stack(tasks.euler_rates(s))
-        p = np.stack([st[k] for k in ("x_e", "y_e", "z_e")])
-        fp = np.stack(tasks.earth_rates(s))
+        x = rows([st[k] for k in ("u", "v", "w", "p", "q", "r")])
+        f = rows([deriv[k] for k in ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")])
+        e = rows([st[k] for k in ("phi", "theta", "psi")])
+        fe = rows(tasks.euler_rates(s))
+        p = rows([st[k] for k in ("x_e", "y_e", "z_e")])
+        fp = rows(tasks.earth_rates(s))
         if not self.view:              # VIEW = 0: the forward motion (X_E, Y_E) waits
             fp[0], fp[1] = 0.0, 0.0
         x = self.ab_motion.step(x, f, dt)                 # MOTION, AB2J
@@ -181,12 +182,12 @@ class AirframeModel(SectionModel):
         else:                                             # the same step on the quaternion
             fq = tasks.quaternion_rates(self.quat, s["p"], s["q"], s["r"])
             quat = self.ab_attitude.step(self.quat, fq, dt)
-            self.quat = quat / np.sqrt(np.sum(quat * quat, axis=0))
+            self.quat = quat / np.sqrt((quat * quat).sum(axis=0))
             d, (phi, theta, psi) = tasks.quaternion_cosines(self.quat)
             self._quat_cosines = (self.quat, d)           # DCOSINE of this frame, once
             # heading stays continuous (unlimited, as EULER's): the turn since the last frame
             psi = e[2] + tasks.turn_between(e[2], psi)
-            e = np.stack([phi, theta, psi])
+            e = rows([phi, theta, psi])
         p = self.ab_earth.step(p, fp, dt)                 # EARTH, AB2K
         self.state = {**dict(zip(("u", "v", "w", "p", "q", "r"), x)),
                       **dict(zip(("phi", "theta", "psi"), e)),

@@ -9,6 +9,7 @@ import numpy as np
 
 from fspk_core.numerics.units import G0, RAD2DEG
 from fspk_core.numerics.limits import clamp
+from fspk_core.numerics.stacking import rows
 
 from .atmosphere import H_MAX, H_MIN, RHO0, atmosphere
 
@@ -86,20 +87,20 @@ def quaternion_of(phi, theta, psi):
     c1, s1 = np.cos(psi / 2), np.sin(psi / 2)
     c2, s2 = np.cos(theta / 2), np.sin(theta / 2)
     c3, s3 = np.cos(phi / 2), np.sin(phi / 2)
-    return np.stack([c1 * c2 * c3 + s1 * s2 * s3, c1 * c2 * s3 - s1 * s2 * c3,
-                     c1 * s2 * c3 + s1 * c2 * s3, s1 * c2 * c3 - c1 * s2 * s3])
+    return rows([c1 * c2 * c3 + s1 * s2 * s3, c1 * c2 * s3 - s1 * s2 * c3,
+                 c1 * s2 * c3 + s1 * c2 * s3, s1 * c2 * c3 - c1 * s2 * s3])
 
 
 def quaternion_rates(quat, p, q, r):
     """dq/dt = q (x) (0, p, q, r) / 2: the body rates of MOTION turn the attitude."""
     q0, q1, q2, q3 = quat
-    return 0.5 * np.stack([-q1 * p - q2 * q - q3 * r, q0 * p + q2 * r - q3 * q,
-                           q0 * q + q3 * p - q1 * r, q0 * r + q1 * q - q2 * p])
+    return 0.5 * rows([-q1 * p - q2 * q - q3 * r, q0 * p + q2 * r - q3 * q,
+                       q0 * q + q3 * p - q1 * r, q0 * r + q1 * q - q2 * p])
 
 
 def quaternion_cosines(quat):
     """(4.3.1)-(4.3.9)'s direction cosines from the quaternion, and the Euler angles."""
-    q0, q1, q2, q3 = quat / np.sqrt(np.sum(quat * quat, axis=0))
+    q0, q1, q2, q3 = quat / np.sqrt((quat * quat).sum(axis=0))
     d = dict(l1=q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, l2=2 * (q1 * q2 - q0 * q3),
              l3=2 * (q1 * q3 + q0 * q2), m1=2 * (q1 * q2 + q0 * q3),
              m2=q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3, m3=2 * (q2 * q3 - q0 * q1),
@@ -129,7 +130,7 @@ def airflow(s, wind, c, strict: bool = True):
     pa, qa, ra = s["p"] - wind["p_wind"], s["q"] - wind["q_wind"], s["r"] - wind["r_wind"]
     h = -s["z_e"]
     if not strict:
-        h = clamp(np.nan_to_num(h, nan=0.0), H_MIN, H_MAX)
+        h = clamp(np.where(np.isnan(h), 0.0, h), H_MIN, H_MAX)   # NaN -> 0, +-inf clamped
     t, p, rho, cs = atmosphere(h)
     tas = np.sqrt(ua * ua + va * va + wa * wa)                        # (4.5.7)
     eas = np.sqrt(rho / RHO0) * tas                                   # (4.5.8)

@@ -149,7 +149,7 @@ class Wind:
         lu, lv, lw = scale_lengths(h)
         su, sv, sw = intensities(s.sigma_u, lu, lv, lw)
         # sigma_u may be one per member (a batch spreading it): their filters scale with it
-        turb = bool(s.gust_z and np.any(np.asarray(s.sigma_u) > 0))
+        turb = bool(s.gust_z and (np.asarray(s.sigma_u) > 0).any())
         if advance and turb:
             # Taylor's frozen turbulence: the aircraft sees the field change as it moves
             # through it; one that stands still in the air sees it hold (the filters' time

@@ -166,7 +166,7 @@ class DcsModel(SectionModel):
         # thrust to the running ones at once (the path error would find it seconds later)
         eng = inputs["engine"]
         n_eng = np.maximum(np.asarray(eng["n_engines"], dtype=float), 1.0)
-        running = np.maximum(np.sum(np.asarray(eng["running"])[:, :4], axis=1), 1.0)
+        running = np.maximum(np.asarray(eng["running"])[:, :4].sum(axis=1), 1.0)
         ff = trim["throttle_pct"] * (n_eng / np.minimum(running, n_eng) - 1.0)
         demand = ff + k["k_gamma"] * e_gamma + self.i_gamma
         throttle = clamp(demand, -60, 40)

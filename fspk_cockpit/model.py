@@ -303,7 +303,7 @@ class CockpitModel(SectionModel):
         limit = self.channel_limit[ch]
         v = np.asarray(cmd[ch], dtype=float)
         out = clamp(v, -limit, limit)
-        if np.any(out != v):
+        if (out != v).any():
             self.clamped += 1
             self.warnings.append((source, ch, float(np.ravel(v)[0]),
                                   f"out of range +-{limit:g}, clamped"))

@@ -13,6 +13,7 @@ from fspk_core.numerics.limits import clamp
 from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec, switch
 from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.stacking import columns
 
 MAX_ENGINES = 4
 CJ_CAP_FACTOR = 2.0        # C_j is capped at this times CJBND (finite at q = 0)
@@ -101,7 +102,7 @@ class EngineModel(SectionModel):
         f_g = f_gi.sum(axis=1)                                             # (7.1.5)
         k_ef = np.ones(self.n)                                             # (7.1.6)
         has = self.failed > 0
-        if np.any(has):
+        if has.any():
             m = np.maximum(self.failed - 1, 0)
             rows = np.arange(self.n)
             th_m = throttle[rows, m]
@@ -113,7 +114,7 @@ class EngineModel(SectionModel):
         def coef(force, area_share=1.0):       # C = F / (q S_share), finite at q = 0
             return np.where(force > cap * qs * area_share, cap,
                             force / np.maximum(qs * area_share, 1e-9))
-        cj_i = np.stack([coef(f_gi[:, i]) for i in range(MAX_ENGINES)], axis=1)
+        cj_i = columns([coef(f_gi[:, i]) for i in range(MAX_ENGINES)])
         cj = np.minimum(cj_i.sum(axis=1), cap)
         f_left, f_right = f_gi @ self.left, f_gi @ self.right
         cj_l, cj_r = coef(f_left, 0.5), coef(f_right, 0.5)        # per wing half

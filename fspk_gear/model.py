@@ -18,6 +18,7 @@ from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import G0
 from fspk_core.numerics.limits import clamp
+from fspk_core.numerics.stacking import columns
 
 SUBSTEPS = 8
 LEGS = ("N", "L", "R")
@@ -101,6 +102,9 @@ class GearModel(SectionModel):
         return float(np.ravel((f(np.array([y])) - f(np.array([y - d]))) / d)[0])
 
     def _per_leg(self, nose, main, x):
+        if x.shape[0] == 1:             # one aircraft: the tables' point path on its floats
+            a, b, c = x[0].tolist()     # (up to 144 lookups a frame on the ground)
+            return np.array([[nose.point(a), main.point(b), main.point(c)]])
         out = np.empty_like(x)          # (filling columns: np.stack costs 3x as much at N = 1)
         out[:, 0], out[:, 1], out[:, 2] = nose(x[:, 0]), main(x[:, 1]), main(x[:, 2])
         return out
@@ -182,7 +186,7 @@ class GearModel(SectionModel):
         # OLEOTIRE
         if frame.drive == 0 and frame.init:
             self._settle(dx)
-        elif frame.drive and (np.any(dx > 0.0) or np.any(self.x > 0.0)):
+        elif frame.drive and ((dx > 0.0).any() or (self.x > 0.0).any()):
             # The deflection moves at its rate through the sub-steps and reaches this
             # frame's value at the last one, so the oleo and the tire's damper see one history
             h = frame.dt / SUBSTEPS        # (airborne and extended: nothing moves)
@@ -196,8 +200,7 @@ class GearModel(SectionModel):
         loaded = fv > 0.0
         fs = np.where(loaded | (self.x > 0), self.oleo_force(self.x), 0.0)   # (5.2.7)-(5.2.9)
         # GEAR
-        brakes = np.stack([np.zeros_like(ck["brake_left"]), ck["brake_left"],
-                           ck["brake_right"]], axis=1)
+        brakes = columns([0.0, ck["brake_left"], ck["brake_right"]])
         theta, phi = s["theta"][:, None], s["phi"][:, None]
         ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
         # The reactions in the heading-aligned earth axes of (5.3.13)-(5.3.21) (theta and phi

@@ -14,6 +14,7 @@ from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.units import FT, G0, KT, NM, RAD2DEG
 from fspk_core.numerics.limits import clamp
+from fspk_core.numerics.stacking import columns
 
 from .gyro_horizon import GyroHorizon
 
@@ -196,16 +197,16 @@ class InstrumentsModel(SectionModel):
                "USB:AO": out["flap_deg"], "SPB:AO": out["spoiler_deg"],
                "LED:AO": out["led_ao"]}
         names = list(raw)
-        analog = clamp(np.stack([np.ravel(raw[k])[:self.n] / self.scale[k] for k in names],
-                                axis=1), -1, 1) * (1.0 if on else 0.0)
+        analog = clamp(columns([np.ravel(raw[k])[:self.n] / self.scale[k] for k in names]),
+                       -1, 1) * (1.0 if on else 0.0)
         out.update(analog_names=names, analog=analog)
         # sensor_msgs/Imu for ecosystem tools: body rates and specific force at the CG
         fx = forces["a_x"] if forces is not None else z
         cr, sr = np.cos(st["phi"] / 2), np.sin(st["phi"] / 2)
         cp, sp = np.cos(st["theta"] / 2), np.sin(st["theta"] / 2)
         cy, sy = np.cos(st["psi"] / 2), np.sin(st["psi"] / 2)
-        quat = np.stack([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-                         cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy], 1)
-        imu = {"orientation": quat, "angular_velocity": np.stack([p, q, r], 1),
-               "linear_acceleration": np.stack([fx, ay, az], 1)}
+        quat = columns([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+                        cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy])
+        imu = {"orientation": quat, "angular_velocity": columns([p, q, r]),
+               "linear_acceleration": columns([fx, ay, az])}
         return {"instruments/signals": out, "instruments/imu": imu}

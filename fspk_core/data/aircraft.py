@@ -20,7 +20,7 @@ from fspk_core.numerics import units
 from fspk_core.data.files import read_document
 from fspk_core.numerics.fixed_point import load_pool
 from fspk_core.paths import CONFIG
-from fspk_core.numerics.tables import Group, Table, TableError
+from fspk_core.numerics.tables import Group, Table, TableError, scaled
 
 AIRCRAFT_DIR = CONFIG / "aircraft"
 
@@ -343,6 +343,11 @@ class UnitTable:
 
     def __call__(self, *x):
         return self.table._grid(x, self.in_scale, self.out_scale)
+
+    def point(self, *x: float) -> float:
+        """The value at one point given as floats: the bits __call__ gives there, without
+        its handling of arrays (a third of the cost where a model has the floats)."""
+        return self.table._grid.value(scaled(x, self.in_scale), self.out_scale)
 
 
 class UnitGroup:

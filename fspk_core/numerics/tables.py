@@ -88,11 +88,13 @@ class _Grid:
         xs, shape = _point_args(x, in_scale)
         if xs is None:
             return self.batch(x, in_scale, out_scale)
+        return _shaped(self.value(xs, out_scale), shape)
+
+    def value(self, xs, out_scale=1.0) -> float:
+        """The value at one point, its coordinates floats (already divided by in_scale)."""
         base, ts = self.cell(xs)
         out = self.collapse(self.flat_list, self.offsets, base, ts)
-        if out_scale != 1.0:
-            out = out * out_scale
-        return _shaped(out, shape)
+        return out * out_scale if out_scale != 1.0 else out
 
     def cell(self, xs):
         """A point's cell: (flat offset of its lower corner, the fraction along each axis)."""
@@ -173,9 +175,9 @@ class Group:
                     for g, s in zip(self.grids, self.out_scales)]
         base, ts = grid.cell(xs)
         collapse, offsets = grid.collapse, grid.offsets
-        return [_shaped(collapse(g.flat_list, offsets, base, ts) * s if s != 1.0 else
-                        collapse(g.flat_list, offsets, base, ts), shape)
-                for g, s in zip(self.grids, self.out_scales)]
+        values = [collapse(g.flat_list, offsets, base, ts) for g in self.grids]
+        return [_shaped(v * s if s != 1.0 else v, shape)
+                for v, s in zip(values, self.out_scales)]
 
 
 def _point_args(x, in_scale):
@@ -192,9 +194,12 @@ def _point_args(x, in_scale):
             xs.append(v.item())
         else:
             xs.append(float(v))
-    if in_scale is not None:
-        xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
-    return xs, shape
+    return (xs if in_scale is None else scaled(xs, in_scale)), shape
+
+
+def scaled(xs, in_scale):
+    """Point coordinates divided by their units' factors (1.0: left as they are)."""
+    return [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
 
 
 def _shaped(out: float, shape):
