@@ -39,6 +39,19 @@ def test_table_batch_equals_loop():
     np.testing.assert_array_equal(batch, loop)
 
 
+@pytest.mark.parametrize("dims", [1, 2, 3, 4, 5])
+def test_table_point_path_gives_the_batch_paths_bits(dims):
+    """The point path (written out for 1-4 axes, a loop beyond) collapses the corners in
+    the batch path's order: the same bits at every point, clamped and between."""
+    rng = np.random.default_rng(dims)
+    axes = [np.cumsum(rng.uniform(0.1, 2.0, 3 + d)) for d in range(dims)]
+    t = Table("t", axes, rng.uniform(-5, 5, [len(a) for a in axes]))
+    x = [rng.uniform(a[0] - 1.0, a[-1] + 1.0, 300) for a in axes]
+    batch = t(*x)
+    point = np.array([t(*p) for p in zip(*x)])
+    assert batch.tobytes() == point.tobytes()
+
+
 def test_table_5d_and_single_breakpoint_axis():
     axes = [np.array([0.0, 1.0]), np.array([5.0]), np.array([0.0, 2.0]),
             np.array([0.0, 1.0, 2.0]), np.array([0.0, 1.0])]

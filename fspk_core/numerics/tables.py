@@ -292,6 +292,28 @@ def _collapse_3(f, o, b, ts):
     return c0 * (1.0 - q) + c1 * q
 
 
-# The corner values of a point collapsed one axis at a time, written out for 1-3 axes (the
+def _collapse_4(f, o, b, ts):
+    t, r, q, p = ts
+    u = 1.0 - t
+    a0 = f[b + o[0]] * u + f[b + o[1]] * t
+    a1 = f[b + o[2]] * u + f[b + o[3]] * t
+    a2 = f[b + o[4]] * u + f[b + o[5]] * t
+    a3 = f[b + o[6]] * u + f[b + o[7]] * t
+    a4 = f[b + o[8]] * u + f[b + o[9]] * t
+    a5 = f[b + o[10]] * u + f[b + o[11]] * t
+    a6 = f[b + o[12]] * u + f[b + o[13]] * t
+    a7 = f[b + o[14]] * u + f[b + o[15]] * t
+    v = 1.0 - r
+    c0 = a0 * v + a1 * r
+    c1 = a2 * v + a3 * r
+    c2 = a4 * v + a5 * r
+    c3 = a6 * v + a7 * r
+    w = 1.0 - q
+    d0 = c0 * w + c1 * q
+    d1 = c2 * w + c3 * q
+    return d0 * (1.0 - p) + d1 * p
+
+
+# The corner values of a point collapsed one axis at a time, written out for 1-4 axes (the
 # generic loop's arithmetic in its order, so the bits stay the batch path's, 2-4x faster).
-_COLLAPSE = {1: _collapse_1, 2: _collapse_2, 3: _collapse_3}
+_COLLAPSE = {1: _collapse_1, 2: _collapse_2, 3: _collapse_3, 4: _collapse_4}
