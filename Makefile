@@ -5,6 +5,9 @@ VENV    ?= .venv
 PY      := $(VENV)/bin/python
 STAMPS  := $(VENV)/.fspk
 SCENARIO ?= config/scenarios/approach_engine_failure.yaml
+# every section's node in one process: the same frames, bit for bit, as separate processes,
+# 1.4x as fast on two cores (docs/performance.md); RUN_FLAGS= flies them one process each
+RUN_FLAGS ?= --composed
 MSG_SRC := fspk_msgs/CMakeLists.txt fspk_msgs/package.xml $(wildcard fspk_msgs/msg/*.msg fspk_msgs/srv/*.srv)
 TF2_SRC := $(wildcard tools/interfaces/tf2_msgs/* tools/interfaces/tf2_msgs/msg/*.msg)
 
@@ -32,7 +35,7 @@ $(STAMPS)/project: $(STAMPS)/msgs pyproject.toml $(wildcard fspk_*/__init__.py)
 	@touch $@
 
 run: setup
-	$(VENV)/bin/fspk run $(SCENARIO)
+	$(VENV)/bin/fspk run $(RUN_FLAGS) $(SCENARIO)
 
 test: setup
 	$(PY) -m pytest -q -n 2 --dist loadgroup tests
