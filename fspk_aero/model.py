@@ -58,6 +58,7 @@ class AeroModel(SectionModel):
               InputSpec("flags", "cockpit/flags", 0),
               InputSpec("user", "aero/user_terms", 0, optional=True, untrusted=True))
     outputs = ("aero/coefficients",)
+    static_attrs = ("c", "t", "at")      # the data and its table groups: not state
 
     def __init__(self, constants: Constants, n: int = 1, tables=None):
         self.c = constants
@@ -99,7 +100,7 @@ class AeroModel(SectionModel):
             b = self.at[REQUIRED["CY_WB_OEI"]](flap, cj_aeo, alpha, beta * sgn)
             oei = [a_oei["CL_WB_OEI"], a_oei["CD_WB_OEI"], a_oei["CM_WB_OEI"],
                    sgn * b["CY_WB_OEI"], sgn * b["CR_WB_OEI"], sgn * b["CN_WB_OEI"]]
-            coef = [a + w * (o - a) for a, o in zip(aeo, oei)]
+            coef = [x + w * (o - x) for x, o in zip(aeo, oei)]
             amax = amax_aeo + w * (j["ALPHA_MAX_OEI"] - amax_aeo)
             dsig = dsig_aeo + w * (sgn * j["DSIGMA_J_OEI"] - dsig_aeo)
         else:

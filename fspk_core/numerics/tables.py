@@ -110,7 +110,7 @@ class _Grid:
         """The batch form of `cell`: (lower corners' flat offsets, fractions, batch shape)."""
         xs = [np.asarray(v, dtype=float) for v in x]
         if in_scale is not None:
-            xs = [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
+            xs = scaled(xs, in_scale)
         shape = xs[0].shape
         if any(v.shape != shape for v in xs):
             xs = np.broadcast_arrays(*xs)
@@ -198,7 +198,8 @@ def _point_args(x, in_scale):
 
 
 def scaled(xs, in_scale):
-    """Point coordinates divided by their units' factors (1.0: left as they are)."""
+    """Coordinates (floats or arrays) divided by their units' factors (1.0: left as they
+    are)."""
     return [v if s == 1.0 else v / s for v, s in zip(xs, in_scale)]
 
 
