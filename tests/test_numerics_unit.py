@@ -232,3 +232,19 @@ def test_table_group_gives_each_tables_own_bits(tmp_path):
                 got = group(*x)
                 for name in group.names:
                     same(got[name], t[name](*x))
+
+
+def test_rows_and_columns_are_np_stack():
+    from fspk_core.numerics.stacking import columns, rows
+    rng = np.random.default_rng(5)
+    for n in (1, 7):
+        a, b, c = rng.random(n), rng.random(n), rng.random(n) > 0.5
+        assert np.array_equal(rows([a, b]), np.stack([a, b]))
+        assert rows([a, b]).dtype == np.stack([a, b]).dtype
+        want = np.stack(np.broadcast_arrays(a, 0.0, b, c), axis=-1)
+        got = columns([a, 0.0, b, c])
+        assert got.shape == want.shape and got.dtype == want.dtype
+        assert got.tobytes() == want.tobytes()
+    grid = rng.random((2, 3))
+    assert columns([grid, grid[0]]).tobytes() == np.stack(
+        np.broadcast_arrays(grid, grid[0]), axis=-1).tobytes()
