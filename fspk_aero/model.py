@@ -97,7 +97,7 @@ class AeroModel(SectionModel):
         if (w > 0).any():
             # right-engine-out data, mirrored for a left engine (beta -> -beta, lateral sign)
             sgn = np.where(failed_left, -1.0, 1.0)
-            b = self.at[REQUIRED["CY_WB_OEI"]](flap, cj_aeo, alpha, beta * sgn)
+            b = self.at[("flap", "cj_aeo", "alpha", "beta")](flap, cj_aeo, alpha, beta * sgn)
             oei = [a_oei["CL_WB_OEI"], a_oei["CD_WB_OEI"], a_oei["CM_WB_OEI"],
                    sgn * b["CY_WB_OEI"], sgn * b["CR_WB_OEI"], sgn * b["CN_WB_OEI"]]
             coef = [x + w * (o - x) for x, o in zip(aeo, oei)]
@@ -142,7 +142,7 @@ class AeroModel(SectionModel):
         c = self.c
         hbar = (h + c["ZWING"] - c["ZCG"]) / c["MAC"]                            # (6.9.5)
         hbar = np.maximum(hbar, 0.0)
-        g = self.at[REQUIRED["CL_GE"]](hbar, cj, alpha)
+        g = self.at[("hbar", "cj", "alpha")](hbar, cj, alpha)
         out = [g["CL_GE"], g["CD_GE"], g["CM_GE"]]                               # (6.9.1)-(6.9.3)
         eps = g["EPS_GE"]                                                        # (6.9.4)
         if not on:
@@ -163,7 +163,7 @@ class AeroModel(SectionModel):
         clt_de = t["CLT"](elevator, alpha_h)                                       # (6.5.6)
         clt = ((1 + m["DK_CLELV_M"]) * (clt_de - clt0)
                + (1 + m["DK_CLH_M"]) * clt0)                                       # (6.5.10)
-        e = self.at[REQUIRED["CD0_T"]](elevator)
+        e = self.at[("elevator",)](elevator)
         cdt = e["CD0_T"] + e["KIND_T"] * clt * clt                                 # (6.5.7)-(6.5.9)
         qh = a["QH_RATIO"]                                                         # (6.5.14)
         k = qh * c["SH"] / c["S"] * (1.0 if on else 0.0)
@@ -196,7 +196,7 @@ class AeroModel(SectionModel):
         d_cl = d_cy * z_va / c["SPAN"]                                             # (6.6.11)
         d_cn = -d_cy * x_va / c["SPAN"]                                            # (6.6.12)
         clv = cnv * np.cos(alpha_v)                                                # (6.6.18)
-        r = self.at[REQUIRED["CD0_V"]](mag)
+        r = self.at[("rudder",)](mag)
         cxv = (-(r["CD0_V"] + r["KIND_V"] * clv * clv) * np.cos(alpha_v)
                + clv * np.sin(alpha_v))                                            # (6.6.15)-(6.6.17)
         d_cd = -cxv * k                                                            # (6.6.14)
@@ -206,7 +206,7 @@ class AeroModel(SectionModel):
         """TASK SPOILER (6.7.1)-(6.7.12): left-spoiler data for both sides; m: the tables
         at Mach."""
         up = self._flaps_up(flap)
-        side = self.at[REQUIRED["CL_SP"]]
+        side = self.at[("flap", "cj_side", "alpha", "spoiler")]
         left, right = side(flap, cj_l, alpha, sp_l), side(flap, cj_r, alpha, sp_r)
         out = []
         for name, sign in (("CL_SP", 1), ("CD_SP", 1), ("CM_SP", 1), ("CY_SP", -1),
@@ -220,7 +220,7 @@ class AeroModel(SectionModel):
 
     def aileron(self, m, cj_aeo, alpha, ail):
         """TASK AILERON (6.8.1)-(6.8.7); m: the tables at Mach."""
-        v = self.at[REQUIRED["CD_AIL"]](cj_aeo, alpha, ail)
+        v = self.at[("cj_aeo", "alpha", "aileron")](cj_aeo, alpha, ail)
         return [v["CD_AIL"],                                                       # (6.8.1)
                 (1 + m["DK_CYAIL_M"]) * v["CY_AIL"],                               # (6.8.2), (6.8.5)
                 (1 + m["DK_CRAIL_M"]) * v["CR_AIL"],                               # (6.8.3), (6.8.6)

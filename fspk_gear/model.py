@@ -105,9 +105,7 @@ class GearModel(SectionModel):
         if x.shape[0] == 1:             # one aircraft: the tables' point path on its floats
             a, b, c = x[0].tolist()     # (up to 144 lookups a frame on the ground)
             return np.array([[nose.point(a), main.point(b), main.point(c)]])
-        out = np.empty_like(x)          # (filling columns: np.stack costs 3x as much at N = 1)
-        out[:, 0], out[:, 1], out[:, 2] = nose(x[:, 0]), main(x[:, 1]), main(x[:, 2])
-        return out
+        return columns([nose(x[:, 0]), main(x[:, 1]), main(x[:, 2])])
 
     def tire_force(self, y):
         """(5.2.4)-(5.2.6); zero off the ground; past T:MAX on the slope at T:MAX (the

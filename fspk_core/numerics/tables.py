@@ -69,7 +69,6 @@ class _Grid:
         self.flat_list = self.flat.tolist()
         shape = values.shape
         n = len(shape)
-        self.n = n
         self.strides = [int(np.prod(shape[d + 1:])) for d in range(n)]
         self.single = [len(a) == 1 for a in axes]
         step = [0 if one else st for one, st in zip(self.single, self.strides)]
