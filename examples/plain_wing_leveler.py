@@ -36,6 +36,7 @@ class PlainWingLeveler(Node):
         self.ticks, self.states = {}, {}          # by frame
         self.next_k = None                        # the first frame, from the join reply
         self.roster_version = 0
+        self.run = None                           # the run's identity, from its roster
         self.ended = None
         self.cmd_pub = self.create_publisher(AutopilotCommand, f"{NAMESPACE}/autopilot/scas",
                                              qos(16))
@@ -61,12 +62,18 @@ class PlainWingLeveler(Node):
         self.step()
 
     def on_roster(self, msg):
+        if self.run is None and not msg.end:
+            self.run = msg.run
+        if msg.run != self.run:                   # another run's (never use it)
+            return
         self.roster_version = max(self.roster_version, msg.version)
         if msg.end:
             self.ended = msg.reason
         self.step()
 
     def on_frame(self, msg):
+        if msg.run != self.run:                   # not (yet) known to be our run's
+            return
         if self.next_k is None or msg.frame >= self.next_k:   # (older ones: before we joined)
             self.ticks[msg.frame] = msg
         self.step()
@@ -89,7 +96,7 @@ class PlainWingLeveler(Node):
             # wheel [deg], > 0 rolls right: oppose the bank and the roll rate
             cmd.wheel_deg = -math.degrees(self.k_phi * state.phi + self.k_p * state.p)
             self.cmd_pub.publish(cmd)
-            self.done_pub.publish(Done(frame=k, participant=PARTICIPANT))
+            self.done_pub.publish(Done(frame=k, participant=PARTICIPANT, run=tick.run))
             self.next_k = k + 1
 
 

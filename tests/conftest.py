@@ -7,8 +7,8 @@ from fspk_core.testing.harness import private_domain
 # pytest -n N (xdist): each worker isolates its runs in its own part of the private domains
 if os.environ.get("PYTEST_XDIST_WORKER"):
     _worker = int(os.environ["PYTEST_XDIST_WORKER"].removeprefix("gw"))
-    _block = 91 // int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
-    os.environ["FSPK_PRIVATE_DOMAINS"] = f"{110 + _worker * _block}-{110 + (_worker + 1) * _block - 1}"
+    _block = 72 // int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+    os.environ["FSPK_PRIVATE_DOMAINS"] = f"{30 + _worker * _block}-{30 + (_worker + 1) * _block - 1}"
 
 # unit tests start no nodes: they share one domain, so that the tests that do (38 of them,
 # and the test kit's runs) each get one of their own for the whole session

@@ -319,6 +319,7 @@ def test_a_plugin_stamping_one_frame_ahead_is_named():
                 self.answer(k)
 
         def tick(self, msg):
+            self.run = msg.run                   # (its Done carries the run's identity)
             if self.first is None:
                 self.ticks.append(int(msg.frame))
             else:
@@ -327,7 +328,7 @@ def test_a_plugin_stamping_one_frame_ahead_is_named():
         def answer(self, k):
             if k >= self.first:
                 self.pub.publish(AutopilotCommand(frame=k + 1, elevator=0.01))
-                self.done.publish(Done(frame=k, participant="off_by_one"))
+                self.done.publish(Done(frame=k, participant="off_by_one", run=self.run))
     h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
                 constants="qstol", watchers=[OffByOne], scripts=[
                     Script("airframe/air", lambda k, seen: {"eas": 40.0}),

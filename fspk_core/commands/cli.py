@@ -8,6 +8,8 @@ import sys
 import time
 from pathlib import Path
 
+from fspk_core.contract.presence import RunRefused
+
 
 class InputError(Exception):
     """Bad input from the user: printed as one line, exit status 2."""
@@ -179,6 +181,7 @@ def cmd_run(args):
           f"{', fixed point' if args.fixed_point else ''}) -> {out}", flush=True)
     _check_join_timeout(args)
     _check_namespace(args.namespace)
+    _use_domain(args)
     try:
         status, summary = execute(scn, out, composed=args.composed, rate=rate,
                                   fixed_point=args.fixed_point, policy=args.policy,
@@ -204,7 +207,10 @@ def cmd_run(args):
     for ch in summary["checks"]:
         v = ch["value"]
         shown = f"{v:.3f}" if isinstance(v, float) else str(v)
-        print(f"  check {'PASS' if ch['passed'] else 'FAIL'}: {ch['name']} = {shown}")
+        if ch.get("not_reached"):
+            print(f"  check not reached: {ch['name']}")
+        else:
+            print(f"  check {'PASS' if ch['passed'] else 'FAIL'}: {ch['name']} = {shown}")
     print(f"  bag: {out / 'run.mcap'}\n  summary: {out / 'summary.json'}"
           + (f"\n  plots: {out / 'plots'}/" if summary.get("plots") else "")
           + f"\n  report: {summary['report']}")
@@ -245,6 +251,7 @@ def cmd_node(args):
     except json.JSONDecodeError as e:
         raise InputError(f"--options: not JSON: {e}") from None
     _check_namespace(args.namespace)
+    _use_domain(args)
     try:
         participant = resolve(args.kind, args.participant, options)
     except NodeError as e:
@@ -260,6 +267,7 @@ def cmd_replay(args):
     if bool(args.inputs) == bool(args.as_sections):
         raise InputError("replay: give --inputs or --as SECTION[,SECTION...]")
     _check_join_timeout(args)
+    _use_domain(args)
     out = Path(args.out) if args.out else Path(args.bag).with_name(
         Path(args.bag).name + "-replay")
     try:
@@ -267,7 +275,8 @@ def cmd_replay(args):
             Path(args.bag), out, inputs=args.inputs,
             sections=[s for s in (args.as_sections or "").split(",") if s],
             expect=args.expect or (), join_timeout_s=args.join_timeout,
-            log=lambda m: print(m, flush=True), plots=not args.no_plots)
+            log=lambda m: print(m, flush=True), plots=not args.no_plots,
+            isolated=args.isolated)
     except (ReplayError, ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     print(f"fspk: replayed {args.bag} -> {out}: {result['compared']} messages compared, "
@@ -368,8 +377,7 @@ def build_parser():
                    help="seconds to wait for the expected participants (default 60)")
     r.add_argument("--allow-late-join", action="store_true",
                    help="let participants nobody expected join the running graph")
-    r.add_argument("--isolated", action="store_true",
-                   help="a private ROS_DOMAIN_ID, unseen by other nodes")
+    _domain_options(r, isolated=True)
     r.add_argument("--namespace", default="/fspk",
                    help="the aircraft's namespace: its nodes, topics, frames (default /fspk)")
     r.add_argument("--params", metavar="FILE",
@@ -390,6 +398,7 @@ def build_parser():
     nd.add_argument("--participant", help="roster name (default the kind, or the class's name)")
     nd.add_argument("--namespace", default="/fspk", help="the run's namespace (default /fspk)")
     nd.add_argument("--options", default="{}", help="the model's options as JSON")
+    _domain_options(nd, isolated=False)
     nd.set_defaults(func=cmd_node)
     bt = sub.add_parser("batch", help="N aircraft at once through the models (no ROS)")
     bt.add_argument("scenario")
@@ -478,6 +487,7 @@ def build_parser():
                     help="wait for this participant of yours to join (repeatable)")
     rp.add_argument("--join-timeout", type=float, default=60.0, metavar="S")
     rp.add_argument("--no-plots", action="store_true", help="skip the plot sheets")
+    _domain_options(rp, isolated=True)
     rp.set_defaults(func=cmd_replay)
     b = sub.add_parser("bag", help="bag tools")
     bsub = b.add_subparsers(dest="bag_command", metavar="BAGCOMMAND")
@@ -485,6 +495,30 @@ def build_parser():
     rc.add_argument("dir", help="the run's folder")
     rc.set_defaults(func=cmd_bag_recover)
     return p
+
+
+def _domain_options(parser, isolated: bool):
+    """--domain (and --isolated): which ROS domain the command's graph uses."""
+    if isolated:
+        group = parser.add_mutually_exclusive_group()
+        group.add_argument("--isolated", action="store_true",
+                           help="a private ROS_DOMAIN_ID of 30-101, unseen by other nodes "
+                                "(it prints the command that joins it)")
+    else:
+        group = parser
+    group.add_argument("--domain", type=int, metavar="N",
+                       help="this ROS_DOMAIN_ID instead of the environment's (0-101 on Linux)")
+
+
+def _use_domain(args):
+    """Apply --domain (checked) to this process's environment."""
+    import os
+    if args.domain is None:
+        return
+    if not 0 <= args.domain <= 101:
+        raise InputError(f"--domain must be 0..101 (ROS 2's domains on Linux), got "
+                         f"{args.domain}")
+    os.environ["ROS_DOMAIN_ID"] = str(args.domain)
 
 
 def main(argv=None):
@@ -495,7 +529,7 @@ def main(argv=None):
         return 2
     try:
         return args.func(args)
-    except InputError as e:
+    except (InputError, RunRefused) as e:
         print(f"fspk: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

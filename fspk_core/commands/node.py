@@ -39,12 +39,22 @@ def resolve(kind: str, participant: str | None, options: dict) -> str:
 
 
 def run_node(kind: str, participant: str, namespace: str, options: dict, log=print) -> int:
+    import json
+    import os
+    import shlex
+
     from fspk_core.runtime import ros
     from fspk_core.runtime.node_main import serve
     ros.prepare_environment(isolated=False)
+    command = shlex.join(["fspk", "node", kind, "--participant", participant, "--namespace",
+                          namespace, "--domain", str(ros.domain_id())]
+                         + (["--options", json.dumps(options)] if options else []))
+    if ":" in kind:                     # module:Class is found from the folder it ran in
+        command = f"cd {shlex.quote(os.getcwd())} && {command}"
     log(f"fspk node: {participant} ({kind}) on ROS 2 domain {ros.domain_id()}, namespace "
         f"{namespace}: waiting for a run to join")
-    node, stopped = serve(kind, participant, namespace, options, join=True, on_joined=lambda n:
+    node, stopped = serve(kind, participant, namespace, options, join=True, command=command,
+                          on_joined=lambda n:
                           log(f"fspk node: {participant} joined at frame {n.gate.first_frame}"))
     frames = len(node.computed)
     if node.error:

@@ -17,12 +17,14 @@ from fspk_core.runtime.registry import SECTIONS, plugin_class
 
 
 def apply_params_file(scn: Scenario, path: str | Path, namespace: str) -> None:
+    """The file's values applied to the scenario's plug-ins (`apply_params`)."""
     where = str(path)
     doc = read_document(Path(path), ScenarioError, "no such parameters file")
     if not isinstance(doc, dict):
         raise ScenarioError(f"{where}: a mapping of node name: {{ros__parameters: ...}}")
-    plugins = {p["name"]: p for p in plugins_of(scn)}
+    plugins = {p["name"] for p in plugins_of(scn)}
     ns = namespace.rstrip("/")
+    by_target: dict[str, dict] = {}
     for node, body in doc.items():
         if not isinstance(body, dict) or set(body) != {"ros__parameters"} or not isinstance(
                 body["ros__parameters"], dict):
@@ -32,7 +34,7 @@ def apply_params_file(scn: Scenario, path: str | Path, namespace: str) -> None:
             name = name[len(ns) + 1:]
         values = {k: v for k, v in body["ros__parameters"].items() if k != "use_sim_time"}
         if name in ("/**", "**"):
-            targets = list(plugins)
+            targets = sorted(plugins)
         elif name in plugins:
             targets = [name]
         elif name in SECTIONS or name in ("constants", "ros", "clock", "recorder"):
@@ -40,10 +42,25 @@ def apply_params_file(scn: Scenario, path: str | Path, namespace: str) -> None:
                                 f"scenario (set them there)")
         else:
             raise ScenarioError(f"{where}: {node}: no such node in this run (plug-ins: "
-                                f"{', '.join(plugins) or 'none'})")
+                                f"{', '.join(sorted(plugins)) or 'none'})")
         for target in targets:
-            p = plugins[target]
-            check_options(f"{where}: {node}.ros__parameters", values, plugin_class(p["kind"]))
-            p["options"].update(values)          # (a plug-in's own entry of the scenario)
-            if target == "pilot":                # (the pilot's: a copy)
-                scn.pilot = p["options"]
+            check_options(f"{where}: {node}.ros__parameters", values,
+                          plugin_class(next(p["kind"] for p in plugins_of(scn)
+                                            if p["name"] == target)))
+            by_target.setdefault(target, {}).update(values)
+    apply_params(scn, by_target, where)
+
+
+def apply_params(scn: Scenario, by_target: dict, where: str) -> None:
+    """Option values (plug-in name -> {option: value}) set on the scenario's plug-ins and
+    kept in `scn.params`, so that the run's record carries them (`fspk replay`)."""
+    plugins = {p["name"]: p for p in plugins_of(scn)}
+    for target, values in by_target.items():
+        if target not in plugins:
+            raise ScenarioError(f"{where}: {target}: no such plug-in in this run")
+        p = plugins[target]
+        check_options(f"{where}: {target}", values, plugin_class(p["kind"]))
+        p["options"].update(values)              # (a plug-in's own entry of the scenario)
+        if target == "pilot":                    # (the pilot's: a copy)
+            scn.pilot = p["options"]
+        scn.params.setdefault(target, {}).update(values)

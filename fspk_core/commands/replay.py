@@ -109,11 +109,11 @@ def compare(a: Recording, b: Recording, topics=None) -> dict:
 def _comparable(raw: bytes, typ: str) -> bytes:
     """The content a reproduction must match: a frame's roster version counts the joins
     and leaves of that run's graph (a replay plays its external participants from the
-    start), not the flight."""
+    start), and its run is the run's identity, not the flight."""
     if typ != TOPICS["frame"]:
         return canonical(raw, typ)
     msg = deserialize(raw, typ)
-    msg.roster_version = 0
+    msg.roster_version = msg.run = 0
     from fspk_core.recording.bag import typestore
     return bytes(typestore().serialize_cdr(msg, typ))
 
@@ -167,11 +167,14 @@ def recorded_scenario(cfg: dict, folder: Path):
                         overrides=cfg.get("overrides"),
                         folder=Path(cfg["scenario_path"]).resolve().parent)
     scn.path = cfg["scenario_path"]
+    if cfg.get("params"):                        # `fspk run --params FILE`'s values
+        from fspk_core.commands.params import apply_params
+        apply_params(scn, cfg["params"], "the recorded run_config's params")
     return scn
 
 
 def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), composed=None,
-           expect=(), join_timeout_s=60.0, log=print, plots=True):
+           expect=(), join_timeout_s=60.0, log=print, plots=True, isolated=False):
     """Fly a recorded run again (inputs) or with `sections` played, with `expect`ed
     participants of the user's beside them; returns (status, summary, comparison with the
     recording)."""
@@ -209,7 +212,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
                               else composed, fixed_point=cfg["fixed_point"],
                               policy=cfg["policy"], deadline_s=cfg["deadline_s"], replay=plan,
                               expect=expect, join_timeout_s=join_timeout_s, log=log,
-                              plots=plots, namespace=rec.namespace)
+                              plots=plots, namespace=rec.namespace, isolated=isolated)
     result = compare(rec, load_recording(out))
     summary["replay"] = {"of": str(bag_dir), "played": played, **result}
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str) + "\n")

@@ -15,6 +15,8 @@ import shlex
 import textwrap
 from pathlib import Path
 
+from fspk_core.contract.protocol import DEFAULT_DEADLINE_S
+
 STYLE = """
 body{font:14px/1.45 system-ui,sans-serif;margin:2em auto;max-width:70em;color:#222;padding:0 1em}
 h1{font-size:1.5em;margin-bottom:.2em} h2{font-size:1.15em;margin-top:1.6em;
@@ -78,33 +80,60 @@ def bound(ch: dict) -> str:
     return " and ".join(parts)
 
 
-def verdict(passed: bool) -> str:
+def verdict(passed: bool, not_reached: bool = False) -> str:
+    if not_reached:
+        return '<span class="muted">not reached</span>'
     return '<span class="pass">PASS</span>' if passed else '<span class="fail">FAIL</span>'
 
 
 def checks_table(checks: list[dict]) -> str:
     return table(["check", "metric", "value", "bound", ""],
                  [[esc(c["name"]), f"<code>{esc(c['metric'])}</code>", shown(c["value"]),
-                   esc(bound(c)), verdict(c["passed"])] for c in checks])
+                   esc(bound(c)), verdict(c["passed"], c.get("not_reached", False))]
+                  for c in checks])
 
 
 # --- a run --------------------------------------------------------------------------------
 
 def reproduce_commands(config: dict, run_dir: Path) -> list[str]:
-    """The command that flies the run again, and the one that replays it exactly."""
+    """The command that flies the run again (every option that changes the flight or its
+    graph), and the one that replays it exactly."""
     cmd = ["fspk", "run", config["scenario_path"], "--seed", str(config["seed"]),
            "--duration", f"{config['duration_s']:g}"]
     for key, value in (config.get("overrides") or {}).items():
         cmd += ["--set", f"{key}={value!r}"]
+    if config.get("params_file"):
+        cmd += ["--params", config["params_file"]]
     if config.get("composed"):
         cmd.append("--composed")
     if config.get("fixed_point"):
         cmd.append("--fixed-point")
+    if config.get("rate"):
+        cmd += ["--rate", f"{config['rate']:g}"]
+    if config.get("policy", "abort") != "abort":
+        cmd += ["--policy", config["policy"]]
+    if config.get("deadline_s") not in (None, DEFAULT_DEADLINE_S):
+        cmd += ["--deadline", f"{config['deadline_s']:g}"]
     if config.get("namespace", "/fspk") != "/fspk":
         cmd += ["--namespace", config["namespace"]]
+    if config.get("isolated"):
+        cmd.append("--isolated")
     for name in config.get("expect", ()):
         cmd += ["--expect", name]
     return [shlex.join(cmd), shlex.join(["fspk", "replay", str(run_dir), "--inputs"])]
+
+
+def joined_rows(events: list[dict]) -> list[list[str]]:
+    """Each participant that joined the run from outside, with the command that starts it
+    (what it told the clock when it joined)."""
+    rows = []
+    for ev in events:
+        if ev["source"] == "clock" and ev["kind"] == "join":
+            d = ev["detail"] if isinstance(ev["detail"], dict) else json.loads(ev["detail"])
+            rows.append([esc(d.get("participant", "?")), esc(", ".join(d.get("provides", ()))),
+                         f"<code>{esc(d.get('command') or 'started by hand (it gave none)')}"
+                         f"</code>"])
+    return rows
 
 
 def timeline_svg(events: list[dict], first_run_frame: int, dt: float, duration_s: float) -> str:
@@ -159,7 +188,15 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
             f'<p class="verdict {"ok" if ok else "notok"}">'
             f'{"Every check passed" if ok else esc(summary["reason"])}</p>',
             "<h2>Reproduce</h2><p>Fly it again, or replay this recording exactly:</p>",
-            "".join(f"<pre>{esc(c)}</pre>" for c in cmds),
+            "".join(f"<pre>{esc(c)}</pre>" for c in cmds)]
+    joined = joined_rows(events)
+    if joined:
+        body += ["<p>Participants that joined from outside (start each as shown, then the "
+                 "first command):</p>", table(["participant", "provides", "started by"],
+                                              joined)]
+    params = [f"{name}.{k} = {v!r}" for name, values in (config.get("params") or {}).items()
+              for k, v in values.items()]
+    body += [
             "<h2>Run</h2>",
             table(None, [[k, v] for k, v in [
                 ("simulated", f"{summary['simulated_s']:.1f} s in {summary['run_frames']} "
@@ -169,6 +206,7 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
                     if summary.get("real_time_factor") else "")),
                 ("overruns, restarts", f"{summary['overruns']}, {summary['restarts'] or 0}"),
                 ("crash", esc(summary.get("crash") or "none")),
+                ("--params", esc("; ".join(params) or "none")),
                 ("bag", f"<code>{esc(run_dir / 'run.mcap')}</code>")]])]
     if tr:
         body += ["<h2>Trim</h2>", table(["quantity", "value"], [
@@ -198,7 +236,9 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
     body += ["<h2>Plots</h2>"] + [f"<h3>{esc(p.stem)}</h3>{img_tag(p, p.stem)}"
                                   for p in sheets]
     if not sheets:
-        body.append("<p>No plot sheets (run with plots).</p>")
+        body.append("<p>No plot sheets: no RUN frame was flown.</p>" if not
+                    summary["run_frames"] else "<p>No plot sheets (flown with --no-plots; "
+                                               "<code>fspk report DIR</code> draws them).</p>")
     path = run_dir / "report.html"
     path.write_text(page(f"fspk — {summary['scenario']}", "".join(body)))
     return path

@@ -16,6 +16,7 @@ from fspk_core.runtime import ros
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.runtime.topics import DEFAULT_NAMESPACE
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
+from fspk_core.contract.presence import RunRefused
 from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
@@ -123,6 +124,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     validate(scn)
     expected = expected_participants(scn, expect, replay)
     nodes = plan(scn, replay)
+    made_out = not out.exists()
     out.mkdir(parents=True, exist_ok=True)
     bag_dir = out / BAG_NAME
     if bag_dir.exists():
@@ -130,7 +132,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     launcher = Launcher(nodes, ClockConfig(), namespace=namespace, composed=composed,
                         log_dir=str(out / "logs"),
                         in_process=replay.players() if replay is not None else (),
-                        isolated=isolated)
+                        isolated=isolated, title=scn.path)
     specs = launcher.participant_specs()
     gated, foreign = recorded_topics(specs)
     box = {}
@@ -139,9 +141,13 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
               "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
               "fixed_point": fixed_point, "rate": rate, "policy": policy,
               "deadline_s": deadline_s, "expect": sorted(expected), "namespace": namespace,
-              "import_paths": import_paths(), "overrides": scn.overrides}
+              "import_paths": import_paths(), "overrides": scn.overrides,
+              "params": scn.params, "run_id": launcher.run_id, "isolated": isolated,
+              "plugins": {p["name"]: {"kind": p["kind"], "options": p["options"]}
+                          for p in plugins_of(scn)}}
 
     def make_recorder(ns, ctx):
+        config["domain"] = ros.domain_id()       # (an isolated run's, drawn by now)
         box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
                                   flush_every=max(1, int(round(1.0 / scn.dt))),
                                   extra=tuple(foreign),
@@ -163,12 +169,20 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     if missing:
         log(f"fspk: sections not built yet, flying without them: {', '.join(missing)}")
     def started(launcher_):
-        log(f"  ROS 2 domain {ros.domain_id()}, namespace {launcher_.ns}"
+        log(f"  ROS 2 domain {ros.domain_id()}, namespace {launcher_.ns}, run "
+            f"{launcher_.run_id:08x}"
             + (f"; waiting for {', '.join(sorted(expected))} to join" if expected else ""))
+        if isolated or expected:
+            log(f"  join it: {join_command(launcher_.ns, ros.domain_id(), expected)}")
     launcher.on_start = started
     t0 = time.monotonic()
     try:
-        result = launcher.run()
+        try:
+            result = launcher.run()
+        except RunRefused:          # nothing of the run started: leave nothing behind
+            if made_out and not any(p.is_file() for p in out.rglob("*")):
+                shutil.rmtree(out)
+            raise
         if "rec" in box and box["rec"].bag:
             box["rec"].bag.write_string(f"{launcher.ns}/run_result", box["rec"].last_t_ns,
                                         json.dumps(asdict(result), default=_json))
@@ -182,6 +196,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     series, events = load_series(out, namespace)
     summary = summarize(scn, result, series, events, wall, fixed_point, composed)
     summary["namespace"] = namespace
+    summary["run_id"] = f"{launcher.run_id:08x}"
     if plots and result.first_run_frame is not None and "frame" in series:
         from fspk_core.commands.plots import write_plots
         paths = write_plots(series, events, out / "plots", scn.name, scn.dt,
@@ -190,8 +205,23 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     from fspk_core.commands.report import write_run_report
     summary["report"] = str(write_run_report(out, summary, config))
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
-    status = 0 if summary["ok"] else 1
+    status = exit_status(summary, result)
     return status, summary
+
+
+def exit_status(summary: dict, result) -> int:
+    """0 a run that passed, 1 one that failed; 128 + the signal for an interrupted one (130
+    SIGINT, 143 SIGTERM), as a shell reports a command a signal ended."""
+    if result.interrupted:
+        return 128 + result.interrupted
+    return 0 if summary["ok"] else 1
+
+
+def join_command(namespace: str, domain: int, expected=()) -> str:
+    """The command that joins a run from another shell (its domain and namespace)."""
+    who = next(iter(sorted(expected)), "NAME")
+    return (f"fspk node --domain {domain} --namespace {namespace} --participant {who} "
+            f"module:Class")
 
 
 def summary_from_bag(run_dir: Path):
@@ -252,9 +282,11 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
     checks = []
     for ch in scn.checks:
         value = m.get(ch.metric)
+        # an interrupted run did not fly to what the metric measures: not reached, not FAIL
         checks.append({"name": ch.name, "metric": ch.metric, "value": value,
                        "min": ch.min, "max": ch.max, "equals": ch.equals,
-                       "passed": ch.judge(value)})
+                       "passed": ch.judge(value),
+                       "not_reached": bool(result.interrupted) and value is None})
     trim = {}
     if "airframe/trim" in series and result.first_run_frame is not None:
         tr = series["airframe/trim"]
@@ -285,4 +317,5 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
             "frame_start_jitter_s": _jitter(result.lateness_s),
             "events": events, "metrics": m, "checks": checks, "final_state": final,
             "culprit": result.culprit, "crash": result.crash,
+            "interrupted": result.interrupted, "foreign_messages": result.foreign,
             "limits": [e for e in events if e["kind"] == "limit"]}

@@ -124,6 +124,8 @@ class Scenario:
     site: dict = field(default_factory=dict)     # overrides of config/ros.yaml's site
     overrides: dict = field(default_factory=dict)   # `--set KEY=VALUE` applied to the file
     loading: dict = field(default_factory=dict)     # weight and CG (fspk_core.data.aircraft)
+    # `--params FILE` applied to the plug-ins: plug-in name -> the option values it set
+    params: dict = field(default_factory=dict)
 
     @property
     def run_frames(self) -> int:

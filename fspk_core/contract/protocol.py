@@ -19,6 +19,7 @@ MAX_WINDOW = 2
 DEFAULT_WINDOW = 2   # frames the clock runs ahead of the slowest participant by default
 MODE_LOOKBACK = 2
 READY = 2**64 - 1  # Done.frame value that announces "all my inputs are matched"
+DEFAULT_DEADLINE_S = 5.0  # wall-clock time a frame may take before it is late (fspk run)
 
 
 class ProtocolError(ValueError):

@@ -17,7 +17,8 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from fspk_core.runtime import ros
 from fspk_core.recording.bag import BagWriter, topic_types
-from fspk_core.runtime.cdr import Ticks, done, frame_of
+from fspk_core.runtime.cdr import Ticks, codec, done, frame_of, run_of
+from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
 from fspk_core.runtime.topics import (TOPICS, clock_topic, full, reader_profile_of, scoped,
                                       topic_frame, topic_type)
@@ -53,6 +54,10 @@ class RecorderNode(Node):
         self.ns = namespace
         self.spec = recorder_spec(gated)
         self.gate = InputGate(self.spec.inputs)
+        self.runs = RunFilter(self)       # another run's frames, Done and rosters: not recorded
+        self._done_topic = full(namespace, "done")
+        self._run_codecs = {full(namespace, t): codec(TOPICS[t]) for t in ("done", "roster",
+                                                                          "constants")}
         self.order = [i.topic for i in self.spec.inputs]
         self.bag = BagWriter(bag_path, namespace) if bag_path else None
         self.frames: dict[tuple[str, int], bytes] = {}
@@ -99,6 +104,8 @@ class RecorderNode(Node):
     def _on_roster(self, msg):
         """A joined participant's per-frame topics are recorded from its first frame; a
         participant that left is not waited for."""
+        if not self.runs.adopt(msg.run):
+            return
         self.roster_version = max(self.roster_version, int(msg.version))
         if msg.end:
             return
@@ -182,9 +189,12 @@ class RecorderNode(Node):
 
     def _send_done(self, k: int):
         self._done_pub.publish(done(k, PARTICIPANT, stamp_ns=self.last_t_ns,
-                                    frame_id=topic_frame(self.ns, "done")))
+                                    frame_id=topic_frame(self.ns, "done"),
+                                    run=self.runs.run or 0))
 
     def _on_gated(self, topic: str | None, raw: bytes | None):
+        if topic == "frame" and not self.runs.mine(run_of(raw), "frame"):
+            return
         if topic is not None:
             self.gate.put(topic, frame_of(raw), raw)
         while self.gate.ready(self.next_k) and self._roster_current(self.next_k):
@@ -224,6 +234,11 @@ class RecorderNode(Node):
             self.frames[(topic, stamp)] = bytes(raw)
 
     def _on_ungated(self, topic: str, raw: bytes):
+        if topic in self._run_codecs:
+            run = (run_of(raw) if topic == self._done_topic
+                   else self._run_codecs[topic].values(raw)["run"])
+            if not self.runs.mine(run, topic):
+                return
         if topic == self._events_topic:
             self.latest_event = raw
         if self.bag:

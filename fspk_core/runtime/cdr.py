@@ -31,7 +31,7 @@ _ARRAY = re.compile(r"^(.+)\[(\d+)\]$")
 _SEQUENCE = re.compile(r"^sequence<([^,>]+)(?:, \d+)?>$")
 
 
-_STAMP_KEYS = ("header.stamp.sec", "header.stamp.nanosec", "header.frame_id", "frame")
+_STAMP_KEYS = ("header.stamp.sec", "header.stamp.nanosec", "header.frame_id", "frame", "run")
 # How `Codec.plain` converts a field (compared by identity)
 _SCALAR, _ARRAY_FIELD, _LEAVES, _STRINGS = "scalar", "array", "leaves", "strings"
 _CASTS = {"f": float, "b": bool, "i": int, "u": int}
@@ -81,6 +81,17 @@ def frame_of(raw: bytes) -> int:
     return frame
 
 
+def run_of(raw: bytes) -> int:
+    """The `run` field of a serialized Frame or Done (header, uint64 frame, uint32 run),
+    read without decoding the rest."""
+    try:
+        (length,) = struct.unpack_from("<I", raw, 4 + 8)
+        (run,) = struct.unpack_from("<I", raw, 4 + _align(8 + 4 + length, 8) + 8)
+    except struct.error as e:
+        raise CodecError(f"unreadable message ({e})") from None
+    return run
+
+
 def _flatten(type_name: str, prefix: str = ""):
     """(dotted name, base type, None | array length | -1 for a sequence) of every leaf of a
     message, nested messages expanded in order."""
@@ -124,7 +135,7 @@ class Codec:
         # message (sensor_msgs' vectors) as one array of its fields.
         self.kinds = {}                          # field -> (dtype or "string", array?, leaves)
         for name, typ, length in items:
-            if name == "frame" or name.startswith("header."):
+            if name in ("frame", "run") or name.startswith("header."):
                 continue
             top = name.split(".")[0]
             dtype = "string" if typ == "string" else np.dtype("<" + PRIMITIVES[typ])
@@ -218,12 +229,14 @@ class Codec:
         return Fields(self.values(raw), self.kinds)
 
     # ---- encoding -------------------------------------------------------------------
-    def plain(self, frame: int, stamp_ns: int, values: dict, frame_id: str = "") -> dict:
+    def plain(self, frame: int, stamp_ns: int, values: dict, frame_id: str = "",
+              run: int = 0) -> dict:
         """A model's output (batch convention, element 0 taken) as plain Python values,
-        every field present; fields the model leaves out keep their zero value."""
+        every field present; fields the model leaves out keep their zero value. `run`: the
+        run's identity, for the messages that carry one (Frame, Done)."""
         out = dict(self.defaults)
         sec, nanosec = divmod(int(stamp_ns), 1_000_000_000)
-        for key, v in zip(_STAMP_KEYS, (sec, nanosec, frame_id, int(frame))):
+        for key, v in zip(_STAMP_KEYS, (sec, nanosec, frame_id, int(frame), int(run))):
             if key in out:
                 out[key] = v
         plans = self._plans
@@ -373,12 +386,13 @@ class Ticks:
 
 
 def done(frame: int, participant: str, compute_s: float = 0.0, overflows: int = 0,
-         error: str = "", end: str = "", *, stamp_ns: int = 0, frame_id: str = "") -> bytes:
-    """A participant's Done of a frame (DESIGN §2), encoded."""
+         error: str = "", end: str = "", *, stamp_ns: int = 0, frame_id: str = "",
+         run: int = 0) -> bytes:
+    """A participant's Done of a frame (DESIGN §2) in run `run`, encoded."""
     c = codec("fspk_msgs/msg/Done")
     return c.encode(c.plain(frame, stamp_ns, {"participant": participant,
                                               "compute_s": compute_s, "overflows": overflows,
-                                              "error": error, "end": end}, frame_id))
+                                              "error": error, "end": end}, frame_id, run))
 
 
 def _zero(typ: str):

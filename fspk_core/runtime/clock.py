@@ -21,7 +21,7 @@ from rosgraph_msgs.msg import Clock
 
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
-from fspk_core.contract.protocol import (DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
+from fspk_core.contract.protocol import (DEFAULT_DEADLINE_S, DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
                        READY, ProtocolError, valid_participant)
 from fspk_core.runtime.topics import clock_topic, full, scoped, topic_frame
 
@@ -37,7 +37,7 @@ class ClockConfig:
     run_frames: int | None = None  # RUN frames to fly, None = until STOP
     window: int = DEFAULT_WINDOW
     rate: float = 0.0             # 0 as fast as possible, 1 real time, F a factor
-    deadline_s: float = 5.0       # wall-clock time a frame may take before it is late (as fspk run)
+    deadline_s: float = DEFAULT_DEADLINE_S   # wall-clock time a frame may take before it is late
     policy: str = "abort"         # "abort" ends the run when a participant is late; "hold"
     fixed_point: bool = False
     start_timeout_s: float = 60.0
@@ -48,6 +48,7 @@ class ClockConfig:
     expected: dict[str, list[str] | None] = field(default_factory=dict)
     join_timeout_s: float = 60.0
     allow_join: bool = False
+    run_id: int = 1               # the run's identity (contract.presence.new_run_id)
 
     def check(self):
         if not (self.dt > 0 and self.dt <= 1.0):
@@ -66,6 +67,8 @@ class ClockConfig:
                                 f"already on the roster (names must be unique)")
         if self.run_frames is not None and self.run_frames < 0:
             raise ProtocolError(f"clock: run_frames must be >= 0, got {self.run_frames}")
+        if not 0 < self.run_id < 2**32:
+            raise ProtocolError(f"clock: run_id must be a non-zero uint32, got {self.run_id}")
         if not self.join_timeout_s > 0:
             raise ProtocolError(f"clock: join timeout must be > 0 s, got {self.join_timeout_s}")
 
@@ -84,6 +87,8 @@ class RunResult:
     crash: str = ""               # the crash that ended the flight (Done.end), if any
     lateness_s: list[float] = field(default_factory=list)
     wall_s: float = 0.0
+    interrupted: int = 0          # the signal (SIGINT, SIGTERM) that ended the run, if one did
+    foreign: dict[str, int] = field(default_factory=dict)  # messages of other runs ignored
 
 
 class ClockNode(Node):
@@ -95,6 +100,8 @@ class ClockNode(Node):
         from fspk_msgs.srv import ClockControl, JoinRoster
         self.cfg = config
         self.ns = namespace
+        self.run_id = config.run_id
+        self.interrupted = 0
         self.dt_ns = int(round(config.dt * 1e9))
         self.roster = {name: list(p) for name, p in config.roster.items()}
         self.joined_at = {name: 0 for name in self.roster}
@@ -116,6 +123,7 @@ class ClockNode(Node):
         self.end_frame: int | None = None      # a participant ended the flight (a crash)
         self._end_culprit = ""
         self.published_at: dict[int, float] = {}
+        self._t_ns_of: dict[int, int] = {}     # simulated time of the frames in flight
         self.result = RunResult()
         self.finished = False
         self.trim: dict[int, bool] = {}
@@ -167,6 +175,9 @@ class ClockNode(Node):
     def _on_done(self, raw):
         msg = self._done_codec.values(raw)
         name = msg["participant"]
+        if msg["run"] != self.run_id:
+            self._foreign("done", msg["run"], name)
+            return
         if name not in self.roster:
             return
         if msg["error"]:
@@ -200,6 +211,9 @@ class ClockNode(Node):
 
     def _on_checkpoint(self, msg):
         name = msg.participant
+        if msg.run != self.run_id:
+            self._foreign("checkpoint", msg.run, name)
+            return
         if name in self.checkpoints:
             self.checkpoints[name][int(msg.frame)] = bytes(msg.state)
             self._prune_checkpoints(name)
@@ -214,6 +228,27 @@ class ClockNode(Node):
         if base is not None:
             for f in [f for f in self.checkpoints[name] if f < base]:
                 del self.checkpoints[name][f]
+
+    def _foreign(self, topic: str, run: int, participant: str = ""):
+        """A message of another run on this run's topic: counted, named once, never used."""
+        key = f"{run:08x}"
+        first = key not in self.result.foreign
+        self.result.foreign[key] = self.result.foreign.get(key, 0) + 1
+        if first:
+            text = (f"{full(self.ns, topic)}: a message of another run ({key}"
+                    + (f", participant {participant!r}" if participant else "")
+                    + f") on this run's namespace ({self.run_id:08x}); it and any more of "
+                      f"that run's are ignored")
+            self.get_logger().warning(text)
+            self._diagnose(DiagnosticStatus.WARN, text, [participant] if participant else [])
+
+    def interrupt(self, signum: int):
+        """A signal (SIGINT, SIGTERM): no frame is ticked after this; the run ends once the
+        frames already ticked are done, or after 1 s whatever they do. Safe in a signal
+        handler (it only sets state; the clock's own callbacks act on it)."""
+        if not self.interrupted:
+            self.interrupted = signum
+            self._interrupt_wall = time.monotonic()
 
     def _on_trim(self, msg):
         self.trim[int(msg.frame)] = bool(msg.converged)
@@ -250,6 +285,11 @@ class ClockNode(Node):
 
     def _on_join(self, req, resp):
         name = req.participant
+        if req.run and req.run != self.run_id:
+            # another run's participant (a service request reaches every server of the name)
+            resp.ok, resp.message = False, (f"{name!r} asks to join run {req.run:08x}; this "
+                                            f"clock flies run {self.run_id:08x}")
+            return resp
         if req.rejoin:
             self._rejoin(name, resp)
         elif req.join:
@@ -269,7 +309,7 @@ class ClockNode(Node):
             resp.ok, resp.message, resp.frame = True, f"{name} joins at frame {first}", first
             late = "" if name in self.cfg.expected else " (not expected: late joins allowed)"
             self._announce_join("join", name, resp.message + late, DiagnosticStatus.OK,
-                                provides=list(req.provides))
+                                provides=list(req.provides), command=req.command)
         else:
             if name not in self.roster:
                 resp.ok, resp.message = False, f"{name!r} is not on the roster"
@@ -353,6 +393,9 @@ class ClockNode(Node):
         the next pacing instant (or a short idle interval)."""
         wait = 0.05
         while not self.finished:
+            if self.interrupted:
+                self._end_interrupted()
+                break
             if self.next_k == 0 and not self._expected_joined():
                 break
             if self.ready != set(self.roster):
@@ -392,6 +435,18 @@ class ClockNode(Node):
             self.next_k += 1
         self._check_deadline()
         return wait
+
+    def _end_interrupted(self):
+        """After a signal: finish once every frame ticked is done, or 1 s after the signal."""
+        completed = min(self.done_upto.values()) if self.done_upto else -1
+        self.result.frames = completed + 1
+        waited = time.monotonic() - self._interrupt_wall
+        if completed >= self.next_k - 1 or waited > 1.0 or self.ready != set(self.roster):
+            name = {2: "SIGINT", 15: "SIGTERM"}.get(self.interrupted, f"signal {self.interrupted}")
+            t = self._t_ns_of.get(completed, 0) * 1e-9
+            self.result.interrupted = self.interrupted
+            self._finish(False, f"interrupted at frame {completed + 1} (t = {t:.2f} s) by "
+                                f"{name}", "")
 
     def _expected_joined(self) -> bool:
         """Before frame 0: have all expected participants joined? Says whom it waits for
@@ -481,7 +536,7 @@ class ClockNode(Node):
                                          "fixed_point": self.cfg.fixed_point,
                                          "run_frame": self.run_frame if mode == MODE_RUN else 0,
                                          "roster_version": self.roster_version},
-                               self._world))
+                               self._world, self.run_id))
         if mode == MODE_RUN:
             self.run_frame += 1
             self.result.run_frames = self.run_frame
@@ -489,6 +544,8 @@ class ClockNode(Node):
                 self._final_k = k
         self.published_at[k] = time.monotonic()
         self.published_at.pop(k - 64, None)
+        self._t_ns_of[k] = t_ns
+        self._t_ns_of.pop(k - 64, None)
         self.frame_pub.publish(raw)
         clock = Clock()
         clock.clock.sec, clock.clock.nanosec = divmod(t_ns, 1_000_000_000)
@@ -500,7 +557,7 @@ class ClockNode(Node):
         msg = self._roster_cls()
         self._stamp(msg.header)
         msg.version, msg.end, msg.reason = self.roster_version, bool(end), end
-        msg.frame = first_frame
+        msg.frame, msg.run = first_frame, self.run_id
         msg.participants = list(self.roster)
         msg.provides = [",".join(p) for p in self.roster.values()]
         msg.checkpoint = self.cfg.policy == "hold"

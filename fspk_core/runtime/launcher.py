@@ -10,8 +10,10 @@ import signal
 import time
 from dataclasses import dataclass, field
 
+from fspk_core.contract.presence import RUN_ID_ENV, RunRefused, new_run_id
 from fspk_core.runtime import node_server, ros
 from fspk_core.runtime.clock import ClockConfig, ClockNode, RunResult
+from fspk_core.runtime.presence import PresenceNode
 from fspk_core.contract.protocol import ParticipantSpec, check_acyclic, same_frame_producers
 from fspk_core.runtime.registry import child_pythonpath, factory, participant_spec
 
@@ -39,7 +41,7 @@ class Launcher:
     def __init__(self, nodes: list[NodeSpec], clock: ClockConfig, *, namespace: str = "/fspk",
                  composed: bool = False, in_process: list[InProcess] = (),
                  watchers=(), log_dir: str | None = None, on_start=None, restarts: int = 3,
-                 isolated: bool = False):
+                 isolated: bool = False, run_id: int | None = None, title: str = ""):
         self.nodes = list(nodes)
         self.clock_cfg = clock
         self.ns = namespace
@@ -50,8 +52,10 @@ class Launcher:
         self.on_start = on_start       # called with the launcher once the clock exists
         self.procs: dict[str, node_server.ForkedNode] = {}
         self.restarts = restarts       # policy hold: restarts of a died process, each
-        self._stop = False
+        self._stop = 0                 # a signal that came before the clock existed
         self.isolated = isolated       # a private domain (tests, benchmarks), DESIGN §8
+        self.run_id = run_id or new_run_id()
+        self.title = title             # what the run flies, in its beacon (the scenario)
         self.clock: ClockNode | None = None
         self.context = None
         self.executor = None
@@ -69,14 +73,13 @@ class Launcher:
         specs = self.participant_specs()
         self.clock_cfg.roster = {s.name: list(s.outputs) + list(s.lagged_outputs) for s in specs}
         self.clock_cfg.depends = same_frame_producers(specs)
-        ros.prepare_environment(self.isolated)
-        import rclpy
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context,
-                   signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+        self.clock_cfg.run_id = self.run_id
+        # every node of the run, in this process and in its children, takes the run's
+        # identity from here (fspk_core.runtime.section)
+        os.environ[RUN_ID_ENV] = str(self.run_id)
         old = {s: signal.signal(s, self._on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
         try:
-            self.executor = ros.make_executor(self.context)
+            presence = self._claim()
             if self.composed:
                 for n in self.nodes:
                     self._add(factory(n.kind)(self.ns, n.participant, n.options, self.context))
@@ -89,13 +92,42 @@ class Launcher:
                 self._add(make(self.ns, self.context))
             self.clock = ClockNode(self.clock_cfg, namespace=self.ns, context=self.context)
             self._add(self.clock)
+            presence.clock = self.clock
+            if self._stop:
+                self.clock.interrupt(self._stop)
             if self.on_start:
                 self.on_start(self)
             return self._loop()
         finally:
             self._teardown()
+            os.environ.pop(RUN_ID_ENV, None)
             for s, h in old.items():
                 signal.signal(s, h)
+
+    # an isolated run whose private domain another clock holds draws again, this often
+    ISOLATED_DRAWS = 5
+
+    def _claim(self) -> PresenceNode:
+        """One graph a namespace (contract.presence): the run's context and executor, and
+        its claim settled before anything of it exists; raises RunRefused naming the clock
+        that holds the namespace (an isolated run draws another private domain first)."""
+        import rclpy
+        for draw in range(self.ISOLATED_DRAWS if self.isolated else 1):
+            ros.prepare_environment(self.isolated)
+            self.context = rclpy.Context()
+            rclpy.init(context=self.context,
+                       signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
+            self.executor = ros.make_executor(self.context)
+            presence = PresenceNode(self.run_id, self.ns, self.title, context=self.context)
+            self._add(presence)
+            try:
+                presence.settle(self.executor)
+                return presence
+            except RunRefused:
+                if draw + 1 == (self.ISOLATED_DRAWS if self.isolated else 1):
+                    raise
+                self._teardown()
+                self._local_nodes, self.context, self.executor = [], None, None
 
     def _add(self, node):
         self._local_nodes.append(node)
@@ -112,15 +144,22 @@ class Launcher:
         self.procs[n.participant] = node_server.start(argv, env, log, append=rejoin)
 
     def _on_signal(self, signum, _frame):
-        self._stop = True
+        """The first SIGINT/SIGTERM ends the run at the next frame boundary (the clock ticks
+        no more frames; every node stops, the bag is closed); a second ends the process at
+        once, its nodes with it, leaving a bag that `fspk bag recover` mends."""
+        if self._stop or (self.clock is not None and self.clock.interrupted):
+            for proc in self.procs.values():
+                proc.kill()
+            os._exit(128 + signum)
+        if self.clock is not None:
+            self.clock.interrupt(signum)
+        else:
+            self._stop = signum
 
     def _loop(self) -> RunResult:
         clock = self.clock
         clock.poll()
         while not clock.finished:
-            if self._stop:
-                clock._finish(False, "interrupted (signal)", "")
-                break
             self.executor.spin_until_future_complete(clock.finished_future, timeout_sec=0.2)
             self._check_children()
         # Let what is already on its way (last diagnostics, events) reach local nodes.

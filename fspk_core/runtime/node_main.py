@@ -58,7 +58,7 @@ def _watchdog(stop: list, parent: int | None):
 
 
 def serve(kind: str, participant: str, namespace: str, options: dict, *, join=False,
-          rejoin=False, on_joined=None, parent: int | None = None):
+          rejoin=False, on_joined=None, parent: int | None = None, command: str = ""):
     """Make the node and spin it until SIGTERM/SIGINT or the clock's end of the run;
     returns (the node, whether a signal stopped it). on_joined(node) is called once the
     node is on the roster (join)."""
@@ -73,7 +73,7 @@ def serve(kind: str, participant: str, namespace: str, options: dict, *, join=Fa
     _watchdog(stop, parent)
     node = factory(kind)(namespace, participant, options, None)
     if join:
-        node.join()
+        node.join(command)
     if rejoin:
         node.rejoin()
     executor = ros.make_executor()

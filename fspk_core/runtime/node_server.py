@@ -67,7 +67,10 @@ class _Server:
     def __init__(self, env: dict):
         self.proc = subprocess.Popen(
             [sys.executable, "-m", "fspk_core.runtime.node_server"], stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE, env=dict(env, OPENBLAS_NUM_THREADS="1"))
+            stdout=subprocess.PIPE, env=dict(env, OPENBLAS_NUM_THREADS="1"),
+            # a session of its own: a terminal's Ctrl-C (SIGINT to the foreground process
+            # group) reaches the launcher alone, which ends the run and then its nodes
+            start_new_session=True)
         self.fd = self.proc.stdout.fileno()
         os.set_blocking(self.fd, False)
         self.buffer = b""
@@ -168,6 +171,8 @@ def _child(request: dict) -> int:
 
 def serve():
     """The server's loop: preload, then fork a node per request and report every exit."""
+    # the launcher ends its nodes (SIGTERM); an interrupt is the launcher's to handle
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     import fspk_core.runtime.node_preload  # noqa: F401  (numpy, rclpy, the sections)
     from fspk_core.runtime import node_main
     node_main.die_with_parent()

@@ -6,7 +6,8 @@ from __future__ import annotations
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.runtime.cdr import done, frame_of
+from fspk_core.runtime.cdr import done, frame_of, run_of
+from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
 from fspk_core.runtime.topics import TOPICS, full, topic_frame
 
@@ -27,6 +28,7 @@ class PlayerNode(Node):
         self.recorded = recorded
         self.lagged = set(lagged)
         self.gate = InputGate((InputSpec("frame", "frame", 0),))
+        self.runs = RunFilter(self)
         self.next_k = 0
         self.pubs = {t: self.create_publisher(ros.msg_class(TOPICS[t]), full(namespace, t),
                                               ros.DATA_QOS) for t in recorded}
@@ -46,9 +48,11 @@ class PlayerNode(Node):
             topic, stamp = self.missing[0]
             error = f"{self.participant}: the recording has no {topic} stamped {stamp}"
         self._done.publish(done(k, self.participant, error=error,
-                                frame_id=topic_frame(self.ns, "done")))
+                                frame_id=topic_frame(self.ns, "done"), run=self.runs.run or 0))
 
     def _on_frame(self, raw):
+        if not self.runs.mine(run_of(raw), "frame"):
+            return
         self.gate.put("frame", frame_of(raw), raw)
         while self.gate.ready(self.next_k):
             k = self.next_k

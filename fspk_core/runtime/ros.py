@@ -78,15 +78,18 @@ def msg_class(type_name: str):
     return getattr(importlib.import_module(f"{pkg}.{kind}"), name)
 
 
-_DOMAINS = itertools.count(random.SystemRandom().randint(0, 90))
-PRIVATE_DOMAINS = (110, 200)   # FSPK_PRIVATE_DOMAINS=LO-HI narrows it (parallel test workers)
+_DOMAINS = itertools.count(random.SystemRandom().randint(0, 71))
+# ROS 2 recommends 0-101 on Linux (higher domains' ports reach the ephemeral range); 0-29
+# are left to users' own choices, the rest are fspk's private ones
+PRIVATE_DOMAINS = (30, 101)   # FSPK_PRIVATE_DOMAINS=LO-HI narrows it (parallel test workers)
 
 
 def private_domain() -> int:
-    """A ROS_DOMAIN_ID of its own for an isolated run: the next of 110..200 in turn (from a
-    random start), away from the default 0, so no two of 91 runs in one process share a
-    domain and a writer an earlier run left behind cannot feed a later one. Processes that
-    isolate runs side by side give each its own part of the range."""
+    """A ROS_DOMAIN_ID of its own for an isolated run: the next of 30..101 in turn (from a
+    random start), away from the default 0, so no two of 72 runs in one process share a
+    domain. Another user's isolated run may draw the same one: its clock's beacon then
+    refuses this run, which draws again (runtime/launcher.py). Processes that isolate runs
+    side by side give each its own part of the range."""
     lo, hi = PRIVATE_DOMAINS
     if os.environ.get("FSPK_PRIVATE_DOMAINS"):
         lo, hi = (int(v) for v in os.environ["FSPK_PRIVATE_DOMAINS"].split("-"))

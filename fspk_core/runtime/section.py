@@ -20,7 +20,8 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.runtime.cdr import CodecError, Ticks, codec, done, frame_of
+from fspk_core.runtime.cdr import CodecError, Ticks, codec, done, frame_of, run_of
+from fspk_core.runtime.presence import RunFilter
 from fspk_core.numerics.fixed_point import FieldQuantizer
 from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, drain,
                                       non_finite)
@@ -47,6 +48,8 @@ class SectionNode(Node):
                          **ros.node_options(namespace))
         ros.clock_from_frames(self)      # the node's clock: its frame ticks' time
         self.ns = namespace
+        self.runs = RunFilter(self)       # the run it belongs to; others' messages ignored
+        self._constants_of: dict[int, object] = {}   # constants heard before its run is known
         self.model_cls = model_cls
         self.model = model
         self._build = build
@@ -108,6 +111,7 @@ class SectionNode(Node):
             self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
                                 lambda req, resp, s=svc: self._on_service(s, req, resp))
         self.joining = False
+        self.join_command = ""        # how this participant is started (a join tells the clock)
         self.rejoining = False
         self.computed: list[int] = []
         from fspk_msgs.srv import JoinRoster
@@ -121,6 +125,10 @@ class SectionNode(Node):
     def _on_constants(self, msg):
         if self.model is not None:
             return
+        if not self.runs.mine(msg.run, "constants"):
+            if self.runs.run is None:             # a joiner: its run comes with the roster
+                self._constants_of[int(msg.run)] = msg
+            return
         try:
             self.model = self._build(msg)
         except Exception as e:  # a bad data set: say so on Done, the clock ends the run
@@ -129,6 +137,10 @@ class SectionNode(Node):
             self._send_done(READY)
 
     def _on_roster(self, msg):
+        if (msg.end and self.runs.run is None) or not self.runs.adopt(msg.run):
+            return
+        if self.model is None and self.runs.run in self._constants_of:
+            self._on_constants(self._constants_of.pop(self.runs.run))
         self.roster_seen = True
         self.roster_version = max(self.roster_version, int(msg.version))
         if msg.end:
@@ -155,7 +167,8 @@ class SectionNode(Node):
                 return
             self._ready_timer.cancel()
             req = self._join_cls.Request(participant=self.participant, join=self.joining,
-                                         rejoin=self.rejoining,
+                                         rejoin=self.rejoining, run=self.runs.run,
+                                         command=self.join_command,
                                          provides=list(self.model_cls.outputs)
                                          + list(self.model_cls.lagged_outputs))
             self._join_client.call_async(req).add_done_callback(self._joined)
@@ -190,10 +203,11 @@ class SectionNode(Node):
         self.ready_sent = True
         self._pump()
 
-    def join(self):
+    def join(self, command: str = ""):
         """Join a running graph (`fspk node`, a node of the user's own): the clock gives
-        the first frame to compute, frame 0 when the run expects this participant."""
-        self.joining = True
+        the first frame to compute, frame 0 when the run expects this participant.
+        `command`: how it is started, for the run's record."""
+        self.joining, self.join_command = True, command
 
     def rejoin(self):
         """This process replaces one of the same participant that died (policy hold): it
@@ -202,7 +216,7 @@ class SectionNode(Node):
 
     def _checkpoint(self, k: int):
         msg = self._ckpt_cls()
-        msg.frame, msg.participant = k, self.participant
+        msg.frame, msg.participant, msg.run = k, self.participant, self.runs.run
         state = {"model": self.model.snapshot(), "scheduled": self._scheduled,
                  "run_scheduled": self._run_scheduled, "last_outputs": self._last_outputs,
                  "last_valid": self._last_valid, "recent": self._recent}
@@ -225,6 +239,8 @@ class SectionNode(Node):
     def _on_input(self, topic: str, raw: bytes):
         try:
             stamp = frame_of(raw)
+            if topic == "frame" and not self.runs.mine(run_of(raw), "frame"):
+                return
         except CodecError as e:                    # not CDR a user's node could send
             self._reject(topic, "frame", f"unreadable message: {e}")
             return
@@ -368,7 +384,7 @@ class SectionNode(Node):
     def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0, end: str = ""):
         self._done_pub.publish(done(k, self.participant, compute_s, overflows,
                                     self.error or "", end, stamp_ns=self._t_ns,
-                                    frame_id=self._world))
+                                    frame_id=self._world, run=self.runs.run or 0))
 
     # ---- parameters -----------------------------------------------------------------
     def declare_options(self, options: dict, tunable=()):

@@ -16,6 +16,7 @@ TOPICS: dict[str, str] = {
     "constants": "fspk_msgs/msg/AircraftConstants",
     "run_config": "std_msgs/msg/String",        # JSON: how the run was made (fspk replay)
     "run_result": "std_msgs/msg/String",        # JSON: how it ended (fspk report)
+    "clock/beacon": "fspk_msgs/msg/ClockBeacon",  # one graph a namespace; not recorded
     # sections (DESIGN §2 table)
     "airframe/state": "fspk_msgs/msg/AirframeState",
     "airframe/forces": "fspk_msgs/msg/AirframeForces",
@@ -101,7 +102,7 @@ PROFILES = {
 }
 _PROFILE_OF = {"frame": "protocol", "done": "protocol", "checkpoint": "protocol",
                "roster": "latched", "constants": "latched", "events": "events",
-               "run_config": "latched", "run_result": "latched",
+               "run_config": "latched", "run_result": "latched", "clock/beacon": "latched",
                "robot_description": "latched"}
 
 

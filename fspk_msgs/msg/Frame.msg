@@ -6,6 +6,8 @@ uint8 MODE_HOLD=2
 
 std_msgs/Header header    # stamp = t_k (simulated), frame_id = ""
 uint64 frame              # k
+uint32 run                # the run's identity (run_config run_id): a participant takes
+                          # only the frames, rosters and inputs of its own run
 float64 t                 # t_k [s]
 float64 dt                # frame period [s] (report: delta t)
 uint8 mode                # MODE_* (report: DRIVE)

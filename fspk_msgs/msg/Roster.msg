@@ -3,6 +3,7 @@
 # knows from which frame an optional input (autopilot, user aero terms) is live.
 std_msgs/Header header
 uint64 frame              # first frame this roster applies to
+uint32 run                # the run's identity (Frame.run): a participant follows one run's roster
 string[] participants
 string[] provides
 bool checkpoint           # policy hold: send a Checkpoint after every frame
