@@ -40,7 +40,13 @@ run: setup
 test: setup
 	$(PY) -m pytest -q -n 2 --dist loadgroup tests
 
-bench: setup
+# fspk bench's optional extra (JSBSim beside fspk's figures), installed by the set-up that
+# needs it; without it fspk bench leaves the JSBSim figures out and says so
+$(STAMPS)/bench: $(STAMPS)/project tools/requirements-bench.txt
+	$(PY) -m pip install -q -r tools/requirements-bench.txt
+	@touch $@
+
+bench: $(STAMPS)/bench
 	$(VENV)/bin/fspk bench
 
 clean-venv:

@@ -16,7 +16,7 @@ import numpy as np
 import yaml
 
 from fspk_core.data.aircraft import Constants
-from fspk_core.contract.model import CommandError, number, switch
+from fspk_core.contract.model import CommandError, number, switch, unknown_keys
 from fspk_core.paths import CONFIG
 from fspk_core.numerics.units import DEG, FT, G0, KT, NM
 from fspk_core.numerics.limits import clamp
@@ -56,6 +56,10 @@ class InitialValues:
 
     @classmethod
     def from_request(cls, args: dict, where: str = "trim") -> "InitialValues":
+        unknown = set(args) - set(cls.RANGES) - {"from_cockpit"}
+        if unknown:          # first: a misspelt required key is named as what it is
+            raise CommandError(f"{where}: "
+                               f"{unknown_keys(unknown, [*cls.RANGES, 'from_cockpit'])}")
         values = {}
         for key, (lo, hi) in cls.RANGES.items():
             v = args.get(key, 0.0 if key != "tas_kt" else None)
@@ -63,9 +67,6 @@ class InitialValues:
                 raise CommandError(f"{where}: tas_kt is required")
             values[key] = number(f"{where}: {key}", v, lo, hi)
         values["from_cockpit"] = switch(f"{where}: from_cockpit", args.get("from_cockpit", False))
-        unknown = set(args) - set(cls.RANGES) - {"from_cockpit"}
-        if unknown:
-            raise CommandError(f"{where}: unknown key(s) {', '.join(sorted(unknown))}")
         return cls(**values)
 
     @property
@@ -112,8 +113,8 @@ class InitialState:
         args = {k: v for k, v in args.items() if k != "trim"}
         unknown = set(args) - set(cls.RANGES) - set(cls.AIR)
         if unknown:
-            raise CommandError(f"{where}: unknown key(s) {', '.join(sorted(unknown))} for a "
-                               f"state start (trim: false); one of: "
+            raise CommandError(f"{where}: {unknown_keys(unknown, [*cls.RANGES, *cls.AIR])} for "
+                               f"a state start (trim: false); one of: "
                                f"{', '.join([*cls.RANGES, *cls.AIR])}")
         body = {"u_m_s", "v_m_s", "w_m_s"} & set(args)
         air = set(cls.AIR) & set(args)

@@ -1,4 +1,6 @@
 """Unit tests (no ROS): a batch's members over several processes (fspk_core/commands/workers)."""
+import os
+
 import pytest
 
 from fspk_core.commands.batch import fly_members, parse_vary
@@ -18,12 +20,16 @@ def test_slices_cover_the_members_once_in_order():
         assert max(s for _, s in parts) - min(s for _, s in parts) <= 1
 
 
-def test_worker_count_one_process_per_core_and_enough_members_each():
-    assert worker_count(MEMBERS_PER_PROCESS - 1, 8) == 1
-    assert worker_count(3 * MEMBERS_PER_PROCESS, 8) == 3
-    assert worker_count(100 * MEMBERS_PER_PROCESS, 2) == 2
-    with pytest.raises(ValueError):
-        worker_count(10, 0)
+def test_worker_count_by_default_one_per_core_with_enough_members_each_and_as_asked():
+    cores = os.cpu_count() or 1
+    assert worker_count(MEMBERS_PER_PROCESS - 1) == 1
+    assert worker_count(100 * MEMBERS_PER_PROCESS) == cores
+    # --workers K is obeyed (a small batch on two processes is two processes) ...
+    assert worker_count(10, 2) == 2 and worker_count(3, 3) == 3
+    # ... or refused with the reason
+    for n, k in ((10, 0), (3, 4)):
+        with pytest.raises(ValueError, match="each process flies at least one member"):
+            worker_count(n, k)
 
 
 def test_members_split_over_processes_fly_the_bits_of_one_process():

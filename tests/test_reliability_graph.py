@@ -95,10 +95,14 @@ def start_run():
     (its nodes follow it: PR_SET_PDEATHSIG)."""
     started = []
 
-    def start(out, duration="40", extra=()):
+    def start(out, duration="40", extra=(), plots=False):
+        # a session of its own, as a terminal's foreground job: a signal to its process
+        # group reaches the launcher and whatever else is in the group, as Ctrl-C does
         p = subprocess.Popen([sys.executable, "-m", "fspk_core.commands.cli", "run", SCENARIO,
-                              "--duration", duration, "--no-plots", "--out", str(out), *extra],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                              "--duration", duration, "--out", str(out), *extra,
+                              *([] if plots else ["--no-plots"])],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             start_new_session=True)
         started.append(p)
         return p
     yield start
@@ -117,14 +121,38 @@ def wait_for_bytes(path: Path, size: int, timeout=90.0):
     raise AssertionError(f"{path} never grew past {size} bytes")
 
 
-def test_ctrl_c_leaves_a_complete_readable_bag(tmp_path, start_run):
-    p = start_run(tmp_path / "int")
-    wait_for_bytes(tmp_path / "int" / "run" / "run.mcap", 2_000_000)
-    p.send_signal(signal.SIGINT)
-    out, err = p.communicate(timeout=120)
-    assert p.returncode == 1 and "interrupted" in err
-    rec = load_recording(tmp_path / "int")
-    assert len(rec.frames["airframe/state"]) > 50
+@pytest.mark.parametrize("layout", [["--composed"], []], ids=["composed", "processes"])
+def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
+    """SIGINT to the run's process group (a terminal's Ctrl-C) in each layout: every process
+    gone within 3 s, exit 130, no traceback, a bag an independent MCAP reader opens with
+    every frame up to the interrupt, a summary and a report page that say so."""
+    from mcap.reader import make_reader
+    out = tmp_path / "int"
+    p = start_run(out, extra=layout, plots=True)
+    wait_for_bytes(out / "run" / "run.mcap", 2_000_000)
+    nodes = descendants(p)
+    assert layout or len(nodes) >= 8, nodes
+    os.killpg(p.pid, signal.SIGINT)
+    t0 = time.monotonic()
+    while [n for n in nodes if Path(f"/proc/{n}").exists()] and time.monotonic() - t0 < 10:
+        time.sleep(0.05)
+    nodes_gone = time.monotonic() - t0
+    stdout, err = p.communicate(timeout=60)
+    assert p.returncode == 130, stdout + err
+    assert nodes_gone < 3.0, f"node processes took {nodes_gone:.1f} s to exit"
+    assert "Traceback" not in stdout + err and "KeyboardInterrupt" not in err, err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["interrupted"] == signal.SIGINT and s["reason"].startswith("interrupted at frame")
+    assert "check FAIL" not in stdout and "check not reached" in stdout
+    with open(out / "run.mcap", "rb") as f:
+        frames = [m.log_time for _, channel, m in make_reader(f).iter_messages()
+                  if channel.topic == "/fspk/frame"]
+    assert len(frames) == s["frames"] >= 50
+    rec = load_recording(out)
+    assert sorted(rec.frames["airframe/state"]) == list(range(s["frames"]))
+    page = (out / "report.html").read_text()
+    assert "interrupted at frame" in page and "not reached" in page
+    assert (out / "plots" / "longitudinal.png").exists()
 
 
 def test_sigkill_then_bag_recover(tmp_path, start_run):

@@ -9,8 +9,6 @@ JSBSim's 737 trimmed in level flight at its 120 Hz (installed into the venv on f
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 import tempfile
 import time
 from pathlib import Path
@@ -61,12 +59,13 @@ def _graph(composed: bool, fixed_point: bool, seconds: float) -> float:
     return summary["frames"] / summary["graph_wall_s"]
 
 
-def _jsbsim(steps: int) -> float:
+def _jsbsim(steps: int) -> float | None:
+    """JSBSim's 737 stepped alone (steps/s), or None where JSBSim is not installed: it is
+    an optional extra (tools/requirements-bench.txt), which `make bench` installs."""
     try:
         import jsbsim
     except ImportError:
-        subprocess.run([sys.executable, "-m", "pip", "install", "-q", "jsbsim"], check=True)
-        import jsbsim
+        return None
     fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())
     fdm.set_debug_level(0)
     fdm.load_model("737")
@@ -105,15 +104,19 @@ def run_bench(quick: bool = False, log=print, progress: bool = False) -> dict:
             log(f"{key + suffix:30s} {out[key + suffix]:10.0f}")
             shown.update(1)
     out["jsbsim_steps_per_s"] = _jsbsim(20000 if quick else 100000)
-    log(f"jsbsim_steps_per_s             {out['jsbsim_steps_per_s']:10.0f}")
+    log(f"jsbsim_steps_per_s             {out['jsbsim_steps_per_s']:10.0f}"
+        if out["jsbsim_steps_per_s"] else
+        "jsbsim_steps_per_s             not installed (make bench installs the extra: "
+        "tools/requirements-bench.txt); the JSBSim figures are left out")
     shown.close()
     rtf = {k: v * DT for k, v in out.items()
            if k.endswith("_fps") and k != "batch_aircraft_fps"}
     rtf.update({f"batch_N{n}": v * DT for n, v in out["batch_aircraft_fps"].items()})
-    rtf["jsbsim"] = out["jsbsim_steps_per_s"] / 120.0
     out["real_time_factors"] = rtf
     top = out["batch_aircraft_fps"][max(out["batch_aircraft_fps"], key=int)]
-    out["batch_over_jsbsim"] = top / out["jsbsim_steps_per_s"]
+    if out["jsbsim_steps_per_s"]:
+        rtf["jsbsim"] = out["jsbsim_steps_per_s"] / 120.0
+        out["batch_over_jsbsim"] = top / out["jsbsim_steps_per_s"]
     return out
 
 

@@ -176,9 +176,6 @@ def cmd_run(args):
     rate = 1.0 if args.realtime else (args.rate or 0.0)
     out = Path(args.out) if args.out else Path("runs") / (
         f"{scn.name}-{time.strftime('%Y%m%d-%H%M%S')}")
-    print(f"fspk: flying {scn.name} ({scn.aircraft}, {scn.duration_s:g} s at "
-          f"{1 / scn.dt:g} Hz, {'one process' if args.composed else 'separate processes'}"
-          f"{', fixed point' if args.fixed_point else ''}) -> {out}", flush=True)
     _check_join_timeout(args)
     _check_namespace(args.namespace)
     _use_domain(args)
@@ -315,7 +312,18 @@ def cmd_bag_recover(args):
         raise InputError(str(e)) from None
     print(f"fspk: recovered {info['messages']} messages, {info['frames']} frames "
           f"(last {info['last_frame']}) into {Path(args.dir) / 'run.mcap'}")
+    from fspk_core.commands.report import rebuild_run_report
+    print(f"fspk: {rebuild_run_report(Path(args.dir))}")
     return 0
+
+
+def cmd_param(args):
+    from fspk_core.commands.param_set import get_param, set_param
+    _check_namespace(args.namespace)
+    _use_domain(args)
+    if args.param_command == "set":
+        return set_param(args.node, args.name, args.value, args.namespace)
+    return get_param(args.node, args.name, args.namespace)
 
 
 def cmd_batch(args):
@@ -325,8 +333,10 @@ def cmd_batch(args):
     from fspk_core.commands.scenario import ScenarioError, load_scenario
     if not 1 <= args.n <= 100000:
         raise InputError(f"--n must be 1..100000, got {args.n}")
-    if args.workers is not None and not 1 <= args.workers <= 256:
-        raise InputError(f"--workers must be 1..256, got {args.workers}")
+    if args.workers is not None and not 1 <= args.workers <= min(256, args.n):
+        raise InputError(f"--workers must be 1..{min(256, args.n)} (at most 256 processes, "
+                         f"each flying at least one of the {args.n} members), got "
+                         f"{args.workers}")
     if Path(args.out).exists() and not Path(args.out).is_dir():
         raise InputError(f"--out {args.out}: exists and is not a folder")
     try:
@@ -494,6 +504,19 @@ def build_parser():
     rc = bsub.add_parser("recover", help="a valid bag from a killed run's flushed chunks")
     rc.add_argument("dir", help="the run's folder")
     rc.set_defaults(func=cmd_bag_recover)
+    pm = sub.add_parser("param", help="a running node's ROS parameters (ros2 param's set/get)")
+    psub = pm.add_subparsers(dest="param_command", metavar="PARAMCOMMAND")
+    for verb, helptext in (("set", "set one (a tunable option applies at the next frame)"),
+                           ("get", "print one")):
+        q = psub.add_parser(verb, help=helptext)
+        q.add_argument("node", help="the node's name in the run's namespace (wing_leveler) "
+                                    "or its full name (/fspk/wing_leveler)")
+        q.add_argument("name")
+        if verb == "set":
+            q.add_argument("value", help="read as YAML: 1.5, 3, true, text")
+        q.add_argument("--namespace", default="/fspk")
+        _domain_options(q, isolated=False)
+        q.set_defaults(func=cmd_param)
     return p
 
 
@@ -521,6 +544,21 @@ def _use_domain(args):
     os.environ["ROS_DOMAIN_ID"] = str(args.domain)
 
 
+def _input_errors() -> tuple:
+    """What bad input raises in any command (a data file, a scenario, an option, a
+    recording, a refused run): one line, exit 2, never a traceback. Each command turns its
+    own into InputError where it can say more; this catches the rest."""
+    from fspk_core.commands.param_set import ParamError
+    from fspk_core.commands.replay import ReplayError
+    from fspk_core.commands.scenario import ScenarioError
+    from fspk_core.contract.model import CommandError
+    from fspk_core.data.aircraft import DataError
+    from fspk_core.recording.recovery import RecoveryError
+    from fspk_core.runtime.registry import PluginError
+    return (InputError, RunRefused, DataError, ScenarioError, CommandError, ReplayError,
+            RecoveryError, PluginError, ParamError)
+
+
 def main(argv=None):
     parser = build_parser()
     args = parser.parse_args(argv)
@@ -529,7 +567,7 @@ def main(argv=None):
         return 2
     try:
         return args.func(args)
-    except (InputError, RunRefused) as e:
+    except _input_errors() as e:
         print(f"fspk: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

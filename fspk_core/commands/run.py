@@ -124,6 +124,10 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     validate(scn)
     expected = expected_participants(scn, expect, replay)
     nodes = plan(scn, replay)
+    # (only now: everything the run needs has been checked)
+    log(f"fspk: flying {scn.name} ({scn.aircraft}, {scn.duration_s:g} s at {1 / scn.dt:g} Hz, "
+        f"{'one process' if composed else 'separate processes'}"
+        f"{', fixed point' if fixed_point else ''}) -> {out}")
     made_out = not out.exists()
     out.mkdir(parents=True, exist_ok=True)
     bag_dir = out / BAG_NAME
@@ -226,7 +230,7 @@ def join_command(namespace: str, domain: int, expected=()) -> str:
 
 def summary_from_bag(run_dir: Path):
     """(summary, run_config, series, events) of a recorded run, from its bag alone."""
-    from fspk_core.commands.replay import ReplayError, recorded_namespace, recorded_scenario
+    from fspk_core.commands.replay import recorded_namespace, recorded_scenario
     from fspk_core.recording.bag import deserialize, read_messages
     from fspk_core.runtime.clock import RunResult
     from fspk_core.runtime.topics import TOPICS
@@ -234,18 +238,33 @@ def summary_from_bag(run_dir: Path):
     texts = {}
     for topic, _, raw in read_messages(run_dir, [f"{ns}/run_config", f"{ns}/run_result"]):
         texts[topic.rsplit("/", 1)[1]] = json.loads(deserialize(raw, TOPICS["run_config"]).data)
-    if "run_result" not in texts:
-        raise ReplayError(f"{run_dir}: no run_result in the recording (a run that did not end "
-                          f"normally, or one recorded before fspk wrote it)")
     config = texts["run_config"]
     with tempfile.TemporaryDirectory() as tmp:
         scn = recorded_scenario(config, Path(tmp))
-    result = RunResult(**texts["run_result"])
     series, events = load_series(run_dir, ns)
+    if "run_result" in texts:
+        result = RunResult(**texts["run_result"])
+    else:                                      # a killed run's bag, recovered
+        result = _killed_result(series)
     summary = summarize(scn, result, series, events, result.wall_s, config["fixed_point"],
                         config["composed"])
     summary["namespace"] = ns
     return summary, config, series, events
+
+
+def _killed_result(series) -> "RunResult":
+    """How a run that was killed ended, from its recovered frames alone."""
+    from fspk_core.contract.protocol import MODE_RUN
+    from fspk_core.runtime.clock import RunResult
+    frames = series.get("frame", {})
+    k = np.asarray(frames.get("frame", []), dtype=int)
+    run = np.asarray(frames.get("mode", []), dtype=int) == MODE_RUN
+    last = int(k.max()) if k.size else -1
+    t = float(np.asarray(frames["t"])[-1]) if k.size else 0.0
+    return RunResult(ok=False, reason=f"killed after frame {last} (t = {t:.2f} s); recovered "
+                                      f"from its flushed chunks (fspk bag recover)",
+                     frames=last + 1, run_frames=int(run.sum()),
+                     first_run_frame=int(k[run][0]) if run.any() else None)
 
 
 def _flatten_bag(bag_dir: Path, out: Path):

@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from fspk_core.data.files import read_document
-from fspk_core.contract.model import CommandError
+from fspk_core.contract.model import CommandError, unknown_keys
 from fspk_core.contract.protocol import valid_participant
 
 KNOWN = {"name", "description", "aircraft", "dt", "duration_s", "seed", "seeds", "initial",
@@ -165,7 +165,7 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
         doc[part] = {**(doc.get(part) or {}), leaf: value}
     unknown = sorted(set(doc) - KNOWN)
     if unknown:
-        raise ScenarioError(f"{where}: unknown key(s) {', '.join(unknown)} "
+        raise ScenarioError(f"{where}: {unknown_keys(unknown, KNOWN)} "
                             f"(known: {', '.join(sorted(KNOWN))})")
 
     def need(key, kind, default=None, check=None):
@@ -248,7 +248,8 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
             raise ScenarioError(f"{loc}: metric must be one of {', '.join(METRICS)}")
         unknown = set(c) - {"name", "metric", "min", "max", "equals"}
         if unknown:
-            raise ScenarioError(f"{loc}: unknown key(s) {sorted(unknown)}")
+            raise ScenarioError(f"{loc}: "
+                                f"{unknown_keys(unknown, ('name', 'metric', 'min', 'max', 'equals'))}")
         if all(c.get(b) is None for b in ("min", "max", "equals")):
             raise ScenarioError(f"{loc}: needs min, max or equals (a check that cannot fail "
                                 f"checks nothing)")
@@ -267,8 +268,9 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     instruments = _instruments(where, doc.get("instruments", {}) or {})
     return Scenario(str(path), name, str(doc.get("description", "")), aircraft, dt,
                     float(duration), seeds, s, dict(initial), dict(flags), wind, pilot,
-                    plugins, sorted((ev for ev in events if ev.t <= duration),
-                                    key=lambda ev: ev.t), checks, runway, instruments,
+                    # every event, also those after a shortened run's end: each is checked
+                    # (run.validate) though a run that ends first never reaches it
+                    plugins, sorted(events, key=lambda ev: ev.t), checks, runway, instruments,
                     int(doc.get("max_trim_frames", 3000)), external,
                     _site(where, doc.get("site", {}) or {}), dict(overrides or {}),
                     _loading(where, doc.get("loading", {}) or {}))
@@ -385,7 +387,7 @@ def _plugins(where: str, folder: Path, entries) -> list[dict]:
             raise ScenarioError(f"{loc}: a mapping with kind (and name, options)")
         unknown = set(p) - {"kind", "name", "options"}
         if unknown:
-            raise ScenarioError(f"{loc}: unknown key(s) {sorted(unknown)}")
+            raise ScenarioError(f"{loc}: {unknown_keys(unknown, ('kind', 'name', 'options'))}")
         try:
             cls = plugin_class(p["kind"])
         except PluginError as e:

@@ -28,12 +28,15 @@ class WorkerError(RuntimeError):
 
 
 def worker_count(n: int, workers: int | None = None) -> int:
-    """How many processes fly n members: `workers` (None: one per core), and no more than
-    one per MEMBERS_PER_PROCESS members."""
-    if workers is not None and workers < 1:
-        raise ValueError(f"workers must be at least 1, got {workers}")
-    cores = workers or os.cpu_count() or 1
-    return max(1, min(cores, n // MEMBERS_PER_PROCESS))
+    """How many processes fly n members: `workers` as asked (at most one a member), or
+    by default one per core but no more than one per MEMBERS_PER_PROCESS members (fewer
+    pay more in start-up than they save)."""
+    if workers is not None:
+        if not 1 <= workers <= n:
+            raise ValueError(f"--workers {workers} for {n} members: 1 to {n} (each process "
+                             f"flies at least one member)")
+        return workers
+    return max(1, min(os.cpu_count() or 1, n // MEMBERS_PER_PROCESS))
 
 
 def slices(n: int, count: int) -> list[tuple[int, int]]:

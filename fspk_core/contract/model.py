@@ -48,6 +48,18 @@ class CommandError(ValueError):
     """A command (service request, scenario event) the model refuses; says why."""
 
 
+def unknown_keys(unknown, known) -> str:
+    """'unknown key(s) a, b', each with the closest known name where one is near (a typo:
+    "tas_k (did you mean tas_kt?)")."""
+    import difflib
+    known = [str(k) for k in known]
+    parts = []
+    for key in sorted(map(str, unknown)):
+        near = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+        parts.append(f"{key} (did you mean {near[0]}?)" if near else key)
+    return f"unknown key(s) {', '.join(parts)}"
+
+
 def number(what: str, v, lo: float = -np.inf, hi: float = np.inf) -> float:
     """A command's argument that must be a finite number in [lo, hi]; CommandError naming
     it otherwise."""
