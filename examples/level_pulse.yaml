@@ -1,5 +1,5 @@
 # Level flight, an aileron pulse, SCAS engaged: what a wing leveler on autopilot/scas flies.
-# Without a law the pulse leaves the aircraft banked ~8 deg; the checks want it back level.
+# Without a law the pulse leaves the aircraft banked 6.3 deg; the checks want it back level.
 name: level_pulse
 description: Trimmed level flight at 140 kt, an aileron pulse at 1 s, SCAS engaged
 aircraft: qstol

@@ -83,3 +83,52 @@ def test_set_and_report_refuse_bad_input(tmp_path):
     taken.write_text("")
     r = fspk("batch", scn, "--n", "1", "--out", str(taken))
     assert r.returncode == 2 and f"--out {taken}: exists and is not a folder" in r.stderr
+
+
+SCENARIO_HEAD = "name: x\nduration_s: 10\n"
+INITIAL = "initial: {tas_kt: 140, gamma_deg: 0, h0_ft: 3000, flap_deg: 20}\n"
+POINT = ("--tas-kt", "78", "--gamma-deg", "-6", "--h-ft", "500", "--flap-deg", "75")
+
+
+@pytest.mark.parametrize("files, args, words", [
+    ({"s.yaml": SCENARIO_HEAD + "aircraft: nope\n" + INITIAL}, ("run", "s.yaml"),
+     "aircraft 'nope': no folder"),
+    ({"s.yaml": SCENARIO_HEAD + "aircraft: qstol\n" + INITIAL
+      + "events: [{t: 3, engine_failure: {engine: 9}}]\n"},
+     ("run", "s.yaml", "--duration", "0.5"), "event at t=3 s: engine_failure: engine must be 1..4"),
+    ({"s.yaml": SCENARIO_HEAD + "aircraft: qstol\n"
+      + "initial: {tas_k: 140, gamma_deg: 0, h0_ft: 3000}\n"}, ("run", "s.yaml"),
+     "unknown key(s) tas_k (did you mean tas_kt?)"),
+    ({"s.yaml": SCENARIO_HEAD + "aircraft: ./broken\n" + INITIAL,
+      "broken/constants.yaml": "aircraft: broken\nunits: report\n["},
+     ("run", "s.yaml"), "broken"),
+    ({}, ("trim", "--aircraft", "nope", *POINT), "aircraft 'nope': no folder"),
+    ({}, ("linearize", "--aircraft", "nope", *POINT), "aircraft 'nope': no folder"),
+    ({}, ("modes", "--aircraft", "nope", *POINT, "--category", "C"), "aircraft 'nope'"),
+    ({}, ("envelope", "--aircraft", "nope"), "aircraft 'nope': no folder"),
+    ({}, ("verify", "nope.yaml"), "nope.yaml: no such verification case"),
+    ({}, ("report", "nope"), "not a run's folder"),
+    ({}, ("replay", "nope", "--inputs"), "nope: not a bag folder"),
+    ({}, ("replay", "nope", "--inputs", "--domain", "300"), "--domain must be 0..101"),
+    ({}, ("node", "nope:Nope"), "cannot import 'nope'"),
+    ({}, ("node", "scas", "--options", "{"), "--options: not JSON"),
+    ({}, ("node", "scas", "--domain", "-1"), "--domain must be 0..101"),
+    ({}, ("param", "set", "scas", "k_q", "1", "--domain", "102"), "--domain must be 0..101"),
+    ({}, ("bench", "--nope"), "unrecognized arguments: --nope"),
+    ({}, ("batch", "config/scenarios/checkout_pulses.yaml", "--n", "2", "--workers", "3",
+          "--out", "b"), "--workers must be 1..2"),
+])
+def test_bad_input_exits_2_named_with_no_traceback_and_nothing_flown(tmp_path, monkeypatch,
+                                                                      files, args, words):
+    """Round 3 of bad input (issue #33): every command, a bad aircraft, file or option —
+    exit 2, the reason named, no traceback, nothing printed as flying."""
+    from pathlib import Path
+    repo = Path(__file__).resolve().parents[1]
+    for name, text in files.items():
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(text)
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "config").symlink_to(repo / "config")
+    r = fspk(*args)
+    assert r.returncode == 2 and words in r.stderr, (args, r.stdout, r.stderr)
+    assert "Traceback" not in r.stdout + r.stderr and "flying" not in r.stdout

@@ -6,7 +6,7 @@ from diagnostic_msgs.msg import DiagnosticArray
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.recording.bag import canonical
+from fspk_core.recording.bag import comparable
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.protocol import ProtocolError
@@ -32,7 +32,7 @@ def run_relays(composed, frames=40, delay_s=0.0, edit=None, clock=None, watchers
     launcher = Launcher(nodes, cfg, composed=composed, watchers=watchers,
                         in_process=[InProcess("recorder", recorder_spec(gated), make)])
     result = launcher.run()
-    frames_ = {key: canonical(raw, TOPICS[key[0][len("/fspk/"):]])
+    frames_ = {key: comparable(raw, TOPICS[key[0][len("/fspk/"):]])
                for key, raw in box["rec"].frames.items()}
     return result, frames_
 

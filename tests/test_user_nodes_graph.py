@@ -101,6 +101,9 @@ def test_way_2_fspk_node_started_after_the_run_expects_it(workdir):
     kinds = [(e["kind"], e["detail"]["participant"]) for e in summary["events"]
              if e["source"] == "clock"]
     assert ("join_refused", "stranger") in kinds and ("join", "wing_leveler") in kinds
+    # the page names the law that joined and the command that starts it again
+    page = (bag / "report.html").read_text()
+    assert "fspk node wing_leveler:WingLeveler --participant wing_leveler" in page, page
     replay = subprocess.run([BIN / "fspk", "replay", str(bag), "--inputs", "--no-plots", "--out",
                              str(workdir / "replay")], capture_output=True, text=True,
                             timeout=300)
@@ -184,3 +187,37 @@ def test_a_topic_that_appears_under_the_namespace_is_recorded_with_its_type():
     got = [deserialize(raw, "std_msgs/msg/Float64").data
            for topic, raw in h.other_messages if topic == "/fspk/user/bank_error"]
     assert got and set(got) == {1.5}
+
+
+def test_a_params_run_is_tuned_live_and_replays_bit_for_bit(tmp_path):
+    """`fspk run --params FILE` sets the law's gains before it flies; `fspk param get/set`
+    reads and tunes them while it flies (a fixed option refused, exit 1); the record carries
+    both, so `fspk replay --inputs` reproduces the run bit for bit, and its report page shows
+    the changed value and the command with --params."""
+    params = tmp_path / "gains.yaml"
+    params.write_text("/fspk/wing_leveler:\n  ros__parameters:\n    k_phi: 1.5\n")
+    out = tmp_path / "run"
+    run = subprocess.Popen([BIN / "fspk", "run", str(REPO / "examples" / "level_pulse_plugin.yaml"),
+                            "--params", str(params), "--duration", "8", "--rate", "1",
+                            "--composed", "--no-plots", "--quiet", "--out", str(out)],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    seen = wait_for_line(run, "ROS 2 domain")
+
+    def param(*args):
+        return subprocess.run([BIN / "fspk", "param", *args], capture_output=True, text=True,
+                              timeout=60)
+    got = param("get", "wing_leveler", "k_phi")
+    assert got.returncode == 0 and "k_phi = 1.5" in got.stdout, got.stdout + got.stderr
+    tuned = param("set", "wing_leveler", "k_p", "0.5")
+    assert tuned.returncode == 0 and "applied at its next frame" in tuned.stdout, tuned.stderr
+    fixed = param("set", "cockpit", "flags", "{}")
+    assert fixed.returncode == 1 and "cannot change during a run" in fixed.stdout, fixed.stdout
+    code, text = finish(run, seen)
+    assert code == 0, text
+    summary = json.loads((out / "summary.json").read_text())
+    assert [e["detail"] for e in summary["events"] if e["kind"] == "parameter"] == [{"k_p": 0.5}]
+    page = (out / "report.html").read_text()
+    assert "wing_leveler.k_phi = 1.5" in page and "--params" in page
+    r = subprocess.run([BIN / "fspk", "replay", str(out), "--inputs", "--no-plots", "--out",
+                        str(tmp_path / "re")], capture_output=True, text=True, timeout=300)
+    assert r.returncode == 0 and "identical" in r.stdout, r.stdout + r.stderr

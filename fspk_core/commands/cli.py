@@ -548,7 +548,7 @@ def _input_errors() -> tuple:
     """What bad input raises in any command (a data file, a scenario, an option, a
     recording, a refused run): one line, exit 2, never a traceback. Each command turns its
     own into InputError where it can say more; this catches the rest."""
-    from fspk_core.commands.param_set import ParamError
+    from fspk_core.runtime.param_client import ParamError
     from fspk_core.commands.replay import ReplayError
     from fspk_core.commands.scenario import ScenarioError
     from fspk_core.contract.model import CommandError

@@ -14,7 +14,7 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fspk_core.recording.bag import canonical, deserialize, read_messages
+from fspk_core.recording.bag import comparable, deserialize, read_messages
 from fspk_core.runtime.cdr import frame_of
 from fspk_core.runtime.topics import TOPICS
 
@@ -88,7 +88,7 @@ def compare(a: Recording, b: Recording, topics=None) -> dict:
         for stamp in sorted(set(fa) & set(fb)):
             compared += 1
             typ = TOPICS[topic]
-            if _comparable(fa[stamp], typ) != _comparable(fb[stamp], typ):
+            if comparable(fa[stamp], typ) != comparable(fb[stamp], typ):
                 ma, mb = deserialize(fa[stamp], typ), deserialize(fb[stamp], typ)
                 fld = next((f for f in ma.__dataclass_fields__ if f != "header"
                             and str(getattr(ma, f)) != str(getattr(mb, f))), "?")
@@ -104,18 +104,6 @@ def compare(a: Recording, b: Recording, topics=None) -> dict:
         out["first_difference"] = {"frame": first[0], "topic": first[1], "field": first[2],
                                    "recorded": first[3], "replayed": first[4]}
     return out
-
-
-def _comparable(raw: bytes, typ: str) -> bytes:
-    """The content a reproduction must match: a frame's roster version counts the joins
-    and leaves of that run's graph (a replay plays its external participants from the
-    start), and its run is the run's identity, not the flight."""
-    if typ != TOPICS["frame"]:
-        return canonical(raw, typ)
-    msg = deserialize(raw, typ)
-    msg.roster_version = msg.run = 0
-    from fspk_core.recording.bag import typestore
-    return bytes(typestore().serialize_cdr(msg, typ))
 
 
 @dataclass

@@ -301,11 +301,12 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
     checks = []
     for ch in scn.checks:
         value = m.get(ch.metric)
-        # an interrupted run did not fly to what the metric measures: not reached, not FAIL
+        passed = ch.judge(value)
+        # an interrupted run ended before it could be judged on what it did not pass (a
+        # first contact never flown, a stop never made): not reached, not FAIL
         checks.append({"name": ch.name, "metric": ch.metric, "value": value,
-                       "min": ch.min, "max": ch.max, "equals": ch.equals,
-                       "passed": ch.judge(value),
-                       "not_reached": bool(result.interrupted) and value is None})
+                       "min": ch.min, "max": ch.max, "equals": ch.equals, "passed": passed,
+                       "not_reached": bool(result.interrupted) and not passed})
     trim = {}
     if "airframe/trim" in series and result.first_run_frame is not None:
         tr = series["airframe/trim"]

@@ -110,6 +110,18 @@ def deserialize(raw: bytes, msgtype: str):
     return typestore().deserialize_cdr(raw, msgtype)
 
 
+def comparable(raw: bytes, msgtype: str) -> bytes:
+    """The content a reproduction of a run must match (`canonical`): a frame's roster
+    version counts the joins and leaves of that run's graph (a replay plays its external
+    participants from the start), and its run is the run's identity, not the flight."""
+    if msgtype != "fspk_msgs/msg/Frame":
+        return canonical(raw, msgtype)
+    ts = typestore()
+    msg = ts.deserialize_cdr(raw, msgtype)
+    msg.roster_version = msg.run = 0
+    return bytes(ts.serialize_cdr(msg, msgtype))
+
+
 def canonical(raw: bytes, msgtype: str) -> bytes:
     """The message re-serialized by rosbags: the same bytes for the same content, whatever
     trailing alignment padding the DDS layer that produced `raw` added (intra- and

@@ -199,6 +199,8 @@ class Launcher:
             if proc.exitcode is None:
                 proc.kill()
                 proc.join()
+        if self._stop or (self.clock is not None and self.clock.interrupted):
+            node_server.stop()         # interrupted: no process of the run outlives it
         if self.executor is not None:
             for node in self._local_nodes:
                 self.executor.remove_node(node)

@@ -122,6 +122,21 @@ class _Server:
 _server: _Server | None = None
 
 
+def stop():
+    """End the node server now (its nodes with it: PR_SET_PDEATHSIG), instead of with this
+    process: an interrupted run's processes are all gone before its report is written."""
+    global _server
+    if _server is None:
+        return
+    server, _server = _server, None
+    server.proc.stdin.close()            # the server's loop ends on EOF
+    try:
+        server.proc.wait(timeout=1.0)
+    except subprocess.TimeoutExpired:
+        server.proc.kill()
+        server.proc.wait()
+
+
 def start(argv: list[str], env: dict, log: str | None = None, append: bool = False) -> ForkedNode:
     """Fork a node process running node_main.main(argv) in `env` (its PYTHONPATH ahead of
     this process's sys.path), its output to `log`."""
