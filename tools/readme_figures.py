@@ -55,7 +55,8 @@ def render(fig: dict) -> dict[str, str]:
     a, au, c, cu = (b[k] for k in BATCHES)
     return {
         "pass-rates": (
-            f"over {a['n']} seeds × approach speeds 74–82 kt {a['passed']} pass every check "
+            f"over {a['n']} seeds ({a['seeds']}) × approach speeds 74–82 kt {a['passed']} pass "
+            f"every check "
             f"({au['passed']} of {au['n']} seeds never tuned on, {au['seeds']}), and of the "
             f"15 kt crosswind landing (`config/scenarios/crosswind_landing.yaml`) {c['passed']} "
             f"({cu['passed']}); {a['crashed'] + au['crashed'] + c['crashed'] + cu['crashed']} "
