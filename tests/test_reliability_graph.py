@@ -172,6 +172,8 @@ def test_sigkill_then_bag_recover(tmp_path, start_run):
     assert s["recovered"]["frames"] >= 50
     rec = load_recording(tmp_path / "kill")                     # a valid bag again
     assert len(rec.frames["frame"]) == s["recovered"]["frames"]
+    page = (tmp_path / "kill" / "report.html").read_text()      # and its report page
+    assert f"killed after frame {s['recovered']['last_frame']}" in page
 
 
 def _processes():

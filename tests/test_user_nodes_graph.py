@@ -211,7 +211,7 @@ def test_a_params_run_is_tuned_live_and_replays_bit_for_bit(tmp_path):
     tuned = param("set", "wing_leveler", "k_p", "0.5")
     assert tuned.returncode == 0 and "applied at its next frame" in tuned.stdout, tuned.stderr
     fixed = param("set", "cockpit", "flags", "{}")
-    assert fixed.returncode == 1 and "cannot change during a run" in fixed.stdout, fixed.stdout
+    assert fixed.returncode == 1 and "read-only parameter: flags" in fixed.stdout, fixed.stdout
     code, text = finish(run, seen)
     assert code == 0, text
     summary = json.loads((out / "summary.json").read_text())
@@ -221,3 +221,21 @@ def test_a_params_run_is_tuned_live_and_replays_bit_for_bit(tmp_path):
     r = subprocess.run([BIN / "fspk", "replay", str(out), "--inputs", "--no-plots", "--out",
                         str(tmp_path / "re")], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "identical" in r.stdout, r.stdout + r.stderr
+
+
+def test_an_isolated_run_prints_the_command_that_joins_it(workdir):
+    """`fspk run --isolated --expect NAME` draws a private domain and prints the `fspk node
+    --domain N --namespace NS` command; that command, with the law's class, joins it."""
+    run = shell("fspk run examples/level_pulse.yaml --expect wing_leveler --isolated "
+                "--duration 4 --no-plots --quiet", workdir)
+    seen = wait_for_line(run, "join it: ")
+    command = seen[-1].split("join it: ", 1)[1].strip()
+    domain = int(re.search(r"--domain (\d+)", command).group(1))
+    assert 30 <= domain <= 101 and str(domain) != os.environ["ROS_DOMAIN_ID"], command
+    assert command.endswith("--participant wing_leveler module:Class"), command
+    node = shell("cd examples && " + command.replace("module:Class", "wing_leveler:WingLeveler"),
+                 workdir)
+    node_code, node_out = finish(node)
+    code, out = finish(run, seen)
+    assert code == 0 and node_code == 0, out + node_out
+    assert f"on ROS 2 domain {domain}" in node_out and "joined at frame 0" in node_out
