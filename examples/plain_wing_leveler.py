@@ -92,7 +92,7 @@ class PlainWingLeveler(Node):
             tick, state = self.ticks.pop(k), self.states.pop(k)
             cmd = AutopilotCommand()
             cmd.header.stamp = tick.header.stamp      # simulated time t_k
-            cmd.frame = k
+            cmd.frame, cmd.run = k, tick.run          # this frame of this run
             # wheel [deg], > 0 rolls right: oppose the bank and the roll rate
             cmd.wheel_deg = -math.degrees(self.k_phi * state.phi + self.k_p * state.p)
             self.cmd_pub.publish(cmd)

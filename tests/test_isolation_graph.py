@@ -64,3 +64,52 @@ def test_two_runs_started_at_once_settle_it_one_flies(tmp_path):
     (flown,) = [o for (o, _), code in results if code == 0]
     winner = re.search(r"run ([0-9a-f]{8})", flown).group(1)
     assert f"run {winner}" in err, (err, flown)
+
+
+def test_messages_of_another_run_are_counted_named_and_never_used():
+    """An impostor on the run's namespace (a graph that skipped the refusal): its frames,
+    Done, commands and events, stamped with another run, are ignored — the section computes
+    from its own run's inputs only — and counted and named."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    from fspk_msgs.msg import AutopilotCommand, Done, Event, Frame
+    from rclpy.node import Node
+
+    from fspk_core.runtime import ros
+    from fspk_core.testing.harness import ClockConfig, Harness, NodeSpec, Script
+    box = {"diag": []}
+    other = 0x5EED
+
+    class Impostor(Node):
+        def __init__(self, ns, ctx):
+            super().__init__("impostor", context=ctx)
+            self.pubs = [(self.create_publisher(cls, f"{ns}/{topic}", qos), cls)
+                         for cls, topic, qos in ((Frame, "frame", ros.PROTOCOL_QOS),
+                                                 (Done, "done", ros.PROTOCOL_QOS),
+                                                 (AutopilotCommand, "autopilot/scas",
+                                                  ros.DATA_QOS),
+                                                 (Event, "events", ros.EVENT_QOS))]
+            self.create_subscription(DiagnosticArray, "/diagnostics",
+                                     lambda m: box["diag"].append(m), ros.VOLATILE_QOS)
+            self.k = 0
+            self.create_timer(0.02, self.send)
+
+        def send(self):
+            for pub, cls in self.pubs:
+                extra = {"participant": "cockpit"} if cls is Done else (
+                    {"elevator": 0.5} if cls is AutopilotCommand else {})
+                pub.publish(cls(frame=self.k, run=other, **extra))
+            self.k += 1
+    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
+                constants="qstol", watchers=[Impostor], scripts=[
+                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
+                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0}),
+                    Script("autopilot/scas", lambda k, seen: {"elevator": 0.01})])
+    h.clock = ClockConfig(dt=0.02, rate=2.0)          # paced: the impostor is heard
+    out = h.run(frames=200, init_frames=1)
+    controls = out["cockpit/controls"]
+    assert len(controls) == 200 and all(abs(m.elevator - 0.01) < 1e-9 for m in controls[2:])
+    assert all(m.run == controls[0].run != other for m in controls)
+    assert h.result.foreign.get(f"{other:08x}", 0) > 10        # the clock ignored its Done
+    assert not [e for e in h.events if e.run == other]          # nor were its events recorded
+    texts = [s.message for m in box["diag"] for s in m.status]
+    assert any(f"another run ({other:08x}" in t for t in texts), texts

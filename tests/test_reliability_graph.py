@@ -288,13 +288,15 @@ def test_a_message_stamped_ahead_is_rejected_and_named():
             self.create_subscription(DiagnosticArray, "/diagnostics",
                                      lambda m: box["diag"].append(m), ros.VOLATILE_QOS)
             self.sent = 0
+            self.run = int(os.environ["FSPK_RUN_ID"])     # its run's (the launcher's)
             self.timer = self.create_timer(0.2, self.send)
 
         def send(self):
             if box["diag"] or self.sent > 40:
                 self.timer.cancel()
                 return
-            self.pub.publish(AutopilotCommand(frame=10000 + self.sent, elevator=0.5))
+            self.pub.publish(AutopilotCommand(frame=10000 + self.sent, run=self.run,
+                                              elevator=0.5))
             self.sent += 1
     h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
                 constants="qstol", watchers=[Bogus], scripts=[
@@ -357,7 +359,7 @@ def test_a_plugin_stamping_one_frame_ahead_is_named():
 
         def answer(self, k):
             if k >= self.first:
-                self.pub.publish(AutopilotCommand(frame=k + 1, elevator=0.01))
+                self.pub.publish(AutopilotCommand(frame=k + 1, run=self.run, elevator=0.01))
                 self.done.publish(Done(frame=k, participant="off_by_one", run=self.run))
     h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
                 constants="qstol", watchers=[OffByOne], scripts=[

@@ -114,11 +114,14 @@ def comparable(raw: bytes, msgtype: str) -> bytes:
     """The content a reproduction of a run must match (`canonical`): a frame's roster
     version counts the joins and leaves of that run's graph (a replay plays its external
     participants from the start), and its run is the run's identity, not the flight."""
+    from fspk_core.runtime.cdr import carries_run, with_run
+    if carries_run(msgtype):
+        raw = with_run(raw, 0)
     if msgtype != "fspk_msgs/msg/Frame":
         return canonical(raw, msgtype)
     ts = typestore()
     msg = ts.deserialize_cdr(raw, msgtype)
-    msg.roster_version = msg.run = 0
+    msg.roster_version = 0
     return bytes(ts.serialize_cdr(msg, msgtype))
 
 

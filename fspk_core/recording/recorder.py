@@ -55,9 +55,10 @@ class RecorderNode(Node):
         self.spec = recorder_spec(gated)
         self.gate = InputGate(self.spec.inputs)
         self.runs = RunFilter(self)       # another run's frames, Done and rosters: not recorded
-        self._done_topic = full(namespace, "done")
-        self._run_codecs = {full(namespace, t): codec(TOPICS[t]) for t in ("done", "roster",
-                                                                          "constants")}
+        # the ungated topics of the run: read its run cheaply (None) or by decoding
+        self._run_codecs = {full(namespace, "done"): None, full(namespace, "events"): None,
+                            full(namespace, "roster"): codec(TOPICS["roster"]),
+                            full(namespace, "constants"): codec(TOPICS["constants"])}
         self.order = [i.topic for i in self.spec.inputs]
         self.bag = BagWriter(bag_path, namespace) if bag_path else None
         self.frames: dict[tuple[str, int], bytes] = {}
@@ -193,9 +194,9 @@ class RecorderNode(Node):
                                     run=self.runs.run or 0))
 
     def _on_gated(self, topic: str | None, raw: bytes | None):
-        if topic == "frame" and not self.runs.mine(run_of(raw), "frame"):
-            return
         if topic is not None:
+            if not self.runs.mine(run_of(raw), topic):
+                return
             self.gate.put(topic, frame_of(raw), raw)
         while self.gate.ready(self.next_k) and self._roster_current(self.next_k):
             k = self.next_k
@@ -235,8 +236,8 @@ class RecorderNode(Node):
 
     def _on_ungated(self, topic: str, raw: bytes):
         if topic in self._run_codecs:
-            run = (run_of(raw) if topic == self._done_topic
-                   else self._run_codecs[topic].values(raw)["run"])
+            codec_ = self._run_codecs[topic]
+            run = run_of(raw) if codec_ is None else codec_.values(raw)["run"]
             if not self.runs.mine(run, topic):
                 return
         if topic == self._events_topic:

@@ -81,15 +81,39 @@ def frame_of(raw: bytes) -> int:
     return frame
 
 
-def run_of(raw: bytes) -> int:
-    """The `run` field of a serialized Frame or Done (header, uint64 frame, uint32 run),
-    read without decoding the rest."""
+def _run_offset(raw: bytes) -> int:
+    """Where the `run` of a serialized fspk message (header, uint64 frame, uint32 run) is."""
     try:
         (length,) = struct.unpack_from("<I", raw, 4 + 8)
-        (run,) = struct.unpack_from("<I", raw, 4 + _align(8 + 4 + length, 8) + 8)
     except struct.error as e:
         raise CodecError(f"unreadable message ({e})") from None
+    offset = 4 + _align(8 + 4 + length, 8) + 8
+    if len(raw) < offset + 4:
+        raise CodecError("unreadable message (too short for its run)")
+    return offset
+
+
+def run_of(raw: bytes) -> int:
+    """The `run` field of a serialized fspk message stamped with a frame, read without
+    decoding the rest."""
+    (run,) = struct.unpack_from("<I", raw, _run_offset(raw))
     return run
+
+
+def with_run(raw: bytes, run: int) -> bytes:
+    """The message with another `run` (a recording played into a new run: fspk replay)."""
+    offset = _run_offset(raw)
+    return raw[:offset] + struct.pack("<I", run) + raw[offset + 4:]
+
+
+@lru_cache(maxsize=None)
+def carries_run(type_name: str) -> bool:
+    """Whether a message type is stamped header, frame, run (every fspk frame message)."""
+    from fspk_core.runtime import ros
+    if not type_name.startswith("fspk_msgs/"):
+        return False
+    return list(ros.msg_class(type_name).get_fields_and_field_types())[:3] == [
+        "header", "frame", "run"]
 
 
 def _flatten(type_name: str, prefix: str = ""):

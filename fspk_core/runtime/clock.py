@@ -353,7 +353,7 @@ class ClockNode(Node):
         /diagnostics, and in the log."""
         ev = self._event_cls()
         self._stamp(ev.header)
-        ev.frame, ev.source, ev.kind = self.next_k, "clock", kind
+        ev.frame, ev.run, ev.source, ev.kind = self.next_k, self.run_id, "clock", kind
         ev.detail = json.dumps({"participant": name, "message": text, **detail},
                                sort_keys=True)
         self.event_pub.publish(ev)

@@ -17,11 +17,12 @@ from fspk_core.runtime.topics import TOPICS
 
 @lru_cache(maxsize=None)
 def _plan(topic: str):
-    """(field, kind, dtype, fixed length) of a topic's message, header and frame left out."""
+    """(field, kind, dtype, fixed length) of a topic's message, header, frame and run left
+    out (the graph's stamps: a core loop has no run)."""
     name = TOPICS[topic].split("/")[-1]
     plan = []
     for field, typ, length in fields(name):
-        if field in ("header", "frame"):
+        if field in ("header", "frame", "run"):
             continue
         if typ == "string":
             plan.append((field, "string", None, length))

@@ -42,11 +42,11 @@ def all_msg_names() -> list[str]:
 
 
 def default_values(name: str) -> dict:
-    """Zero values of a message's data fields (header and frame excluded)."""
+    """Zero values of a message's data fields (header, frame and run excluded)."""
     import numpy as np
     out = {}
     for field, typ, length in fields(name):
-        if field in ("header", "frame"):
+        if field in ("header", "frame", "run"):
             continue
         zero = {"bool": False, "string": ""}.get(typ, 0.0 if typ.startswith("float") else 0)
         if length is None:

@@ -6,7 +6,7 @@ from __future__ import annotations
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.runtime.cdr import done, frame_of, run_of
+from fspk_core.runtime.cdr import done, frame_of, run_of, with_run
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
 from fspk_core.runtime.topics import TOPICS, full, topic_frame
@@ -65,6 +65,6 @@ class PlayerNode(Node):
                 if data is None:
                     self.missing.append((topic, stamp))
                     continue
-                self.pubs[topic].publish(data)
+                self.pubs[topic].publish(with_run(data, self.runs.run))
             self._send(k)
             self.next_k += 1

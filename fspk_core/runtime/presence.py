@@ -95,6 +95,7 @@ class RunFilter:
         env = os.environ.get(RUN_ID_ENV)
         self.run: int | None = int(env) if env else None
         self.foreign: dict[int, int] = {}
+        self._diag = None
 
     def adopt(self, run: int) -> bool:
         """A roster of `run` arrived: whether it is this node's run (a node that has none
@@ -111,7 +112,17 @@ class RunFilter:
         first = run not in self.foreign
         self.foreign[run] = self.foreign.get(run, 0) + 1
         if first:
-            self.node.get_logger().warning(
-                f"{topic}: a message of another run ({run:08x}{', ' + who if who else ''}) on "
-                f"this run's namespace ({self.run:08x}); that run's messages are ignored")
+            whose = (f"no run (0: its publisher does not copy the frame's run into it"
+                     if not run else f"another run ({run:08x}")
+            text = (f"{topic}: a message of {whose}{', ' + who if who else ''}) on this run's "
+                    f"namespace ({self.run:08x}); it and any more like it are ignored")
+            self.node.get_logger().warning(text)
+            if self._diag is None:     # (made when first needed: most runs hear none)
+                self._diag = self.node.create_publisher(DiagnosticArray, "/diagnostics",
+                                                        ros.VOLATILE_QOS)
+            st = DiagnosticStatus(level=DiagnosticStatus.WARN, message=text, hardware_id="fspk",
+                                  name=scoped(self.node.get_namespace(), self.node.get_name()))
+            st.values = [KeyValue(key="topic", value=topic),
+                         KeyValue(key="foreign_run", value=f"{run:08x}")]
+            self._diag.publish(DiagnosticArray(status=[st]))
         return False

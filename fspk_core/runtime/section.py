@@ -239,7 +239,7 @@ class SectionNode(Node):
     def _on_input(self, topic: str, raw: bytes):
         try:
             stamp = frame_of(raw)
-            if topic == "frame" and not self.runs.mine(run_of(raw), "frame"):
+            if not self.runs.mine(run_of(raw), topic):
                 return
         except CodecError as e:                    # not CDR a user's node could send
             self._reject(topic, "frame", f"unreadable message: {e}")
@@ -346,7 +346,7 @@ class SectionNode(Node):
         published): one sum over the message's floats, field by field only when it fails."""
         out = self._codec[topic]
         try:
-            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic])
+            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic], self.runs.run)
         except (ValueError, OverflowError):          # int(NaN), int(inf): named below
             plain = None
         if self.finite_outputs and (plain is None or not out.finite(plain)):
@@ -354,7 +354,7 @@ class SectionNode(Node):
             if bad:
                 raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
         if plain is None:                            # not a non-finite value: its own error
-            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic])
+            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic], self.runs.run)
         return plain
 
     def after_frame(self, frame: FrameInfo, t_ns: int):
@@ -467,7 +467,7 @@ class SectionNode(Node):
     def _event(self, k: int, kind: str, args: dict):
         ev = self._event_cls()
         ros.stamp(ev.header, self._t_ns, self._world)
-        ev.frame, ev.source, ev.kind = k, self.participant, kind
+        ev.frame, ev.run, ev.source, ev.kind = k, self.runs.run, self.participant, kind
         ev.detail = json.dumps(args, sort_keys=True)
         self._event_pub.publish(ev)
 

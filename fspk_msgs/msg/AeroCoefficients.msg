@@ -2,6 +2,7 @@
 # Totals are about the CG in wind axes; components about the reference point (Table 6.1).
 std_msgs/Header header    # frame_id = "wind"
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 c_l               # CL (6.1.1)
 float64 c_d               # CD (6.1.2)
 float64 c_m               # CM (6.1.3)

@@ -2,6 +2,7 @@
 # Body axes; SI except where the suffix says (report: ALPR/BETR are degrees).
 std_msgs/Header header    # frame_id = "body"
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 rho               # RHO density [kg/m^3]
 float64 temperature       # static temperature [K]
 float64 pressure          # static pressure [Pa]

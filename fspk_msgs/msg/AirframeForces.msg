@@ -3,6 +3,7 @@
 # (tasks AIRFORCE, FORCE, MOTION). Body axes, SI (forces in N, moments in N m).
 std_msgs/Header header    # stamp = t_{k-1}, frame_id = "body"
 uint64 frame              # k-1
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 x_a               # XA aerodynamic force x [N]
 float64 y_a               # YA [N]
 float64 z_a               # ZA [N]

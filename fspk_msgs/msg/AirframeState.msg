@@ -3,6 +3,7 @@
 # centre line from the threshold, z down. SI units.
 std_msgs/Header header    # frame_id = "body"
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 u                 # U   body x velocity [m/s]
 float64 v                 # V   body y velocity [m/s]
 float64 w                 # W   body z velocity [m/s]

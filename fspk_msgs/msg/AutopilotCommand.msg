@@ -2,6 +2,7 @@
 # k+1 (the computing delay of a digital flight-control computer, DESIGN §2).
 std_msgs/Header header
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 wheel_deg         # DWSCAS / DWDCS [deg]
 float64 throttle_pct      # DTSCAS / DTDCS [%]
 float64 flap              # DFSCAS / DFDCS [rad]

@@ -2,6 +2,7 @@
 # Surface angles in rad (SI); lever positions in the report's unit, as the suffix says.
 std_msgs/Header header
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 flap              # USB delta_f after the servo [rad]
 float64 elevator          # ELV delta_e [rad]
 float64 aileron           # AIL delta_a [rad]

@@ -2,6 +2,7 @@
 # (entries past n_e are zero); engines 1,2 on the left wing, 3,4 on the right.
 std_msgs/Header header    # frame_id = "body"
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 uint8 n_engines           # NENG n_e
 float64 k_ef              # AEO K_EF engine-failure transition coefficient (7.1.6)
 uint8 failed_engine       # m, 0 = none

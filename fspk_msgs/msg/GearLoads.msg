@@ -2,6 +2,7 @@
 # Per-leg arrays are [nose, left main, right main].
 std_msgs/Header header    # frame_id = "body"
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 x_g               # XG (5.3.31) [N]
 float64 y_g               # YG [N]
 float64 z_g               # ZG [N]

@@ -1,6 +1,7 @@
 # 計器信号発生部 output at t_k (UNIT:CNV, ADI:HSI, FLOW:IND, TRIM:IND).
 std_msgs/Header header
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 # UNIT:CNV (§9.1)
 float64 tas_kt            # TAS:KT
 float64 eas_kt            # EAS:KT

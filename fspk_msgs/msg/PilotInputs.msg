@@ -2,6 +2,7 @@
 # -1..1 for two-sided controls, 0..1 for one-sided. Stamped with the frame they are for.
 std_msgs/Header header
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 column            # DC:AI
 float64 wheel             # DW:AI
 float64 pedal             # DP:AI

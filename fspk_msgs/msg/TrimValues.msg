@@ -1,6 +1,7 @@
 # 機体運動計算部 output: the initial values and trim of TASK TRIM:SET (§4.9).
 std_msgs/Header header
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 bool converged            # trim residuals below tolerance (a ground start: on its gear)
 string status             # "converged", "trimming", or why the trim cannot converge
 bool on_ground            # ground start (TAS < 30 kt)

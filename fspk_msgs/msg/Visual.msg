@@ -1,6 +1,7 @@
 # 模擬視界信号発生部 output at t_k (EYEPOINT 10.2.1-10.2.6, VISUAL).
 std_msgs/Header header    # frame_id = "earth"
 uint64 frame
+uint32 run                # the run it belongs to (Frame.run): a reader takes only its own run's
 float64 x_eye             # X:EYE eye point, earth axes [m]
 float64 y_eye             # Y:EYE [m]
 float64 z_eye             # Z:EYE [m]
