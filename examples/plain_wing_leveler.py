@@ -79,6 +79,8 @@ class PlainWingLeveler(Node):
         self.step()
 
     def on_state(self, msg):
+        if msg.run != self.run:                   # another run's state
+            return
         if self.next_k is None or msg.frame >= self.next_k:
             self.states[msg.frame] = msg
         self.step()

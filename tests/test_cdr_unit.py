@@ -125,7 +125,8 @@ def _output_checker(finite_outputs=True):
     from fspk_core.runtime.section import SectionNode
     topic = "engine/outputs"
     node = SimpleNamespace(_codec={topic: Codec("fspk_msgs/msg/EngineOutputs")},
-                           _frame_ids={topic: "fspk/body"}, finite_outputs=finite_outputs)
+                           _frame_ids={topic: "fspk/body"}, finite_outputs=finite_outputs,
+                           runs=SimpleNamespace(run=7))
     return lambda values: SectionNode._plain_output(node, topic, 5, 100_000_000, values)
 
 

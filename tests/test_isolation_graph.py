@@ -113,3 +113,15 @@ def test_messages_of_another_run_are_counted_named_and_never_used():
     assert not [e for e in h.events if e.run == other]          # nor were its events recorded
     texts = [s.message for m in box["diag"] for s in m.status]
     assert any(f"another run ({other:08x}" in t for t in texts), texts
+
+
+def test_a_killed_runs_lingering_participant_blocks_nobody(tmp_path):
+    """SIGKILL leaves the run's DDS participant in discovery until its lease ends, but it
+    sends no beacon: the next run on the namespace flies at once."""
+    dead = start(tmp_path / "dead", "--duration", "60")
+    flying(dead)
+    dead.kill()
+    dead.communicate(timeout=30)
+    nxt = start(tmp_path / "next")
+    out, err = nxt.communicate(timeout=120)
+    assert nxt.returncode == 0, out + err

@@ -1,7 +1,7 @@
 """One graph a namespace: the rule that decides whether a clock may start (contract.presence),
 without ROS."""
-from fspk_core.contract.presence import (CLAIMING, RUNNING, Claim, new_run_id, refusal,
-                                         rival)
+from fspk_core.contract.presence import (CLAIMING, REFUSED, RUNNING, STALE_S, Claim,
+                                         live_claims, new_run_id, refusal, rival)
 
 
 def claim(run, state=CLAIMING, at=100.0, **kw):
@@ -27,6 +27,16 @@ def test_two_claims_at_once_settle_by_time_then_run_id_and_exactly_one_starts():
     e = claim(4, at=100.0)
     assert rival(e, [c, d]) is None
     assert rival(c, [d, e]) == e and rival(d, [c, e]) == e
+
+
+def test_a_refused_or_silent_clock_holds_nothing():
+    """A claims first but is refused by a flyer that B never hears, or is killed mid-claim:
+    B is not refused by A's old beacon."""
+    a, b = claim(5, at=100.0), claim(6, at=100.2)
+    assert rival(b, live_claims([(10.0, a)], now_s=10.0 + STALE_S / 2)) == a   # A still there
+    assert rival(b, live_claims([(10.0, a)], now_s=10.0 + 2 * STALE_S)) is None  # gone
+    refused = Claim(**{**a.__dict__, "state": REFUSED})
+    assert rival(b, live_claims([(10.0, refused)], now_s=10.0)) is None
 
 
 def test_a_later_claim_does_not_stop_an_earlier_one():

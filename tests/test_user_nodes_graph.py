@@ -213,11 +213,13 @@ def test_a_params_run_is_tuned_live_and_replays_bit_for_bit(tmp_path):
     fixed = param("set", "cockpit", "flags", "{}")
     assert fixed.returncode == 1 and "read-only parameter: flags" in fixed.stdout, fixed.stdout
     code, text = finish(run, seen)
-    assert code == 0, text
+    # (the tuned law may hold the bank worse than the scenario's check wants: 0 or 1)
+    assert code in (0, 1) and "check " in text, text
     summary = json.loads((out / "summary.json").read_text())
     assert [e["detail"] for e in summary["events"] if e["kind"] == "parameter"] == [{"k_p": 0.5}]
     page = (out / "report.html").read_text()
-    assert "wing_leveler.k_phi = 1.5" in page and "--params" in page
+    assert "wing_leveler.k_phi = 1.5" in page
+    assert re.search(r"<pre>fspk run [^<]*--params [^<]*gains\.yaml", page), page
     r = subprocess.run([BIN / "fspk", "replay", str(out), "--inputs", "--no-plots", "--out",
                         str(tmp_path / "re")], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and "identical" in r.stdout, r.stdout + r.stderr

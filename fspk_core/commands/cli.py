@@ -285,6 +285,8 @@ def cmd_replay(args):
                   f"recorded {d['recorded']} replayed {d['replayed']}")
         for topic, n in result["missing"].items():
             print(f"  {topic}: {n} frames in only one of the two")
+    if status >= 128:                          # interrupted: not a reproduction at all
+        return status
     return 0 if result["identical"] else 1     # a reproduction, whatever the checks say
 
 
@@ -313,7 +315,11 @@ def cmd_bag_recover(args):
     print(f"fspk: recovered {info['messages']} messages, {info['frames']} frames "
           f"(last {info['last_frame']}) into {Path(args.dir) / 'run.mcap'}")
     from fspk_core.commands.report import rebuild_run_report
-    print(f"fspk: {rebuild_run_report(Path(args.dir))}")
+    try:
+        print(f"fspk: {rebuild_run_report(Path(args.dir))}")
+    except (_input_errors() + (KeyError,)) as e:     # the bag is mended; say why no page
+        print(f"fspk: the bag is mended, but its report page could not be made: {e}",
+              file=sys.stderr)
     return 0
 
 

@@ -62,6 +62,6 @@ def run_node(kind: str, participant: str, namespace: str, options: dict, log=pri
         return 1
     if stopped:
         log(f"fspk node: {participant} interrupted after {frames} frames")
-        return 130
+        return 128 + stopped                # 130 SIGINT, 143 SIGTERM
     log(f"fspk node: {participant} computed {frames} frames; the run ended: {node.ended}")
     return 0

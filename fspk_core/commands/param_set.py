@@ -7,14 +7,17 @@ from __future__ import annotations
 
 import yaml
 
-from fspk_core.runtime.param_client import get_parameter, set_parameter
+from fspk_core.runtime.param_client import ParamError, get_parameter, set_parameter
 
 
 def node_name(node: str, namespace: str) -> str:
     """A node's full name: absolute as given, else under the run's namespace."""
-    if node.startswith("/"):
-        return node
-    return f"{namespace.rstrip('/')}/{node}"
+    import re
+    full = node if node.startswith("/") else f"{namespace.rstrip('/')}/{node}"
+    if not re.fullmatch(r"(/[A-Za-z][A-Za-z0-9_]*)+", full):
+        raise ParamError(f"{node!r}: a node's name (letters, digits, _), as wing_leveler or "
+                         f"/fspk/wing_leveler")
+    return full
 
 
 def parse_value(text: str):
@@ -24,9 +27,9 @@ def parse_value(text: str):
         value = yaml.safe_load(text)
     except yaml.YAMLError:
         return text
-    if value is None or isinstance(value, (dict, list)):
-        return text
-    return value
+    # a parameter is a bool, an integer, a double or a string (YAML's dates, maps, lists and
+    # nulls stay the text they were)
+    return value if isinstance(value, (bool, int, float, str)) else text
 
 
 def set_param(node: str, name: str, text: str, namespace: str, log=print) -> int:

@@ -44,11 +44,9 @@ def apply_params_file(scn: Scenario, path: str | Path, namespace: str) -> None:
             raise ScenarioError(f"{where}: {node}: no such node in this run (plug-ins: "
                                 f"{', '.join(sorted(plugins)) or 'none'})")
         for target in targets:
-            check_options(f"{where}: {node}.ros__parameters", values,
-                          plugin_class(next(p["kind"] for p in plugins_of(scn)
-                                            if p["name"] == target)))
             by_target.setdefault(target, {}).update(values)
     apply_params(scn, by_target, where)
+    scn.params_file = str(Path(path).resolve())
 
 
 def apply_params(scn: Scenario, by_target: dict, where: str) -> None:

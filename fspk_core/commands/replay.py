@@ -43,6 +43,12 @@ def recorded_namespace(bag_dir: Path) -> str:
     from rosbags.rosbag2 import Reader
     with Reader(Path(bag_dir)) as reader:
         for c in reader.connections:
+            if c.topic.endswith("/frame") and "\nuint32 run\n" not in c.msgdef.data:
+                # its messages would be read with fields that are not in them
+                raise ReplayError(f"{bag_dir}: recorded by an fspk from before run identities "
+                                  f"(its Frame has no run field); this fspk cannot read it "
+                                  f"back (fly the scenario again)")
+        for c in reader.connections:
             if c.topic.endswith("/" + CONFIG_TOPIC):
                 return c.topic[:-len(CONFIG_TOPIC) - 1]
     raise ReplayError(f"{bag_dir}: no {CONFIG_TOPIC} in the recording (not made by fspk run)")

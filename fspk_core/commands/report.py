@@ -123,6 +123,17 @@ def reproduce_commands(config: dict, run_dir: Path) -> list[str]:
     return [shlex.join(cmd), shlex.join(["fspk", "replay", str(run_dir), "--inputs"])]
 
 
+def reproduce_section(config: dict, run_dir: Path, events: list[dict]) -> list[str]:
+    """The page's Reproduce section: the commands, and who joined from outside."""
+    out = ["<h2>Reproduce</h2><p>Fly it again, or replay this recording exactly:</p>",
+           "".join(f"<pre>{esc(c)}</pre>" for c in reproduce_commands(config, run_dir))]
+    joined = joined_rows(events)
+    if joined:
+        out += ["<p>Participants that joined from outside (start each as shown, then the "
+                "first command):</p>", table(["participant", "provides", "started by"], joined)]
+    return out
+
+
 def joined_rows(events: list[dict]) -> list[list[str]]:
     """Each participant that joined the run from outside, with the command that starts it
     (what it told the clock when it joined)."""
@@ -179,7 +190,8 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
     events = summary["events"]
     ok = summary["ok"]
     tr = summary.get("trim", {})
-    cmds = reproduce_commands(config, run_dir)
+    params = [f"{name}.{k} = {v!r}" for name, values in (config.get("params") or {}).items()
+              for k, v in values.items()]
     body = [f"<h1>{esc(summary['scenario'])}</h1>",
             f'<p class="muted">{esc(summary["scenario_file"])} · aircraft '
             f'{esc(summary["aircraft"])} · seed {esc(summary["seed"])} (turbulence seeds '
@@ -187,16 +199,7 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
             f'{" · fixed point" if summary.get("fixed_point") else ""}</p>',
             f'<p class="verdict {"ok" if ok else "notok"}">'
             f'{"Every check passed" if ok else esc(summary["reason"])}</p>',
-            "<h2>Reproduce</h2><p>Fly it again, or replay this recording exactly:</p>",
-            "".join(f"<pre>{esc(c)}</pre>" for c in cmds)]
-    joined = joined_rows(events)
-    if joined:
-        body += ["<p>Participants that joined from outside (start each as shown, then the "
-                 "first command):</p>", table(["participant", "provides", "started by"],
-                                              joined)]
-    params = [f"{name}.{k} = {v!r}" for name, values in (config.get("params") or {}).items()
-              for k, v in values.items()]
-    body += [
+            *reproduce_section(config, run_dir, events),
             "<h2>Run</h2>",
             table(None, [[k, v] for k, v in [
                 ("simulated", f"{summary['simulated_s']:.1f} s in {summary['run_frames']} "

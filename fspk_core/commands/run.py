@@ -22,7 +22,8 @@ from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
 from fspk_core.runtime.registry import (LAUNCHED, SECTIONS, PluginError, available,
                                         build_plugin, import_paths, plugin_class)
-from fspk_core.commands.scenario import Scenario, ScenarioError, glide_slope_x_m, plugins_of
+from fspk_core.commands.scenario import (FINAL_METRICS, Scenario, ScenarioError,
+                                         glide_slope_x_m, plugins_of)
 
 
 def validate(scn: Scenario):
@@ -138,31 +139,15 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
                         in_process=replay.players() if replay is not None else (),
                         isolated=isolated, title=scn.path)
     specs = launcher.participant_specs()
-    gated, foreign = recorded_topics(specs)
+    gated = recorded_topics(specs)[0]
     box = {}
 
-    config = {"scenario_path": scn.path, "scenario_yaml": Path(scn.path).read_text(),
-              "seed": scn.seed, "duration_s": scn.duration_s, "composed": composed,
-              "fixed_point": fixed_point, "rate": rate, "policy": policy,
-              "deadline_s": deadline_s, "expect": sorted(expected), "namespace": namespace,
-              "import_paths": import_paths(), "overrides": scn.overrides,
-              "params": scn.params, "run_id": launcher.run_id, "isolated": isolated,
-              "plugins": {p["name"]: {"kind": p["kind"], "options": p["options"]}
-                          for p in plugins_of(scn)}}
+    config = run_config(scn, launcher.run_id, composed=composed, fixed_point=fixed_point,
+                        rate=rate, policy=policy, deadline_s=deadline_s,
+                        expect=sorted(expected), namespace=namespace, isolated=isolated)
 
-    def make_recorder(ns, ctx):
-        config["domain"] = ros.domain_id()       # (an isolated run's, drawn by now)
-        box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
-                                  flush_every=max(1, int(round(1.0 / scn.dt))),
-                                  extra=tuple(foreign),
-                                  launched={s.name for s in specs} | {"recorder"})
-        box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
-        if progress:
-            from fspk_core.commands.progress import REFRESH_S, RunStatus
-            box["status"] = RunStatus(box["rec"], scn.run_frames, scn.dt)
-            ros.wall_timer(box["rec"], REFRESH_S, box["status"].tick)
-        return box["rec"]
-    launcher.in_process.append(InProcess("recorder", recorder_spec(gated), make_recorder))
+    launcher.in_process.append(InProcess("recorder", recorder_spec(gated), _recorder_factory(
+        box, scn, config, bag_dir, specs, progress)))
     launcher.clock_cfg = ClockConfig(dt=scn.dt, trim_gate=True, init_frames=2,
                                      max_init_frames=scn.max_trim_frames,
                                      run_frames=scn.run_frames, rate=rate,
@@ -172,13 +157,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     missing = missing_sections()
     if missing:
         log(f"fspk: sections not built yet, flying without them: {', '.join(missing)}")
-    def started(launcher_):
-        log(f"  ROS 2 domain {ros.domain_id()}, namespace {launcher_.ns}, run "
-            f"{launcher_.run_id:08x}"
-            + (f"; waiting for {', '.join(sorted(expected))} to join" if expected else ""))
-        if isolated or expected:
-            log(f"  join it: {join_command(launcher_.ns, ros.domain_id(), expected)}")
-    launcher.on_start = started
+    launcher.on_start = lambda launcher_: _say_where(launcher_, expected, isolated, log)
     t0 = time.monotonic()
     try:
         try:
@@ -195,12 +174,60 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
             box["status"].close()
         if "rec" in box:
             box["rec"].close()
-    wall = time.monotonic() - t0
-    _flatten_bag(bag_dir, out)
+    return write_results(scn, out, result, config, time.monotonic() - t0, plots)
+
+
+def _recorder_factory(box: dict, scn: Scenario, config: dict, bag_dir: Path, specs,
+                      progress: bool):
+    """make(namespace, context) of the run's recorder (kept in box["rec"]): it writes the
+    run_config first, and drives the status line when `progress`."""
+    gated, foreign = recorded_topics(specs)
+
+    def make_recorder(ns, ctx):
+        config["domain"] = ros.domain_id()       # (an isolated run's, drawn by now)
+        box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
+                                  flush_every=max(1, int(round(1.0 / scn.dt))),
+                                  extra=tuple(foreign),
+                                  launched={s.name for s in specs} | {"recorder"})
+        box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
+        if progress:
+            from fspk_core.commands.progress import REFRESH_S, RunStatus
+            box["status"] = RunStatus(box["rec"], scn.run_frames, scn.dt)
+            ros.wall_timer(box["rec"], REFRESH_S, box["status"].tick)
+        return box["rec"]
+    return make_recorder
+
+
+def run_config(scn: Scenario, run_id: int, **how) -> dict:
+    """How the run was made, everything that changes its flight (recorded as run_config:
+    `fspk replay` flies it again from this, `fspk report` shows it)."""
+    return {"scenario_path": scn.path, "scenario_yaml": Path(scn.path).read_text(),
+            "seed": scn.seed, "duration_s": scn.duration_s, **how,
+            "import_paths": import_paths(), "overrides": scn.overrides,
+            "params": scn.params, "params_file": scn.params_file, "run_id": run_id,
+            "plugins": {p["name"]: {"kind": p["kind"], "options": p["options"]}
+                        for p in plugins_of(scn)}}
+
+
+def _say_where(launcher: Launcher, expected: dict, isolated: bool, log):
+    """Once the run has its domain: where it flies, and how to join it."""
+    log(f"  ROS 2 domain {ros.domain_id()}, namespace {launcher.ns}, run {launcher.run_id:08x}"
+        + (f"; waiting for {', '.join(sorted(expected))} to join" if expected else ""))
+    if isolated or expected:
+        log(f"  join it: {join_command(launcher.ns, ros.domain_id(), expected)}")
+
+
+def write_results(scn: Scenario, out: Path, result, config: dict, wall: float,
+                  plots: bool) -> tuple[int, dict]:
+    """The flown run's bag in place, its summary, plot sheets and report page; (exit status,
+    summary)."""
+    _flatten_bag(out / BAG_NAME, out)
+    namespace = config["namespace"]
     series, events = load_series(out, namespace)
-    summary = summarize(scn, result, series, events, wall, fixed_point, composed)
+    summary = summarize(scn, result, series, events, wall, config["fixed_point"],
+                        config["composed"])
     summary["namespace"] = namespace
-    summary["run_id"] = f"{launcher.run_id:08x}"
+    summary["run_id"] = f"{config['run_id']:08x}"
     if plots and result.first_run_frame is not None and "frame" in series:
         from fspk_core.commands.plots import write_plots
         paths = write_plots(series, events, out / "plots", scn.name, scn.dt,
@@ -209,8 +236,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     from fspk_core.commands.report import write_run_report
     summary["report"] = str(write_run_report(out, summary, config))
     (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
-    status = exit_status(summary, result)
-    return status, summary
+    return exit_status(summary, result), summary
 
 
 def exit_status(summary: dict, result) -> int:
@@ -301,12 +327,15 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
     checks = []
     for ch in scn.checks:
         value = m.get(ch.metric)
-        passed = ch.judge(value)
-        # an interrupted run ended before it could be judged on what it did not pass (a
-        # first contact never flown, a stop never made): not reached, not FAIL
+        # a run that did not end normally (interrupted, killed) never flew to a metric it has
+        # no value of (a first contact), nor to how the flight ends (the stop): those checks
+        # are not reached, not FAIL; what it flew and failed stays FAIL
+        ended = not (result.interrupted or result.reason.startswith("killed"))
+        not_reached = not ended and (value is None or ch.metric in FINAL_METRICS)
         checks.append({"name": ch.name, "metric": ch.metric, "value": value,
-                       "min": ch.min, "max": ch.max, "equals": ch.equals, "passed": passed,
-                       "not_reached": bool(result.interrupted) and not passed})
+                       "min": ch.min, "max": ch.max, "equals": ch.equals,
+                       "passed": ch.judge(value) and not not_reached,
+                       "not_reached": not_reached})
     trim = {}
     if "airframe/trim" in series and result.first_run_frame is not None:
         tr = series["airframe/trim"]

@@ -36,6 +36,11 @@ METRICS = ("first_contact_sink_m_s", "first_contact_pitch_deg", "first_contact_a
            "distance_to_35ft_m", "max_pitch_deg")
 
 
+# metrics of how the flight ended (its last frame): an interrupted run has not reached them
+FINAL_METRICS = ("stopped_on_runway", "stop_x_m", "stop_abs_y_m", "stop_y_m", "final_tas_kt",
+                 "final_gamma_deg")
+
+
 # values a batch spreads over its members, and `fspk run --set` sets for one run (the
 # re-flight of a batch member)
 OVERRIDABLE = ("initial.tas_kt", "initial.gamma_deg", "initial.h0_ft", "initial.x0_nm",
@@ -126,6 +131,7 @@ class Scenario:
     loading: dict = field(default_factory=dict)     # weight and CG (fspk_core.data.aircraft)
     # `--params FILE` applied to the plug-ins: plug-in name -> the option values it set
     params: dict = field(default_factory=dict)
+    params_file: str = ""
 
     @property
     def run_frames(self) -> int:

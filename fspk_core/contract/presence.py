@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 from fspk_core.contract.protocol import ProtocolError
 
-CLAIMING, RUNNING = "claiming", "running"
+CLAIMING, RUNNING, REFUSED = "claiming", "running", "refused"
 # The launcher hands its run's identity to every node it starts (in its process or forked)
 # in this environment variable; a node started by hand (`fspk node`) takes it from the
 # roster of the run it joins.
@@ -25,6 +25,9 @@ BEACON_PERIOD_S = 0.25
 # within ~0.1-0.3 s (the beacon is latched, so a match delivers the last one at once); the
 # rest is margin for a loaded machine.
 LISTEN_S = 1.0
+# a claim not heard again for this long is a clock that is gone (killed mid-claim): beacons
+# come every BEACON_PERIOD_S, so three missed ones
+STALE_S = 3 * BEACON_PERIOD_S
 
 
 class RunRefused(ProtocolError):
@@ -53,6 +56,13 @@ class Claim:
         then the earlier claim; then the smaller run id)."""
         return ((self.state != RUNNING, self.claimed_unix_s, self.run)
                 < (other.state != RUNNING, other.claimed_unix_s, other.run))
+
+
+def live_claims(heard, now_s: float) -> list[Claim]:
+    """Of (when heard [s, monotonic], claim) pairs, the claims of clocks still there: one
+    that said it was refused, or that has not been heard for STALE_S (killed mid-claim),
+    holds nothing."""
+    return [c for t, c in heard if c.state in (CLAIMING, RUNNING) and now_s - t <= STALE_S]
 
 
 def rival(mine: Claim, heard) -> Claim | None:

@@ -17,7 +17,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from fspk_core.runtime import ros
 from fspk_core.recording.bag import BagWriter, topic_types
-from fspk_core.runtime.cdr import Ticks, codec, done, frame_of, run_of
+from fspk_core.runtime.cdr import Ticks, codec, done, frame_of
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
 from fspk_core.runtime.topics import (TOPICS, clock_topic, full, reader_profile_of, scoped,
@@ -55,10 +55,10 @@ class RecorderNode(Node):
         self.spec = recorder_spec(gated)
         self.gate = InputGate(self.spec.inputs)
         self.runs = RunFilter(self)       # another run's frames, Done and rosters: not recorded
-        # the ungated topics of the run: read its run cheaply (None) or by decoding
-        self._run_codecs = {full(namespace, "done"): None, full(namespace, "events"): None,
-                            full(namespace, "roster"): codec(TOPICS["roster"]),
-                            full(namespace, "constants"): codec(TOPICS["constants"])}
+        # the ungated topics that carry the run
+        self._stamped = {full(namespace, t) for t in ("done", "events", "roster")}
+        self._constants_topic = full(namespace, "constants")
+        self._constants_codec = codec(TOPICS["constants"])
         self.order = [i.topic for i in self.spec.inputs]
         self.bag = BagWriter(bag_path, namespace) if bag_path else None
         self.frames: dict[tuple[str, int], bytes] = {}
@@ -195,7 +195,7 @@ class RecorderNode(Node):
 
     def _on_gated(self, topic: str | None, raw: bytes | None):
         if topic is not None:
-            if not self.runs.mine(run_of(raw), topic):
+            if not self.runs.mine_raw(raw, topic):
                 return
             self.gate.put(topic, frame_of(raw), raw)
         while self.gate.ready(self.next_k) and self._roster_current(self.next_k):
@@ -235,11 +235,11 @@ class RecorderNode(Node):
             self.frames[(topic, stamp)] = bytes(raw)
 
     def _on_ungated(self, topic: str, raw: bytes):
-        if topic in self._run_codecs:
-            codec_ = self._run_codecs[topic]
-            run = run_of(raw) if codec_ is None else codec_.values(raw)["run"]
-            if not self.runs.mine(run, topic):
+        if topic == self._constants_topic:        # (its run follows the header: decoded)
+            if not self.runs.mine(self._constants_codec.values(raw)["run"], topic):
                 return
+        elif topic in self._stamped and not self.runs.mine_raw(raw, topic):
+            return
         if topic == self._events_topic:
             self.latest_event = raw
         if self.bag:

@@ -21,6 +21,7 @@ from rosgraph_msgs.msg import Clock
 
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
+from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import (DEFAULT_DEADLINE_S, DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
                        READY, ProtocolError, valid_participant)
 from fspk_core.runtime.topics import clock_topic, full, scoped, topic_frame
@@ -101,7 +102,9 @@ class ClockNode(Node):
         self.cfg = config
         self.ns = namespace
         self.run_id = config.run_id
-        self.interrupted = 0
+        self.runs = RunFilter(self, config.run_id)
+        self.interrupted = 0              # the signal that ends the run (interrupt)
+        self._interrupt_wall = 0.0
         self.dt_ns = int(round(config.dt * 1e9))
         self.roster = {name: list(p) for name, p in config.roster.items()}
         self.joined_at = {name: 0 for name in self.roster}
@@ -173,11 +176,10 @@ class ClockNode(Node):
 
     # ---- inputs ---------------------------------------------------------------------
     def _on_done(self, raw):
+        if not self.runs.mine_raw(raw, full(self.ns, "done")):
+            return
         msg = self._done_codec.values(raw)
         name = msg["participant"]
-        if msg["run"] != self.run_id:
-            self._foreign("done", msg["run"], name)
-            return
         if name not in self.roster:
             return
         if msg["error"]:
@@ -211,8 +213,7 @@ class ClockNode(Node):
 
     def _on_checkpoint(self, msg):
         name = msg.participant
-        if msg.run != self.run_id:
-            self._foreign("checkpoint", msg.run, name)
+        if not self.runs.mine(msg.run, full(self.ns, "checkpoint"), name):
             return
         if name in self.checkpoints:
             self.checkpoints[name][int(msg.frame)] = bytes(msg.state)
@@ -229,18 +230,11 @@ class ClockNode(Node):
             for f in [f for f in self.checkpoints[name] if f < base]:
                 del self.checkpoints[name][f]
 
-    def _foreign(self, topic: str, run: int, participant: str = ""):
-        """A message of another run on this run's topic: counted, named once, never used."""
-        key = f"{run:08x}"
-        first = key not in self.result.foreign
-        self.result.foreign[key] = self.result.foreign.get(key, 0) + 1
-        if first:
-            text = (f"{full(self.ns, topic)}: a message of another run ({key}"
-                    + (f", participant {participant!r}" if participant else "")
-                    + f") on this run's namespace ({self.run_id:08x}); it and any more of "
-                      f"that run's are ignored")
-            self.get_logger().warning(text)
-            self._diagnose(DiagnosticStatus.WARN, text, [participant] if participant else [])
+
+    @property
+    def next_t(self) -> float:
+        """Simulated time of the next frame to tick [s]."""
+        return self._next_t_ns * 1e-9
 
     def interrupt(self, signum: int):
         """A signal (SIGINT, SIGTERM): no frame is ticked after this; the run ends once the
@@ -251,6 +245,8 @@ class ClockNode(Node):
             self._interrupt_wall = time.monotonic()
 
     def _on_trim(self, msg):
+        if not self.runs.mine(msg.run, full(self.ns, "airframe/trim")):
+            return
         self.trim[int(msg.frame)] = bool(msg.converged)
         self.poll()
 
@@ -445,7 +441,7 @@ class ClockNode(Node):
             name = {2: "SIGINT", 15: "SIGTERM"}.get(self.interrupted, f"signal {self.interrupted}")
             t = self._t_ns_of.get(completed, 0) * 1e-9
             self.result.interrupted = self.interrupted
-            self._finish(False, f"interrupted at frame {completed + 1} (t = {t:.2f} s) by "
+            self._finish(False, f"interrupted after frame {completed} (t = {t:.2f} s) by "
                                 f"{name}", "")
 
     def _expected_joined(self) -> bool:
@@ -629,6 +625,7 @@ class ClockNode(Node):
             return
         self.finished = True
         self.result.ok, self.result.reason, self.result.culprit = ok, reason, culprit
+        self.result.foreign = {f"{run:08x}": n for run, n in self.runs.foreign.items()}
         self.result.wall_s = time.monotonic() - (self._wall0 or self._t_start)
         if not ok:
             self._diagnose(DiagnosticStatus.ERROR, reason, [culprit] if culprit else [])

@@ -112,7 +112,8 @@ class Launcher:
         its claim settled before anything of it exists; raises RunRefused naming the clock
         that holds the namespace (an isolated run draws another private domain first)."""
         import rclpy
-        for draw in range(self.ISOLATED_DRAWS if self.isolated else 1):
+        draws = self.ISOLATED_DRAWS if self.isolated else 1
+        for draw in range(draws):
             ros.prepare_environment(self.isolated)
             self.context = rclpy.Context()
             rclpy.init(context=self.context,
@@ -124,7 +125,7 @@ class Launcher:
                 presence.settle(self.executor)
                 return presence
             except RunRefused:
-                if draw + 1 == (self.ISOLATED_DRAWS if self.isolated else 1):
+                if draw + 1 == draws:
                     raise
                 self._teardown()
                 self._local_nodes, self.context, self.executor = [], None, None

@@ -68,7 +68,7 @@ def serve(kind: str, participant: str, namespace: str, options: dict, *, join=Fa
     from fspk_core.runtime.registry import factory
     rclpy.init(signal_handler_options=rclpy.signals.SignalHandlerOptions.NO)
     stop = []
-    old = {s: signal.signal(s, lambda *_: stop.append(1)) for s in (signal.SIGINT,
+    old = {s: signal.signal(s, lambda signum, _: stop.append(signum)) for s in (signal.SIGINT,
                                                                     signal.SIGTERM)}
     _watchdog(stop, parent)
     node = factory(kind)(namespace, participant, options, None)
@@ -94,7 +94,7 @@ def serve(kind: str, participant: str, namespace: str, options: dict, *, join=Fa
         rclpy.try_shutdown()
         for s, h in old.items():
             signal.signal(s, h)
-    return node, bool(stop)
+    return node, (stop[0] if stop else 0)
 
 
 def main(argv=None):

@@ -6,7 +6,7 @@ from __future__ import annotations
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.runtime.cdr import done, frame_of, run_of, with_run
+from fspk_core.runtime.cdr import done, frame_of, with_run
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
 from fspk_core.runtime.topics import TOPICS, full, topic_frame
@@ -51,7 +51,7 @@ class PlayerNode(Node):
                                 frame_id=topic_frame(self.ns, "done"), run=self.runs.run or 0))
 
     def _on_frame(self, raw):
-        if not self.runs.mine(run_of(raw), "frame"):
+        if not self.runs.mine_raw(raw, "frame"):
             return
         self.gate.put("frame", frame_of(raw), raw)
         while self.gate.ready(self.next_k):

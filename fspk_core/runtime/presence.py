@@ -14,8 +14,10 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
 from fspk_core.contract.presence import (BEACON_PERIOD_S, CLAIMING, LISTEN_S, RUN_ID_ENV,
-                                         RUNNING, Claim, RunRefused, refusal, rival)
+                                         REFUSED, RUNNING, Claim, RunRefused, live_claims,
+                                         refusal, rival)
 from fspk_core.runtime import ros
+from fspk_core.runtime.cdr import CodecError, run_of
 from fspk_core.runtime.topics import full, scoped
 
 BEACON_TOPIC = "clock/beacon"
@@ -28,7 +30,7 @@ class PresenceNode(Node):
         self.ns = namespace
         self.mine = Claim(run=run_id, state=CLAIMING, claimed_unix_s=time.time(),
                           host=socket.gethostname(), pid=os.getpid(), scenario=scenario)
-        self.heard: dict[int, Claim] = {}
+        self.heard: dict[int, tuple[float, Claim]] = {}   # run -> (when heard, its claim)
         self.named: set[int] = set()          # other runs already reported while flying
         self.clock = None                     # the run's ClockNode once it flies
         self._cls = ClockBeacon
@@ -47,7 +49,7 @@ class PresenceNode(Node):
         msg.run, msg.state, msg.claimed_unix_s = c.run, c.state, c.claimed_unix_s
         msg.host, msg.pid, msg.scenario = c.host, c.pid, c.scenario
         if self.clock is not None:
-            msg.frame, msg.t = int(self.clock.next_k), self.clock._next_t_ns * 1e-9
+            msg.frame, msg.t = int(self.clock.next_k), self.clock.next_t
         self._pub.publish(msg)
 
     def _on_beacon(self, msg):
@@ -56,7 +58,7 @@ class PresenceNode(Node):
         claim = Claim(run=int(msg.run), state=msg.state, claimed_unix_s=msg.claimed_unix_s,
                       host=msg.host, pid=int(msg.pid), scenario=msg.scenario,
                       frame=int(msg.frame), t=float(msg.t))
-        self.heard[claim.run] = claim
+        self.heard[claim.run] = (time.monotonic(), claim)
         if RUNNING == self.mine.state == claim.state and claim.run not in self.named:
             # Past the check, another flying clock can only be one that skipped it (or one
             # whose discovery took longer than the listen): its messages are ignored here, by
@@ -78,8 +80,13 @@ class PresenceNode(Node):
         this run's claim as running."""
         end = time.monotonic() + listen_s
         ros.spin_until(executor, lambda: time.monotonic() >= end, timeout_sec=0.05)
-        other = rival(self.mine, self.heard.values())
+        # only the clocks still beaconing count: one that was refused (it says so) or killed
+        # during the listen holds nothing
+        other = rival(self.mine, live_claims(self.heard.values(), time.monotonic()))
         if other is not None:
+            self.mine = Claim(**{**self.mine.__dict__, "state": REFUSED})
+            self._beacon()
+            executor.spin_once(timeout_sec=0.05)      # (its last word on the way)
             raise RunRefused(refusal(self.ns, ros.domain_id(), other, time.time()))
         self.mine = Claim(**{**self.mine.__dict__, "state": RUNNING})
         self._beacon()
@@ -90,11 +97,12 @@ class RunFilter:
     started by hand, the run of the first live roster it hears. Messages of another run are
     counted by run and named once in the node's log, and never used."""
 
-    def __init__(self, node: Node):
+    def __init__(self, node: Node, run: int | None = None):
         self.node = node
         env = os.environ.get(RUN_ID_ENV)
-        self.run: int | None = int(env) if env else None
+        self.run: int | None = run or (int(env) if env else None)
         self.foreign: dict[int, int] = {}
+        self.unreadable: set[str] = set()
         self._diag = None
 
     def adopt(self, run: int) -> bool:
@@ -103,6 +111,18 @@ class RunFilter:
         if self.run is None and run:
             self.run = int(run)
         return self.mine(run, "roster")
+
+    def mine_raw(self, raw: bytes, topic: str) -> bool:
+        """`mine` of a serialized message; one too short or malformed to carry a run (an old
+        copy of fspk_msgs in a user's workspace) is not, and is named once."""
+        try:
+            return self.mine(run_of(raw), topic)
+        except CodecError as e:
+            if topic not in self.unreadable:
+                self.unreadable.add(topic)
+                self.node.get_logger().warning(
+                    f"{topic}: an unreadable message ({e}; a stale fspk_msgs?); ignored")
+            return False
 
     def mine(self, run: int, topic: str, who: str = "") -> bool:
         if run == self.run and run:
