@@ -119,7 +119,8 @@ POINT = ("--tas-kt", "78", "--gamma-deg", "-6", "--h-ft", "500", "--flap-deg", "
           "--out", "b"), "--workers must be 1..2"),
 ])
 def test_bad_input_exits_2_named_with_no_traceback_and_nothing_flown(tmp_path, monkeypatch,
-                                                                      files, args, words):
+                                                                      capsys, files, args,
+                                                                      words):
     """Round 3 of bad input (issue #33): every command, a bad aircraft, file or option —
     exit 2, the reason named, no traceback, nothing printed as flying."""
     from pathlib import Path
@@ -129,6 +130,13 @@ def test_bad_input_exits_2_named_with_no_traceback_and_nothing_flown(tmp_path, m
         (tmp_path / name).write_text(text)
     monkeypatch.chdir(tmp_path)
     (tmp_path / "config").symlink_to(repo / "config")
-    r = fspk(*args)
-    assert r.returncode == 2 and words in r.stderr, (args, r.stdout, r.stderr)
-    assert "Traceback" not in r.stdout + r.stderr and "flying" not in r.stdout
+    # in this process (the command's main, as the console script calls it): an uncaught
+    # exception fails the test as a traceback would
+    from fspk_core.commands.cli import main
+    try:
+        code = main(list(args))
+    except SystemExit as e:                     # argparse's own refusals
+        code = e.code
+    out, err = capsys.readouterr()
+    assert code == 2 and words in err, (args, out, err)
+    assert "flying" not in out
