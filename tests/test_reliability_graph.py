@@ -155,6 +155,25 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
     assert (out / "plots" / "longitudinal.png").exists()
 
 
+def test_a_second_ctrl_c_ends_at_once_and_bag_recover_mends_the_bag(tmp_path, start_run):
+    out = tmp_path / "twice"
+    p = start_run(out)
+    wait_for_bytes(out / "run" / "run.mcap", 2_000_000)
+    nodes = descendants(p)
+    os.killpg(p.pid, signal.SIGINT)
+    time.sleep(0.05)             # (wall time here only spaces the two presses of Ctrl-C)
+    os.killpg(p.pid, signal.SIGINT)
+    stdout, err = p.communicate(timeout=30)
+    assert p.returncode == 130 and "Traceback" not in stdout + err, stdout + err
+    t0 = time.monotonic()
+    while any(Path(f"/proc/{n}").exists() for n in nodes) and time.monotonic() - t0 < 10:
+        time.sleep(0.05)
+    assert not [n for n in nodes if Path(f"/proc/{n}").exists()], "orphaned nodes"
+    r = fspk("bag", "recover", str(out))
+    assert r.returncode == 0, r.stdout + r.stderr
+    assert len(load_recording(out).frames["frame"]) >= 50
+
+
 def test_sigkill_then_bag_recover(tmp_path, start_run):
     p = start_run(tmp_path / "kill")
     wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 3_000_000)
