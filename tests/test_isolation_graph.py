@@ -8,7 +8,7 @@ import re
 import subprocess
 import sys
 
-from fspk_core.commands.replay import compare, load_recording
+from fspk_core.commands.record import compare, load_recording
 from fspk_core.testing.harness import private_domain
 
 SCENARIO = "config/scenarios/checkout_pulses.yaml"

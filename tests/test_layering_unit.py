@@ -9,6 +9,7 @@ Rules:
    runtime, recording, testing or commands.
 3. ROS (rclpy, interface packages) is imported only by runtime/, recording/ and section node
    modules (node.py, nodes.py, *_node.py).
+4. No circle of imports anywhere, within a layer too.
 """
 from __future__ import annotations
 
@@ -141,3 +142,71 @@ def test_the_rules_catch_a_bad_import():
             ("fspk_core.contract", "from fspk_core.contract.model import SectionModel")]
     for module, source in good:
         assert violations(module, source, is_package=module.count(".") == 1) == [], module
+
+
+def import_graph(modules) -> dict[str, set[str]]:
+    """module -> the project's modules it imports (at the top or inside a function; a
+    package's name stands for its __init__). modules: (name, source, is_package)."""
+    names = {m for m, _, _ in modules}
+    graph = {}
+    for module, source, is_package in modules:
+        targets = [t for _, t in imports_of(module, source, is_package)]
+        for node in ast.walk(ast.parse(source)):     # `from pkg import sub`: the module sub
+            if isinstance(node, ast.ImportFrom) and not node.level and node.module:
+                targets += [f"{node.module}.{a.name}" for a in node.names]
+        out = set()
+        for target in targets:
+            while target and target not in names:        # `from a.b import name`: a.b
+                target = target.rpartition(".")[0]
+            if target and target != module:
+                out.add(target)
+        graph[module] = out
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The import circles: every strongly connected group of more than one module (Tarjan),
+    each sorted, in order."""
+    index, low, stack, on, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on.add(v)
+        for w in sorted(graph.get(v, ())):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            group = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                group.append(w)
+                if w == v:
+                    break
+            if len(group) > 1:
+                found.append(sorted(group))
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return sorted(found)
+
+
+def test_no_import_circle_anywhere_in_the_tree():
+    """Rule 4: no circle of imports, within a layer too (an import inside a function counts:
+    it hides a circle, it does not break one)."""
+    modules = [(m, p.read_text(), pkg) for m, p, pkg in project_modules()]
+    assert cycles(import_graph(modules)) == []
+
+
+def test_the_circle_rule_catches_a_synthetic_circle():
+    modules = [("fspk_core.commands.a", "from fspk_core.commands.b import f", False),
+               ("fspk_core.commands.b", "def g():\n    from fspk_core.commands import c", False),
+               ("fspk_core.commands.c", "import fspk_core.commands.a", False),
+               ("fspk_core.commands.d", "from fspk_core.commands.a import x", False)]
+    assert cycles(import_graph(modules)) == [["fspk_core.commands.a", "fspk_core.commands.b",
+                                              "fspk_core.commands.c"]]
+    assert cycles(import_graph(modules[1:])) == []

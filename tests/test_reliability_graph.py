@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 from fspk_core.runtime.launcher import NodeSpec
-from fspk_core.commands.replay import compare, load_recording
+from fspk_core.commands.record import compare, load_recording
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.testing import Harness, Script
 from fspk_core.testing.harness import private_domain
@@ -142,7 +142,8 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
     assert nodes_gone < 3.0, f"node processes took {nodes_gone:.1f} s to exit"
     assert "Traceback" not in stdout + err and "KeyboardInterrupt" not in err, err
     s = json.loads((out / "summary.json").read_text())
-    assert s["interrupted"] == signal.SIGINT and s["reason"].startswith("interrupted after frame")
+    assert s["interrupted"] == signal.SIGINT
+    assert s["reason"].startswith(f"interrupted at frame {s['frames']} (t = ")
     assert "check FAIL" not in stdout and "check not reached" in stdout
     with open(out / "run.mcap", "rb") as f:
         frames = [m.log_time for _, channel, m in make_reader(f).iter_messages()
@@ -151,7 +152,7 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
     rec = load_recording(out)
     assert sorted(rec.frames["airframe/state"]) == list(range(s["frames"]))
     page = (out / "report.html").read_text()
-    assert "interrupted after frame" in page and "not reached" in page
+    assert "interrupted at frame" in page and "not reached" in page
     assert (out / "plots" / "longitudinal.png").exists()
 
 

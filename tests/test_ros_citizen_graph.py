@@ -126,7 +126,7 @@ def test_parameters_are_listed_set_in_a_run_refused_and_replayed(tuned_run, tmp_
     assert {k: v for e in changed for k, v in e["detail"].items()} == {"k_phi": 0.0, "k_p": 0.0}
     assert {e["source"] for e in changed} == {"wing_leveler"}
     # from that frame on, with its gains at zero, the law commands nothing
-    from fspk_core.commands.replay import load_recording
+    from fspk_core.commands.record import load_recording
     f = max(e["frame"] for e in changed)
     scas = load_recording(out).frames["autopilot/scas"]
     wheel = {k: deserialize(raw, "fspk_msgs/msg/AutopilotCommand").wheel_deg

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from fspk_core.commands.replay import load_recording
+from fspk_core.commands.record import load_recording
 
 REPO = Path(__file__).resolve().parents[1]
 DOC = REPO / "docs" / "write-your-own-control-law.md"

@@ -259,7 +259,8 @@ def cmd_node(args):
 
 def cmd_replay(args):
     from fspk_core.data.aircraft import DataError
-    from fspk_core.commands.replay import ReplayError, replay
+    from fspk_core.commands.record import RecordError
+    from fspk_core.commands.replay import replay
     from fspk_core.commands.scenario import ScenarioError
     if bool(args.inputs) == bool(args.as_sections):
         raise InputError("replay: give --inputs or --as SECTION[,SECTION...]")
@@ -274,7 +275,7 @@ def cmd_replay(args):
             expect=args.expect or (), join_timeout_s=args.join_timeout,
             log=lambda m: print(m, flush=True), plots=not args.no_plots,
             isolated=args.isolated)
-    except (ReplayError, ScenarioError, DataError) as e:
+    except (RecordError, ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     print(f"fspk: replayed {args.bag} -> {out}: {result['compared']} messages compared, "
           + ("identical" if result["identical"] else "DIFFERENT"))
@@ -291,7 +292,7 @@ def cmd_replay(args):
 
 
 def cmd_report(args):
-    from fspk_core.commands.replay import ReplayError
+    from fspk_core.commands.record import RecordError
     from fspk_core.commands.report import rebuild_run_report
     from fspk_core.commands.scenario import ScenarioError
     from fspk_core.data.aircraft import DataError
@@ -300,7 +301,7 @@ def cmd_report(args):
         raise InputError(f"{run_dir}: not a run's folder (no metadata.yaml)")
     try:
         path = rebuild_run_report(run_dir)
-    except (ReplayError, ScenarioError, DataError) as e:
+    except (RecordError, ScenarioError, DataError) as e:
         raise InputError(str(e)) from None
     print(f"fspk: {path}")
     return 0
@@ -555,13 +556,13 @@ def _input_errors() -> tuple:
     recording, a refused run): one line, exit 2, never a traceback. Each command turns its
     own into InputError where it can say more; this catches the rest."""
     from fspk_core.runtime.param_client import ParamError
-    from fspk_core.commands.replay import ReplayError
+    from fspk_core.commands.record import RecordError
     from fspk_core.commands.scenario import ScenarioError
     from fspk_core.contract.model import CommandError
     from fspk_core.data.aircraft import DataError
     from fspk_core.recording.recovery import RecoveryError
     from fspk_core.runtime.registry import PluginError
-    return (InputError, RunRefused, DataError, ScenarioError, CommandError, ReplayError,
+    return (InputError, RunRefused, DataError, ScenarioError, CommandError, RecordError,
             RecoveryError, PluginError, ParamError)
 
 

@@ -1,4 +1,5 @@
-"""`fspk replay`: re-fly a recording, or drive live sections from it; and comparing runs.
+"""`fspk replay`: re-fly a recording, or drive live sections from it (the recording read
+back, and compared, by commands/record.py).
 
 --inputs: the recorded pilot inputs (cockpit/pilot) and the outputs of every external
 participant (one that joined the roster from outside the launch: `fspk node`, a user's own
@@ -14,102 +15,12 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from fspk_core.recording.bag import comparable, deserialize, read_messages
-from fspk_core.runtime.cdr import frame_of
+from fspk_core.commands.record import (Recording, RecordError, compare, load_recording,
+                                       recorded_scenario)
 from fspk_core.runtime.topics import TOPICS
 
-CONFIG_TOPIC = "run_config"
-NOT_COMPARED = ("done", "roster", "constants", "events", CONFIG_TOPIC)
 # events that are not commands to apply again: what the run observed or decided itself
 OBSERVED = ("reject", "crash", "limit")
-
-
-class ReplayError(ValueError):
-    pass
-
-
-@dataclass
-class Recording:
-    config: dict
-    namespace: str = "/fspk"
-    frames: dict[str, dict[int, bytes]] = field(default_factory=dict)   # topic -> stamp -> raw
-    events: list[dict] = field(default_factory=list)
-    # participant -> (first frame, topics it provided), from the recorded rosters
-    participants: dict[str, tuple[int, list[str]]] = field(default_factory=dict)
-
-
-def recorded_namespace(bag_dir: Path) -> str:
-    """The namespace the recorded aircraft flew in (its run_config topic's)."""
-    from rosbags.rosbag2 import Reader
-    with Reader(Path(bag_dir)) as reader:
-        for c in reader.connections:
-            if c.topic.endswith("/frame") and "\nuint32 run\n" not in c.msgdef.data:
-                # its messages would be read with fields that are not in them
-                raise ReplayError(f"{bag_dir}: recorded by an fspk from before run identities "
-                                  f"(its Frame has no run field); this fspk cannot read it "
-                                  f"back (fly the scenario again)")
-        for c in reader.connections:
-            if c.topic.endswith("/" + CONFIG_TOPIC):
-                return c.topic[:-len(CONFIG_TOPIC) - 1]
-    raise ReplayError(f"{bag_dir}: no {CONFIG_TOPIC} in the recording (not made by fspk run)")
-
-
-def load_recording(bag_dir: Path) -> Recording:
-    bag_dir = Path(bag_dir)
-    if not (bag_dir / "metadata.yaml").exists():
-        raise ReplayError(f"{bag_dir}: not a bag folder (no metadata.yaml; a killed run's "
-                          f"recording needs `fspk bag recover` first)")
-    namespace = recorded_namespace(bag_dir)
-    rec = Recording(config={}, namespace=namespace)
-    prefix = namespace.rstrip("/") + "/"
-    for topic, _, raw in read_messages(bag_dir):
-        if not topic.startswith(prefix):
-            continue
-        rel = topic[len(prefix):]
-        if rel == CONFIG_TOPIC:
-            rec.config = json.loads(deserialize(raw, TOPICS[rel]).data)
-        elif rel == "roster":
-            ro = deserialize(raw, TOPICS[rel])
-            if not ro.end:
-                for name, provides in zip(ro.participants, ro.provides):
-                    rec.participants.setdefault(name, (int(ro.frame),
-                                                       [t for t in provides.split(",") if t]))
-        elif rel == "events":
-            ev = deserialize(raw, TOPICS[rel])
-            rec.events.append({"frame": int(ev.frame), "source": ev.source, "kind": ev.kind,
-                               "args": json.loads(ev.detail or "{}")})
-        elif TOPICS.get(rel, "").startswith("fspk_msgs/") and rel not in NOT_COMPARED:
-            rec.frames.setdefault(rel, {})[frame_of(raw)] = bytes(raw)
-    if not rec.config:
-        raise ReplayError(f"{bag_dir}: no {CONFIG_TOPIC} in the recording (not made by fspk run)")
-    return rec
-
-
-def compare(a: Recording, b: Recording, topics=None) -> dict:
-    """Payloads of every common topic and frame; the first difference with its field."""
-    topics = sorted(set(a.frames) & set(b.frames)) if topics is None else topics
-    compared, first = 0, None
-    for topic in topics:
-        fa, fb = a.frames.get(topic, {}), b.frames.get(topic, {})
-        for stamp in sorted(set(fa) & set(fb)):
-            compared += 1
-            typ = TOPICS[topic]
-            if comparable(fa[stamp], typ) != comparable(fb[stamp], typ):
-                ma, mb = deserialize(fa[stamp], typ), deserialize(fb[stamp], typ)
-                fld = next((f for f in ma.__dataclass_fields__ if f != "header"
-                            and str(getattr(ma, f)) != str(getattr(mb, f))), "?")
-                cand = (stamp, topic, fld, str(getattr(ma, fld, ""))[:60],
-                        str(getattr(mb, fld, ""))[:60])
-                if first is None or cand[0] < first[0]:
-                    first = cand
-                break
-    missing = {t: len(set(a.frames.get(t, {})) ^ set(b.frames.get(t, {}))) for t in topics}
-    out = {"identical": first is None and not any(missing.values()), "compared": compared,
-           "missing": {t: n for t, n in missing.items() if n}}
-    if first:
-        out["first_difference"] = {"frame": first[0], "topic": first[1], "field": first[2],
-                                   "recorded": first[3], "replayed": first[4]}
-    return out
 
 
 @dataclass
@@ -138,7 +49,7 @@ class ReplayPlan:
                        if TOPICS.get(t, "").startswith("fspk_msgs/")
                        and t not in self.recording.frames]
             if missing:
-                raise ReplayError(f"the recording has no {', '.join(missing)} to play for {name}")
+                raise RecordError(f"the recording has no {', '.join(missing)} to play for {name}")
             recorded = {t: self.recording.frames[t] for t in topics}
             lagged = [t for t in lagged_outputs if t in recorded]
             out.append(InProcess(name, player_spec(name, [t for t in topics if t not in lagged],
@@ -146,25 +57,6 @@ class ReplayPlan:
                                  lambda ns, ctx, n=name, r=recorded, lg=lagged: PlayerNode(
                                      n, r, lg, namespace=ns, context=ctx)))
         return out
-
-
-def recorded_scenario(cfg: dict, folder: Path):
-    """The scenario a run_config recorded (its file's text, seed, duration and --set
-    values), its plug-ins findable where the run found them; written to folder/scenario.yaml."""
-    from fspk_core.commands.scenario import load_scenario
-    from fspk_core.runtime.registry import add_import_path
-    for folder_ in cfg.get("import_paths", ()):
-        add_import_path(folder_)
-    scenario_file = Path(folder) / "scenario.yaml"
-    scenario_file.write_text(cfg["scenario_yaml"])
-    scn = load_scenario(scenario_file, seed=cfg["seed"], duration_s=cfg["duration_s"],
-                        overrides=cfg.get("overrides"),
-                        folder=Path(cfg["scenario_path"]).resolve().parent)
-    scn.path = cfg["scenario_path"]
-    if cfg.get("params"):                        # `fspk run --params FILE`'s values
-        from fspk_core.commands.params import apply_params
-        apply_params(scn, cfg["params"], "the recorded run_config's params")
-    return scn
 
 
 def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), composed=None,
@@ -184,7 +76,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
                 if n not in LAUNCHED and n not in plugins and n != "recorder"}
     late = {n: rec.participants[n][0] for n in external if rec.participants[n][0] > 0}
     if late:
-        raise ReplayError("participants that joined after frame 0 cannot be replayed: "
+        raise RecordError("participants that joined after frame 0 cannot be replayed: "
                           + ", ".join(f"{n} (frame {f})" for n, f in late.items())
                           + " (fly them expected: fspk run --expect NAME)")
     commands = [e for e in rec.events if e["kind"] not in OBSERVED and e["source"] != "clock"]
@@ -195,7 +87,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
         known = (*SECTIONS, *plugins, *external)
         unknown = [s for s in sections if s not in known]
         if unknown:
-            raise ReplayError(f"--as: unknown participant(s) {', '.join(unknown)} (sections: "
+            raise RecordError(f"--as: unknown participant(s) {', '.join(unknown)} (sections: "
                               f"{', '.join(SECTIONS)}; plug-ins and external participants "
                               f"of this run: {', '.join([*plugins, *external]) or 'none'})")
         # an external participant is not in the scenario's graph: played whether named or not

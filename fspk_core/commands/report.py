@@ -261,7 +261,7 @@ def _deg(rad: float) -> float:
 def rebuild_run_report(run_dir: Path, plots: bool = True) -> Path:
     """`fspk report RUN_DIR`: the page again from the bag alone (the plot sheets too, if
     they are missing)."""
-    from fspk_core.commands.run import summary_from_bag
+    from fspk_core.commands.record import summary_from_bag
     summary, config, series, events = summary_from_bag(Path(run_dir))
     if plots and not plot_sheets(Path(run_dir)) and "frame" in series:
         from fspk_core.commands.plots import write_plots

@@ -3,15 +3,12 @@ from __future__ import annotations
 
 import json
 import shutil
-import tempfile
 import time
 from dataclasses import asdict
 from pathlib import Path
 
-import numpy as np
-
 from fspk_core.data.aircraft import DataError, load_constants
-from fspk_core.commands.analysis import load_series, metrics
+from fspk_core.commands.analysis import load_series
 from fspk_core.runtime import ros
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.runtime.topics import DEFAULT_NAMESPACE
@@ -20,10 +17,10 @@ from fspk_core.contract.presence import RunRefused
 from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
+from fspk_core.commands.record import json_default, summarize
 from fspk_core.runtime.registry import (LAUNCHED, SECTIONS, PluginError, available,
                                         build_plugin, import_paths, plugin_class)
-from fspk_core.commands.scenario import (FINAL_METRICS, Scenario, ScenarioError,
-                                         glide_slope_x_m, plugins_of)
+from fspk_core.commands.scenario import Scenario, ScenarioError, plugins_of
 
 
 def validate(scn: Scenario):
@@ -168,7 +165,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
             raise
         if "rec" in box and box["rec"].bag:
             box["rec"].bag.write_string(f"{launcher.ns}/run_result", box["rec"].last_t_ns,
-                                        json.dumps(asdict(result), default=_json))
+                                        json.dumps(asdict(result), default=json_default))
     finally:
         if "status" in box:
             box["status"].close()
@@ -235,7 +232,7 @@ def write_results(scn: Scenario, out: Path, result, config: dict, wall: float,
         summary["plots"] = [str(p) for p in paths]
     from fspk_core.commands.report import write_run_report
     summary["report"] = str(write_run_report(out, summary, config))
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=_json) + "\n")
+    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=json_default) + "\n")
     return exit_status(summary, result), summary
 
 
@@ -254,45 +251,6 @@ def join_command(namespace: str, domain: int, expected=()) -> str:
             f"module:Class")
 
 
-def summary_from_bag(run_dir: Path):
-    """(summary, run_config, series, events) of a recorded run, from its bag alone."""
-    from fspk_core.commands.replay import recorded_namespace, recorded_scenario
-    from fspk_core.recording.bag import deserialize, read_messages
-    from fspk_core.runtime.clock import RunResult
-    from fspk_core.runtime.topics import TOPICS
-    ns = recorded_namespace(run_dir)
-    texts = {}
-    for topic, _, raw in read_messages(run_dir, [f"{ns}/run_config", f"{ns}/run_result"]):
-        texts[topic.rsplit("/", 1)[1]] = json.loads(deserialize(raw, TOPICS["run_config"]).data)
-    config = texts["run_config"]
-    with tempfile.TemporaryDirectory() as tmp:
-        scn = recorded_scenario(config, Path(tmp))
-    series, events = load_series(run_dir, ns)
-    if "run_result" in texts:
-        result = RunResult(**texts["run_result"])
-    else:                                      # a killed run's bag, recovered
-        result = _killed_result(series)
-    summary = summarize(scn, result, series, events, result.wall_s, config["fixed_point"],
-                        config["composed"])
-    summary["namespace"] = ns
-    return summary, config, series, events
-
-
-def _killed_result(series) -> "RunResult":
-    """How a run that was killed ended, from its recovered frames alone."""
-    from fspk_core.contract.protocol import MODE_RUN
-    from fspk_core.runtime.clock import RunResult
-    frames = series.get("frame", {})
-    k = np.asarray(frames.get("frame", []), dtype=int)
-    run = np.asarray(frames.get("mode", []), dtype=int) == MODE_RUN
-    last = int(k.max()) if k.size else -1
-    t = float(np.asarray(frames["t"])[-1]) if k.size else 0.0
-    return RunResult(ok=False, reason=f"killed after frame {last} (t = {t:.2f} s); recovered "
-                                      f"from its flushed chunks (fspk bag recover)",
-                     frames=last + 1, run_frames=int(run.sum()),
-                     first_run_frame=int(k[run][0]) if run.any() else None)
-
-
 def _flatten_bag(bag_dir: Path, out: Path):
     """DIR/run/{run.mcap, metadata.yaml} -> DIR/run.mcap, DIR/metadata.yaml: DIR is then
     the rosbag2 bag (summary and plots beside it are ignored by bag readers)."""
@@ -304,67 +262,3 @@ def _flatten_bag(bag_dir: Path, out: Path):
         bag_dir.rmdir()
 
 
-def _jitter(lateness):
-    """p50 / p99 / max of how late each paced frame started (real time or a rate only)."""
-    if not lateness:
-        return None
-    a = np.asarray(lateness)
-    return {"p50": float(np.percentile(a, 50)), "p99": float(np.percentile(a, 99)),
-            "max": float(a.max()), "frames": int(a.size)}
-
-
-def _json(v):
-    if isinstance(v, (np.floating, np.integer)):
-        return v.item()
-    if isinstance(v, np.ndarray):
-        return v.tolist()
-    return str(v)
-
-
-def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
-    m = (metrics(series, scn.runway, scn.dt, glide_slope_x_m(scn))
-         if result.first_run_frame is not None else {})
-    checks = []
-    for ch in scn.checks:
-        value = m.get(ch.metric)
-        # a run that did not end normally (interrupted, killed) never flew to a metric it has
-        # no value of (a first contact), nor to how the flight ends (the stop): those checks
-        # are not reached, not FAIL; what it flew and failed stays FAIL
-        ended = not (result.interrupted or result.reason.startswith("killed"))
-        not_reached = not ended and (value is None or ch.metric in FINAL_METRICS)
-        checks.append({"name": ch.name, "metric": ch.metric, "value": value,
-                       "min": ch.min, "max": ch.max, "equals": ch.equals,
-                       "passed": ch.judge(value) and not not_reached,
-                       "not_reached": not_reached})
-    trim = {}
-    if "airframe/trim" in series and result.first_run_frame is not None:
-        tr = series["airframe/trim"]
-        j = int(np.searchsorted(tr["frame"], result.first_run_frame - 1))
-        j = min(j, len(tr["frame"]) - 1)
-        trim = {k: float(np.asarray(tr[k][j])) for k in (
-            "u0", "w0", "theta0", "throttle_pct", "elevator", "stabilizer", "flap", "spoiler",
-            "residual_u_dot", "residual_w_dot", "residual_q_dot")}
-        trim["converged"] = bool(tr["converged"][j])
-        trim["init_frames"] = int(result.first_run_frame)
-    final = {}
-    if "airframe/state" in series:
-        st = series["airframe/state"]
-        final = {k: float(st[k][-1]) for k in ("x_e", "y_e", "z_e", "u", "v", "w", "phi",
-                                               "theta", "psi", "p", "q", "r")}
-    sim_s = result.run_frames * scn.dt
-    ok = result.ok and all(c["passed"] for c in checks)
-    reason = result.reason if not result.ok else (
-        "" if ok else "failed checks: " + ", ".join(c["name"] for c in checks if not c["passed"]))
-    return {"ok": ok, "reason": reason, "scenario": scn.name, "scenario_file": scn.path,
-            "aircraft": scn.aircraft, "seed": scn.seed, "seeds": list(scn.seeds), "dt": scn.dt,
-            "layout": "composed" if composed else "processes", "fixed_point": fixed_point,
-            "trim": trim, "frames": result.frames, "run_frames": result.run_frames,
-            "simulated_s": sim_s, "wall_s": wall, "graph_wall_s": result.wall_s,
-            "real_time_factor": sim_s / result.wall_s if result.wall_s > 0 else None,
-            "overruns": result.overruns, "restarts": result.restarts,
-            "fixed_point_overflows": result.overflows,
-            "frame_start_jitter_s": _jitter(result.lateness_s),
-            "events": events, "metrics": m, "checks": checks, "final_state": final,
-            "culprit": result.culprit, "crash": result.crash,
-            "interrupted": result.interrupted, "foreign_messages": result.foreign,
-            "limits": [e for e in events if e["kind"] == "limit"]}

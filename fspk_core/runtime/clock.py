@@ -439,10 +439,12 @@ class ClockNode(Node):
         waited = time.monotonic() - self._interrupt_wall
         if completed >= self.next_k - 1 or waited > 1.0 or self.ready != set(self.roster):
             name = {2: "SIGINT", 15: "SIGTERM"}.get(self.interrupted, f"signal {self.interrupted}")
-            t = self._t_ns_of.get(completed, 0) * 1e-9
+            # the boundary it stopped at: frame k = completed + 1 (frames 0..k-1 flown) and its
+            # time t_k, the one that frame would have had
+            k = completed + 1
+            t = (self._t_ns_of[completed] + self.dt_ns) * 1e-9 if completed >= 0 else 0.0
             self.result.interrupted = self.interrupted
-            self._finish(False, f"interrupted after frame {completed} (t = {t:.2f} s) by "
-                                f"{name}", "")
+            self._finish(False, f"interrupted at frame {k} (t = {t:.2f} s) by {name}", "")
 
     def _expected_joined(self) -> bool:
         """Before frame 0: have all expected participants joined? Says whom it waits for

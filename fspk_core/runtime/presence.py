@@ -132,7 +132,7 @@ class RunFilter:
         first = run not in self.foreign
         self.foreign[run] = self.foreign.get(run, 0) + 1
         if first:
-            whose = (f"no run (0: its publisher does not copy the frame's run into it"
+            whose = ("no run (0: its publisher does not copy the frame's run into it"
                      if not run else f"another run ({run:08x}")
             text = (f"{topic}: a message of {whose}{', ' + who if who else ''}) on this run's "
                     f"namespace ({self.run:08x}); it and any more like it are ignored")

@@ -175,9 +175,37 @@ def available(kind: str) -> bool:
 def factory(kind: str):
     """make_node(namespace, participant, options, context) -> Node of the kind."""
     if is_plugin(kind):
-        from fspk_core.runtime.section import plugin_node
         return plugin_node(plugin_class(kind))
     return _node_module(kind).make_node
+
+
+def plugin_node(cls):
+    """make_node of a plug-in (registry: a SectionModel with its options as keyword
+    arguments, built from the aircraft constants when its first parameter is `constants`)."""
+    from fspk_core.data.aircraft import Constants
+    from fspk_core.runtime.section import SectionNode
+
+    def make_node(namespace, participant, options, context):
+        options = dict(options)
+        replayed = options.pop("frame_events", ())         # fspk replay's commands
+        declared = {**plugin_options(cls), **options}
+        if not needs_constants(cls):
+            model = build_plugin(cls, options)
+            node = SectionNode(cls, namespace=namespace, model=model, participant=participant,
+                               context=context)
+            tunable = model.tunable_options(declared)
+        else:
+            def build(msg):
+                return build_plugin(cls, options, Constants.from_lists(
+                    msg.aircraft, msg.source, msg.names, msg.values))
+            node = SectionNode(cls, namespace=namespace, build=build, participant=participant,
+                               context=context)
+            tunable = ()
+        node.declare_options({k: v for k, v in declared.items() if v is not None}, tunable)
+        for frame, kind, args in replayed:
+            node.schedule(int(frame), kind, args)
+        return node
+    return make_node
 
 
 def participant_spec(kind: str, participant: str, options: dict):

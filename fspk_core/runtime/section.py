@@ -499,35 +499,6 @@ def _plain(v):
     return v
 
 
-def plugin_node(cls: type[SectionModel]):
-    """make_node of a plug-in (registry: a SectionModel with its options as keyword
-    arguments, built from the aircraft constants when its first parameter is `constants`)."""
-    from fspk_core.data.aircraft import Constants
-    from fspk_core.runtime.registry import build_plugin, needs_constants, plugin_options
-
-    def make_node(namespace, participant, options, context):
-        options = dict(options)
-        replayed = options.pop("frame_events", ())         # fspk replay's commands
-        declared = {**plugin_options(cls), **options}
-        if not needs_constants(cls):
-            model = build_plugin(cls, options)
-            node = SectionNode(cls, namespace=namespace, model=model, participant=participant,
-                               context=context)
-            tunable = model.tunable_options(declared)
-        else:
-            def build(msg):
-                return build_plugin(cls, options, Constants.from_lists(
-                    msg.aircraft, msg.source, msg.names, msg.values))
-            node = SectionNode(cls, namespace=namespace, build=build, participant=participant,
-                               context=context)
-            tunable = ()
-        node.declare_options({k: v for k, v in declared.items() if v is not None}, tunable)
-        for frame, kind, args in replayed:
-            node.schedule(int(frame), kind, args)
-        return node
-    return make_node
-
-
 def section_kind(model_cls: type[SectionModel], builder):
     """(make_node, participant_spec) of a section whose model is built from the aircraft
     constants: builder(constants, options) -> model."""
