@@ -96,7 +96,7 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     plan = ReplayPlan(rec, played, events, external, plugins)
     status, summary = execute(scn, out, composed=cfg["composed"] if composed is None
                               else composed, fixed_point=cfg["fixed_point"],
-                              policy=cfg["policy"], deadline_s=cfg["deadline_s"], replay=plan,
+                              policy=cfg["policy"], deadline_s=cfg["deadline_s"], replaying=plan,
                               expect=expect, join_timeout_s=join_timeout_s, log=log,
                               plots=plots, namespace=rec.namespace, isolated=isolated)
     result = compare(rec, load_recording(out))

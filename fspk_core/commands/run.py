@@ -56,18 +56,18 @@ def validate(scn: Scenario):
 
 
 
-def plan(scn: Scenario, replay=None) -> list[NodeSpec]:
+def plan(scn: Scenario, replaying=None) -> list[NodeSpec]:
     """The nodes of the run: constants, the built sections, the scenario's plug-ins. With a
-    replay plan, the sections it plays are left out and the commands it replays replace the
-    scenario's events."""
+    replay plan (`replaying`), the sections it plays are left out and the commands it
+    replays replace the scenario's events."""
     events: dict[str, list] = {}
     frame_events: dict[str, list] = {}
-    played = set(replay.played) if replay else set()
-    if replay is None:
+    played = set(replaying.played) if replaying else set()
+    if replaying is None:
         for ev in scn.events:
             events.setdefault(ev.section, []).append([ev.run_frame(scn.dt), ev.kind, ev.args])
     else:
-        for ev in replay.events:
+        for ev in replaying.events:
             frame_events.setdefault(ev["source"], []).append([ev["frame"], ev["kind"],
                                                               ev["args"]])
     options = {
@@ -100,7 +100,7 @@ def missing_sections() -> list[str]:
     return [s for s in SECTIONS if not available(s)]
 
 
-def expected_participants(scn: Scenario, expect=(), replay=None) -> dict:
+def expected_participants(scn: Scenario, expect=(), replaying=None) -> dict:
     """Who the run waits for before its first frame: the scenario's `external:` and
     `--expect` names (name -> the topics it must provide, None: any), but those a replay
     plays from the recording."""
@@ -109,19 +109,19 @@ def expected_participants(scn: Scenario, expect=(), replay=None) -> dict:
         if name in out or name in {p["name"] for p in plugins_of(scn)} or name in SECTIONS:
             raise ScenarioError(f"--expect {name}: that participant is already in the run")
         out[name] = None
-    played = set(replay.played) if replay else set()
+    played = set(replaying.played) if replaying else set()
     return {n: p for n, p in out.items() if n not in played}
 
 
 def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
-            policy="abort", deadline_s=ClockConfig.deadline_s, log=print, replay=None,
+            policy="abort", deadline_s=ClockConfig.deadline_s, log=print, replaying=None,
             expect=(), join_timeout_s=60.0, allow_join=False, isolated=False,
             plots=True, namespace=DEFAULT_NAMESPACE, progress=False) -> tuple[int, dict]:
-    """Fly the scenario (or replay a recording of it: `replay` is a ReplayPlan); returns
+    """Fly the scenario (or replay a recording of it: `replaying` is a ReplayPlan); returns
     (exit status, summary). `progress`: a status line while it flies (commands/progress)."""
     validate(scn)
-    expected = expected_participants(scn, expect, replay)
-    nodes = plan(scn, replay)
+    expected = expected_participants(scn, expect, replaying)
+    nodes = plan(scn, replaying)
     # (only now: everything the run needs has been checked)
     log(f"fspk: flying {scn.name} ({scn.aircraft}, {scn.duration_s:g} s at {1 / scn.dt:g} Hz, "
         f"{'one process' if composed else 'separate processes'}"
@@ -133,7 +133,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
         shutil.rmtree(bag_dir)
     launcher = Launcher(nodes, ClockConfig(), namespace=namespace, composed=composed,
                         log_dir=str(out / "logs"),
-                        in_process=replay.players() if replay is not None else (),
+                        in_process=replaying.players() if replaying is not None else (),
                         isolated=isolated, title=scn.path)
     specs = launcher.participant_specs()
     gated = recorded_topics(specs)[0]
