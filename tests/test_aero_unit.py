@@ -12,6 +12,8 @@ from fspk_core.contract.model import FrameInfo
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 MODEL = AeroModel(QSTOL)
 
 

@@ -10,6 +10,8 @@ from fspk_core.numerics.units import G0
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 
 def fall(dt, t_end=10.0):
     """Free fall with zero forces: MOTION + EARTH through AB2, as the airframe model does."""

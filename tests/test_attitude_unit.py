@@ -14,6 +14,8 @@ from fspk_core.runtime.core import CoreLoop
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 RATE = 0.5          # rad/s: a full turn in 12.6 s
 
 

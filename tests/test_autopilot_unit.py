@@ -9,6 +9,8 @@ from fspk_core.contract.model import MODE_INIT, MODE_RUN, FrameInfo
 from fspk_core.data.aircraft import load_constants
 from fspk_core.numerics.units import DEG, KT, NM
 
+pytestmark = pytest.mark.unit
+
 QSTOL = load_constants("qstol")
 N = 3
 

@@ -8,6 +8,8 @@ from fspk_core.commands.scenario import ScenarioError, load_scenario
 from fspk_core.commands.workers import (MEMBERS_PER_PROCESS, run_slices, slices,
                                         worker_count)
 
+pytestmark = pytest.mark.unit
+
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 
 

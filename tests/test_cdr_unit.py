@@ -12,6 +12,8 @@ from fspk_core.recording.bag import canonical
 from fspk_core.runtime.cdr import Codec, CodecError, _flatten
 from fspk_core.runtime.msgdefs import all_msg_names
 
+pytestmark = pytest.mark.unit
+
 
 def _random_plain(type_name, rng):
     codec = Codec(type_name)

@@ -7,6 +7,9 @@ import numpy as np
 from fspk_core.commands.batch import build
 from fspk_core.runtime.core import MODE_INIT, MODE_RUN
 from fspk_core.commands.scenario import load_scenario
+import pytest
+
+pytestmark = pytest.mark.unit
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 

@@ -5,6 +5,8 @@ import sys
 
 import pytest
 
+pytestmark = pytest.mark.unit
+
 
 def fspk(*args):
     return subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", *args], capture_output=True,

@@ -10,6 +10,8 @@ from fspk_core.numerics.units import DEG, KT
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 
 def trim(**kw):
     v = dict(throttle_pct=50.0, elevator=-2 * DEG, stabilizer=0.0, flap=40 * DEG, spoiler=0.0)

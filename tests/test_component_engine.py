@@ -5,6 +5,8 @@ import pytest
 from fspk_core.runtime.launcher import NodeSpec
 from fspk_core.testing import Harness, Script
 
+pytestmark = pytest.mark.component
+
 
 def test_engine_node_against_scripted_airframe_and_cockpit():
     # the cockpit's throttle steps from 20 % to 80 % at frame 10; the airframe is scripted

@@ -6,6 +6,8 @@ from fspk_core.runtime.launcher import NodeSpec
 from fspk_core.testing import Harness, Script
 from fspk_core.numerics.units import G0
 
+pytestmark = pytest.mark.component
+
 APPROACH = {"tas_kt": 78.0, "gamma_deg": -6.0, "x0_nm": -0.7, "h0_ft": 500.0, "flap_deg": 80.0}
 
 

@@ -8,6 +8,8 @@ from fspk_core.numerics.units import G0, KGF
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 
 def test_airplane_computes_mass_xcg_and_moves_the_gear_to_the_cg():
     c = QSTOL

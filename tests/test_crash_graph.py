@@ -11,6 +11,8 @@ from mcap_ros2.decoder import DecoderFactory
 from fspk_core import testing as kit
 from fspk_core.testing import Harness, NodeSpec, Script
 
+pytestmark = pytest.mark.graph
+
 
 def test_a_crash_ends_the_run_with_exit_1_and_a_complete_readable_bag(tmp_path):
     """A take-off begun 30 m beside the centre line is a runway excursion in its first RUN

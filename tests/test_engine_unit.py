@@ -7,6 +7,8 @@ from fspk_engine.model import EngineModel
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 
 def inputs(throttle, qs=1.0e5, mach=0.1, forces=None):
     return {"state": {"z_e": np.array([-100.0])},

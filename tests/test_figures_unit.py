@@ -2,6 +2,9 @@
 import importlib.util
 import json
 from pathlib import Path
+import pytest
+
+pytestmark = pytest.mark.unit
 
 REPO = Path(__file__).resolve().parents[1]
 spec = importlib.util.spec_from_file_location("readme_figures", REPO / "tools" / "readme_figures.py")

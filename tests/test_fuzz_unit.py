@@ -16,6 +16,8 @@ from fspk_core.commands.scenario import ScenarioError, load_scenario
 from fspk_core.contract.model import CommandError
 from fspk_core.data.aircraft import DataError
 
+pytestmark = pytest.mark.unit
+
 BASE = yaml.safe_load(open("config/scenarios/approach_engine_failure.yaml"))
 FUZZ = settings(max_examples=200, deadline=None, derandomize=True,
                 suppress_health_check=[HealthCheck.function_scoped_fixture,

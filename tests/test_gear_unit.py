@@ -8,6 +8,8 @@ from fspk_core.numerics.units import G0
 
 from .helpers import QSTOL, trimmed_loop
 
+pytestmark = pytest.mark.unit
+
 
 def test_ground_start_settles_with_the_weight_shared_by_the_geometry():
     loop = trimmed_loop(InitialValues(tas_kt=0.0, flap_deg=20.0))

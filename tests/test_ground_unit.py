@@ -12,6 +12,8 @@ from fspk_gear.model import GearModel
 
 from .helpers import QSTOL
 
+pytestmark = pytest.mark.unit
+
 RUNWAY = {"length_m": 1500.0, "half_width_m": 22.5}
 
 

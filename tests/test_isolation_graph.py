@@ -10,6 +10,9 @@ import sys
 
 from fspk_core.commands.record import compare, load_recording
 from fspk_core.testing.harness import private_domain
+import pytest
+
+pytestmark = pytest.mark.graph
 
 SCENARIO = "config/scenarios/checkout_pulses.yaml"
 

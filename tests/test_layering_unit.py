@@ -15,6 +15,9 @@ from __future__ import annotations
 
 import ast
 from pathlib import Path
+import pytest
+
+pytestmark = pytest.mark.unit
 
 ROOT = Path(__file__).resolve().parent.parent
 SECTION_PACKAGES = ("fspk_airframe", "fspk_gear", "fspk_aero", "fspk_engine", "fspk_cockpit",

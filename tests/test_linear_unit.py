@@ -6,6 +6,8 @@ import pytest
 from fspk_core.commands.linear import INPUTS, STATES, linearize, modes, trim_point
 from fspk_core.numerics.units import DEG
 
+pytestmark = pytest.mark.unit
+
 APPROACH = ("qstol", 78.0, -6.0, 500.0, 80.0)
 CRUISE = ("qstol", 160.0, 0.0, 5000.0, 0.0)
 

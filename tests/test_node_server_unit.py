@@ -4,6 +4,9 @@ the server's loop."""
 import os
 
 from fspk_core.runtime import node_server
+import pytest
+
+pytestmark = pytest.mark.unit
 
 
 def _start(tmp_path, log, participant="x"):

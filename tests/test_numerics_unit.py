@@ -7,6 +7,8 @@ from fspk_core.numerics.fixed_point import Attribute, FieldQuantizer, load_pool
 from fspk_core.numerics.integrators import AB2
 from fspk_core.numerics.tables import Table, TableError
 
+pytestmark = pytest.mark.unit
+
 
 def table2():
     return Table("t", (np.array([0.0, 1.0, 3.0]), np.array([-10.0, 0.0, 10.0])),

@@ -2,6 +2,9 @@
 without ROS."""
 from fspk_core.contract.presence import (CLAIMING, REFUSED, RUNNING, STALE_S, Claim,
                                          live_claims, new_run_id, refusal, rival)
+import pytest
+
+pytestmark = pytest.mark.unit
 
 
 def claim(run, state=CLAIMING, at=100.0, **kw):

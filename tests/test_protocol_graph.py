@@ -14,6 +14,8 @@ from fspk_core.recording.recorder import RecorderNode, recorder_spec
 from fspk_core.runtime.relay import report_dataflow
 from fspk_core.runtime.topics import TOPICS
 
+pytestmark = pytest.mark.graph
+
 
 def run_relays(composed, frames=40, delay_s=0.0, edit=None, clock=None, watchers=()):
     flow = report_dataflow(delay_s)

@@ -5,6 +5,8 @@ from fspk_core.contract.protocol import (InputGate, InputSpec, ParticipantSpec, 
                                 check_acyclic)
 from fspk_core.runtime.relay import participant_spec, report_dataflow
 
+pytestmark = pytest.mark.unit
+
 
 def P(name, inputs, outputs, lagged=()):
     return ParticipantSpec(name, tuple(InputSpec(t, t, lag) for t, lag in inputs),

@@ -18,6 +18,8 @@ from fspk_core.runtime.clock import ClockConfig
 from fspk_core.testing import Harness, Script
 from fspk_core.testing.harness import private_domain
 
+pytestmark = pytest.mark.graph
+
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 
 

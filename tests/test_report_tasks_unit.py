@@ -9,6 +9,8 @@ from fspk_core.runtime.core import MODE_RUN
 
 from .helpers import APPROACH, trimmed_loop
 
+pytestmark = pytest.mark.unit
+
 HEADWIND = {"north_kt": -20.0, "gust_z": True, "sigma_u": 1.5}
 
 

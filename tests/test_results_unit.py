@@ -7,6 +7,9 @@ from pathlib import Path
 
 from fspk_core.commands.progress import phase
 from fspk_core.contract.protocol import MODE_HOLD, MODE_INIT, MODE_RUN
+import pytest
+
+pytestmark = pytest.mark.unit
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
 

@@ -15,6 +15,8 @@ import yaml
 
 from fspk_core.recording.bag import deserialize, read_messages
 
+pytestmark = pytest.mark.graph
+
 REPO = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 SCENARIO = str(REPO / "examples" / "level_pulse_plugin.yaml")

@@ -9,6 +9,8 @@ import yaml
 from fspk_core.commands.run import validate
 from fspk_core.commands.scenario import ScenarioError, load_scenario
 
+pytestmark = pytest.mark.unit
+
 BASE = yaml.safe_load(open("config/scenarios/approach_engine_failure.yaml"))
 
 

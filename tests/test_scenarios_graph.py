@@ -8,6 +8,8 @@ import pytest
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
 
+pytestmark = pytest.mark.graph
+
 
 def run(scenario, out, *extra, terminal=False):
     """`fspk run` with its standard output in a pipe, or on a pseudo-terminal."""

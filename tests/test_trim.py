@@ -9,6 +9,8 @@ from fspk_core.numerics.units import KT
 
 from .helpers import APPROACH, CRUISE, deg, trimmed_loop
 
+pytestmark = pytest.mark.unit
+
 
 @pytest.mark.parametrize("iv", [APPROACH, CRUISE], ids=["approach", "cruise"])
 def test_init_frames_and_offline_solver_agree(iv):

@@ -15,6 +15,8 @@ import pytest
 
 from fspk_core.commands.record import load_recording
 
+pytestmark = pytest.mark.graph
+
 REPO = Path(__file__).resolve().parents[1]
 DOC = REPO / "docs" / "write-your-own-control-law.md"
 BIN = Path(sys.executable).parent

@@ -4,6 +4,9 @@ variable stays within its case file's tolerance (docs/verification.md)."""
 import json
 import subprocess
 import sys
+import pytest
+
+pytestmark = pytest.mark.graph
 
 EXPECTED = {"nasa_case_01_dropped_sphere": {"h_m", "h_dot_m_s", "tas_m_s"},
             "nasa_case_02_tumbling_brick": {"phi_deg", "theta_deg", "psi_deg", "p_deg_s",

@@ -18,6 +18,8 @@ from fspk_core.commands.verify.reference import (ReferenceError, RigidBody, inte
 from fspk_core.data.aircraft import DataError, load_constants, rigid_body_coefficients
 from fspk_core.numerics.units import G0
 
+pytestmark = pytest.mark.unit
+
 ROOT = Path(__file__).resolve().parent.parent
 BRICK = ROOT / "config/verify/aircraft/nasa_brick_damped"
 CASE2 = ROOT / "config/verify/nasa_case_02_tumbling_brick.yaml"
