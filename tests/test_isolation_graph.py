@@ -43,6 +43,7 @@ def test_a_second_run_on_the_namespace_is_refused_and_the_first_flies_as_alone(t
     beside = start(tmp_path / "beside", "--namespace", "/ac2")     # same domain, own namespace
     out, err = second.communicate(timeout=120)
     assert second.returncode == 2, out + err
+    second_out = out
     assert "another fspk run holds namespace /fspk on ROS domain" in err and run_id in err, err
     assert "--namespace" in err and "--isolated" in err and "Traceback" not in err
     assert not (tmp_path / "second").exists()           # nothing of it started
@@ -54,7 +55,10 @@ def test_a_second_run_on_the_namespace_is_refused_and_the_first_flies_as_alone(t
     result = compare(load_recording(tmp_path / "first"), load_recording(tmp_path / "alone"))
     assert result["identical"] and result["compared"] > 1000, result
     s = json.loads((tmp_path / "first" / "summary.json").read_text())
-    assert s["foreign_messages"] == {} and s["run_id"] == run_id
+    # a second that heard the first only after its listen (a loaded machine) gave way before
+    # its first frame; its nodes' READY may have reached the first, which ignored them
+    second_id = set(re.findall(r"run ([0-9a-f]{8})\n", second_out))
+    assert set(s["foreign_messages"]) <= second_id and s["run_id"] == run_id, (s, out)
 
 
 def test_two_runs_started_at_once_settle_it_one_flies(tmp_path):

@@ -159,9 +159,11 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
     try:
         try:
             result = launcher.run()
-        except RunRefused:          # nothing of the run started: leave nothing behind
-            if made_out and not any(p.is_file() for p in out.rglob("*")):
-                shutil.rmtree(out)
+        except RunRefused:          # nothing of the run flew: leave nothing behind
+            if "rec" in box:
+                box.pop("rec").close()
+            if made_out:
+                shutil.rmtree(out, ignore_errors=True)
             raise
         if "rec" in box and box["rec"].bag:
             box["rec"].bag.write_string(f"{launcher.ns}/run_result", box["rec"].last_t_ns,

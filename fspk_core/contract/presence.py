@@ -25,13 +25,22 @@ BEACON_PERIOD_S = 0.25
 # within ~0.1-0.3 s (the beacon is latched, so a match delivers the last one at once); the
 # rest is margin for a loaded machine.
 LISTEN_S = 1.0
+# and longer (up to this) while discovery shows more beacon writers than beacons heard: on a
+# loaded machine a writer's latched beacon follows its discovery by a while
+MAX_LISTEN_S = 5.0
+# A run's first frame waits until its claim has stood this long: Fast DDS discovers a busy
+# participant by the participant's periodic announcement (every 3 s) as often as by its
+# reply to ours (0.8-2.5 s measured beside a flying run), and a clock heard before the first
+# frame still makes this run give way. Separate processes take this long to start anyway.
+HOLD_S = 3.0
 # a claim not heard again for this long is a clock that is gone (killed mid-claim): beacons
 # come every BEACON_PERIOD_S, so three missed ones
 STALE_S = 3 * BEACON_PERIOD_S
 
 
 class RunRefused(ProtocolError):
-    """Another live clock holds the namespace on this domain: the run does not start."""
+    """Another live clock holds the namespace on this domain: the run does not start (its
+    frame 0 is never ticked)."""
 
 
 def new_run_id() -> int:

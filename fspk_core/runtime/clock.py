@@ -104,6 +104,8 @@ class ClockNode(Node):
         self.run_id = config.run_id
         self.runs = RunFilter(self, config.run_id)
         self.interrupted = 0              # the signal that ends the run (interrupt)
+        self.refused = ""                 # another clock holds the namespace (refuse)
+        self.may_start = lambda: True     # whether frame 0 may go (the launcher's claim)
         self._interrupt_wall = 0.0
         self.dt_ns = int(round(config.dt * 1e9))
         self.roster = {name: list(p) for name, p in config.roster.items()}
@@ -235,6 +237,13 @@ class ClockNode(Node):
     def next_t(self) -> float:
         """Simulated time of the next frame to tick [s]."""
         return self._next_t_ns * 1e-9
+
+    def refuse(self, text: str):
+        """Another clock holds the namespace (heard after the claim, before frame 0): the run
+        ends without a frame; the launcher raises RunRefused with `text`."""
+        if self.next_k == 0 and not self.finished:
+            self.refused = text
+            self._finish(False, text, "clock")
 
     def interrupt(self, signum: int):
         """A signal (SIGINT, SIGTERM): no frame is ticked after this; the run ends once the
@@ -392,7 +401,7 @@ class ClockNode(Node):
             if self.interrupted:
                 self._end_interrupted()
                 break
-            if self.next_k == 0 and not self._expected_joined():
+            if self.next_k == 0 and not (self.may_start() and self._expected_joined()):
                 break
             if self.ready != set(self.roster):
                 if time.monotonic() - self._t_start > self.cfg.start_timeout_s:

@@ -92,12 +92,15 @@ class Launcher:
                 self._add(make(self.ns, self.context))
             self.clock = ClockNode(self.clock_cfg, namespace=self.ns, context=self.context)
             self._add(self.clock)
-            presence.clock = self.clock
+            presence.attach(self.clock)
             if self._stop:
                 self.clock.interrupt(self._stop)
             if self.on_start:
                 self.on_start(self)
-            return self._loop()
+            result = self._loop()
+            if self.clock.refused:
+                raise RunRefused(self.clock.refused)
+            return result
         finally:
             self._teardown()
             os.environ.pop(RUN_ID_ENV, None)

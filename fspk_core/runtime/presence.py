@@ -13,7 +13,8 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
-from fspk_core.contract.presence import (BEACON_PERIOD_S, CLAIMING, LISTEN_S, RUN_ID_ENV,
+from fspk_core.contract.presence import (BEACON_PERIOD_S, CLAIMING, HOLD_S, LISTEN_S,
+                                         MAX_LISTEN_S, RUN_ID_ENV,
                                          REFUSED, RUNNING, Claim, RunRefused, live_claims,
                                          refusal, rival)
 from fspk_core.runtime import ros
@@ -34,7 +35,7 @@ class PresenceNode(Node):
         self.named: set[int] = set()          # other runs already reported while flying
         self.clock = None                     # the run's ClockNode once it flies
         self._cls = ClockBeacon
-        topic = full(namespace, BEACON_TOPIC)
+        topic = self._topic = full(namespace, BEACON_TOPIC)
         self._pub = self.create_publisher(ClockBeacon, topic, ros.LATCHED_QOS)
         self.create_subscription(ClockBeacon, topic, self._on_beacon, ros.LATCHED_QOS)
         self._diag = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
@@ -59,6 +60,8 @@ class PresenceNode(Node):
                       host=msg.host, pid=int(msg.pid), scenario=msg.scenario,
                       frame=int(msg.frame), t=float(msg.t))
         self.heard[claim.run] = (time.monotonic(), claim)
+        if self._give_way():
+            return
         if RUNNING == self.mine.state == claim.state and claim.run not in self.named:
             # Past the check, another flying clock can only be one that skipped it (or one
             # whose discovery took longer than the listen): its messages are ignored here, by
@@ -75,11 +78,37 @@ class PresenceNode(Node):
             arr.status = [st]
             self._diag.publish(arr)
 
+    def attach(self, clock):
+        """The run's clock, once it exists: its frame goes in the beacon, its first frame
+        waits until the claim has stood HOLD_S, and a clock heard before that frame still
+        makes this run give way."""
+        self.clock = clock
+        clock.may_start = lambda: time.monotonic() - self.claimed_at >= HOLD_S
+        self._give_way()
+
+    def _give_way(self) -> bool:
+        """A clock that precedes this one, heard only after the claim (discovery slower than
+        the listen) but before this run's first frame: the run ends with nothing flown."""
+        if self.mine.state != RUNNING or self.clock is None or self.clock.next_k != 0:
+            return False
+        other = rival(self.mine, live_claims(self.heard.values(), time.monotonic()))
+        if other is not None:
+            self.clock.refuse(refusal(self.ns, ros.domain_id(), other, time.time()))
+        return other is not None
+
     def settle(self, executor, listen_s: float = LISTEN_S):
         """Listen for `listen_s` and decide; raises RunRefused naming the rival, or marks
         this run's claim as running."""
-        end = time.monotonic() + listen_s
-        ros.spin_until(executor, lambda: time.monotonic() >= end, timeout_sec=0.05)
+        start = self.claimed_at = time.monotonic()
+
+        def settled():
+            now = time.monotonic() - start
+            if now < listen_s:
+                return False
+            # beacon writers discovered (this run's included) whose beacon has not come yet
+            unheard = self.count_publishers(self._topic) - 1 - len(self.heard)
+            return unheard <= 0 or now >= MAX_LISTEN_S
+        ros.spin_until(executor, settled, timeout_sec=0.05)
         # only the clocks still beaconing count: one that was refused (it says so) or killed
         # during the listen holds nothing
         other = rival(self.mine, live_claims(self.heard.values(), time.monotonic()))
