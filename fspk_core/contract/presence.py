@@ -21,17 +21,17 @@ CLAIMING, RUNNING, REFUSED = "claiming", "running", "refused"
 # roster of the run it joins.
 RUN_ID_ENV = "FSPK_RUN_ID"
 BEACON_PERIOD_S = 0.25
-# How long a clock listens before it starts: Fast DDS discovers a participant on this host
-# within ~0.1-0.3 s (the beacon is latched, so a match delivers the last one at once); the
-# rest is margin for a loaded machine.
+# How long a clock listens before anything of its run starts (the beacon is latched: a match
+# delivers the last one at once) ...
 LISTEN_S = 1.0
 # and longer (up to this) while discovery shows more beacon writers than beacons heard: on a
 # loaded machine a writer's latched beacon follows its discovery by a while
 MAX_LISTEN_S = 5.0
-# A run's first frame waits until its claim has stood this long: Fast DDS discovers a busy
-# participant by the participant's periodic announcement (every 3 s) as often as by its
-# reply to ours (0.8-2.5 s measured beside a flying run), and a clock heard before the first
-# frame still makes this run give way. Separate processes take this long to start anyway.
+# ... and how long its claim stands before its first frame on a shared domain (not a private
+# one, `isolated`): Fast DDS on this host discovered another process's participant after
+# 0.8-2.5 s (measured, beside an idle or a flying run; Fast DDS announces a participant every
+# 3 s), and a clock heard before the first frame still makes this run give way. Separate
+# processes take this long to start anyway.
 HOLD_S = 3.0
 # a claim not heard again for this long is a clock that is gone (killed mid-claim): beacons
 # come every BEACON_PERIOD_S, so three missed ones

@@ -10,7 +10,7 @@ import signal
 import time
 from dataclasses import dataclass, field
 
-from fspk_core.contract.presence import RUN_ID_ENV, RunRefused, new_run_id
+from fspk_core.contract.presence import HOLD_S, RUN_ID_ENV, RunRefused, new_run_id
 from fspk_core.runtime import node_server, ros
 from fspk_core.runtime.clock import ClockConfig, ClockNode, RunResult
 from fspk_core.runtime.presence import PresenceNode
@@ -92,7 +92,9 @@ class Launcher:
                 self._add(make(self.ns, self.context))
             self.clock = ClockNode(self.clock_cfg, namespace=self.ns, context=self.context)
             self._add(self.clock)
-            presence.attach(self.clock)
+            # (a private domain, drawn for this run, holds no colleague's run: the claim's
+            # listen guards it, and no hold delays the first frame)
+            presence.attach(self.clock, 0.0 if self.isolated else HOLD_S)
             if self._stop:
                 self.clock.interrupt(self._stop)
             if self.on_start:

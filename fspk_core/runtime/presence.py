@@ -13,7 +13,7 @@ import time
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
-from fspk_core.contract.presence import (BEACON_PERIOD_S, CLAIMING, HOLD_S, LISTEN_S,
+from fspk_core.contract.presence import (BEACON_PERIOD_S, CLAIMING, LISTEN_S,
                                          MAX_LISTEN_S, RUN_ID_ENV,
                                          REFUSED, RUNNING, Claim, RunRefused, live_claims,
                                          refusal, rival)
@@ -78,12 +78,12 @@ class PresenceNode(Node):
             arr.status = [st]
             self._diag.publish(arr)
 
-    def attach(self, clock):
+    def attach(self, clock, hold_s: float):
         """The run's clock, once it exists: its frame goes in the beacon, its first frame
-        waits until the claim has stood HOLD_S, and a clock heard before that frame still
+        waits until the claim has stood `hold_s`, and a clock heard before that frame still
         makes this run give way."""
         self.clock = clock
-        clock.may_start = lambda: time.monotonic() - self.claimed_at >= HOLD_S
+        clock.may_start = lambda: time.monotonic() - self.claimed_at >= hold_s
         self._give_way()
 
     def _give_way(self) -> bool:
