@@ -38,6 +38,7 @@ def flying(p) -> str:
 
 def test_a_second_run_on_the_namespace_is_refused_and_the_first_flies_as_alone(tmp_path):
     first = start(tmp_path / "first")
+    alone = start(tmp_path / "alone", domain=private_domain())      # the same, on its own
     run_id = flying(first)
     second = start(tmp_path / "second")
     beside = start(tmp_path / "beside", "--namespace", "/ac2")     # same domain, own namespace
@@ -50,7 +51,6 @@ def test_a_second_run_on_the_namespace_is_refused_and_the_first_flies_as_alone(t
     for p in (first, beside):
         out, err = p.communicate(timeout=120)
         assert p.returncode == 0, out + err
-    alone = start(tmp_path / "alone", domain=private_domain())
     assert alone.wait(timeout=120) == 0
     result = compare(load_recording(tmp_path / "first"), load_recording(tmp_path / "alone"))
     assert result["identical"] and result["compared"] > 1000, result

@@ -31,7 +31,8 @@ def run_relays(composed, frames=40, delay_s=0.0, edit=None, clock=None, watchers
         box["rec"] = RecorderNode(gated, namespace=ns, context=ctx)
         return box["rec"]
     cfg = clock or ClockConfig(dt=0.02, run_frames=frames)
-    launcher = Launcher(nodes, cfg, composed=composed, watchers=watchers,
+    # (a private domain of its own, as the test kit's runs: the protocol, not the claim)
+    launcher = Launcher(nodes, cfg, composed=composed, watchers=watchers, isolated=True,
                         in_process=[InProcess("recorder", recorder_spec(gated), make)])
     result = launcher.run()
     frames_ = {key: comparable(raw, TOPICS[key[0][len("/fspk/"):]])

@@ -130,7 +130,7 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
     every frame up to the interrupt, a summary and a report page that say so."""
     from mcap.reader import make_reader
     out = tmp_path / "int"
-    p = start_run(out, extra=layout, plots=True)
+    p = start_run(out, extra=layout, plots=bool(layout))     # (the sheets: composed only)
     wait_for_bytes(out / "run" / "run.mcap", 2_000_000)
     nodes = descendants(p)
     assert layout or len(nodes) >= 8, nodes
@@ -155,7 +155,7 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
     assert sorted(rec.frames["airframe/state"]) == list(range(s["frames"]))
     page = (out / "report.html").read_text()
     assert "interrupted at frame" in page and "not reached" in page
-    assert (out / "plots" / "longitudinal.png").exists()
+    assert (out / "plots" / "longitudinal.png").exists() == bool(layout)
 
 
 def test_a_second_ctrl_c_ends_at_once_and_bag_recover_mends_the_bag(tmp_path, start_run):

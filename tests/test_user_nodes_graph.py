@@ -200,20 +200,21 @@ def test_a_params_run_is_tuned_live_and_replays_bit_for_bit(tmp_path):
     params.write_text("/fspk/wing_leveler:\n  ros__parameters:\n    k_phi: 1.5\n")
     out = tmp_path / "run"
     run = subprocess.Popen([BIN / "fspk", "run", str(REPO / "examples" / "level_pulse_plugin.yaml"),
-                            "--params", str(params), "--duration", "8", "--rate", "1",
+                            "--params", str(params), "--duration", "6", "--rate", "1",
                             "--composed", "--no-plots", "--quiet", "--out", str(out)],
                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     seen = wait_for_line(run, "ROS 2 domain")
 
-    def param(*args):
-        return subprocess.run([BIN / "fspk", "param", *args], capture_output=True, text=True,
-                              timeout=60)
-    got = param("get", "wing_leveler", "k_phi")
-    assert got.returncode == 0 and "k_phi = 1.5" in got.stdout, got.stdout + got.stderr
-    tuned = param("set", "wing_leveler", "k_p", "0.5")
-    assert tuned.returncode == 0 and "applied at its next frame" in tuned.stdout, tuned.stderr
-    fixed = param("set", "cockpit", "flags", "{}")
-    assert fixed.returncode == 1 and "read-only parameter: flags" in fixed.stdout, fixed.stdout
+    def param(*args):             # (the three at once: each waits for discovery)
+        return subprocess.Popen([BIN / "fspk", "param", *args], stdout=subprocess.PIPE,
+                                stderr=subprocess.STDOUT, text=True)
+    calls = [param("get", "wing_leveler", "k_phi"), param("set", "wing_leveler", "k_p", "0.5"),
+             param("set", "cockpit", "flags", "{}")]
+    (got, _), (tuned, _), (fixed, _) = [c.communicate(timeout=60) for c in calls]
+    codes = [c.returncode for c in calls]
+    assert codes[0] == 0 and "k_phi = 1.5" in got, got
+    assert codes[1] == 0 and "applied at its next frame" in tuned, tuned
+    assert codes[2] == 1 and "read-only parameter: flags" in fixed, fixed
     code, text = finish(run, seen)
     # (the tuned law may hold the bank worse than the scenario's check wants: 0 or 1)
     assert code in (0, 1) and "check " in text, text

@@ -317,7 +317,8 @@ def cmd_bag_recover(args):
           f"(last {info['last_frame']}) into {Path(args.dir) / 'run.mcap'}")
     from fspk_core.commands.report import rebuild_run_report
     try:
-        print(f"fspk: {rebuild_run_report(Path(args.dir))}")
+        # (the page without plot sheets: `fspk report DIR` draws them)
+        print(f"fspk: {rebuild_run_report(Path(args.dir), plots=False)}")
     except (_input_errors() + (KeyError,)) as e:     # the bag is mended; say why no page
         print(f"fspk: the bag is mended, but its report page could not be made: {e}",
               file=sys.stderr)

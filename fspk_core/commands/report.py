@@ -240,8 +240,8 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
                                   for p in sheets]
     if not sheets:
         body.append("<p>No plot sheets: no RUN frame was flown.</p>" if not
-                    summary["run_frames"] else "<p>No plot sheets (flown with --no-plots; "
-                                               "<code>fspk report DIR</code> draws them).</p>")
+                    summary["run_frames"] else "<p>No plot sheets (<code>fspk report DIR"
+                                               "</code> draws them).</p>")
     path = run_dir / "report.html"
     path.write_text(page(f"fspk — {summary['scenario']}", "".join(body)))
     return path

@@ -197,16 +197,18 @@ class Launcher:
             self._spawn(node, rejoin=node.on_roster)
 
     def _teardown(self):
+        interrupted = bool(self._stop or (self.clock is not None and self.clock.interrupted))
         for proc in self.procs.values():
             proc.terminate()                           # SIGTERM: the node ends its run
-        deadline = time.monotonic() + 5.0
+        # interrupted, every process goes within 3 s of the signal: the nodes get 1 s
+        deadline = time.monotonic() + (1.0 if interrupted else 5.0)
         for proc in self.procs.values():
             proc.join(timeout=max(0.1, deadline - time.monotonic()))
             if proc.exitcode is None:
                 proc.kill()
                 proc.join()
-        if self._stop or (self.clock is not None and self.clock.interrupted):
-            node_server.stop()         # interrupted: no process of the run outlives it
+        if interrupted:
+            node_server.stop()         # no process of the run outlives it
         if self.executor is not None:
             for node in self._local_nodes:
                 self.executor.remove_node(node)

@@ -131,8 +131,8 @@ def stop():
     server, _server = _server, None
     server.proc.stdin.close()            # the server's loop ends on EOF
     try:
-        server.proc.wait(timeout=1.0)
-    except subprocess.TimeoutExpired:
+        server.proc.wait(timeout=0.3)
+    except subprocess.TimeoutExpired:    # (its nodes have ended: nothing of it is left to save)
         server.proc.kill()
         server.proc.wait()
 
