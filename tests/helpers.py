@@ -28,3 +28,18 @@ def trimmed_loop(initial, flags=None, max_frames=2000, extra=(), wind=None):
 
 def deg(x):
     return float(np.degrees(np.ravel(x)[0]))
+
+
+def scas_cockpit(watcher):
+    """The cockpit with the SCAS engaged, its neighbours scripted (the SCAS commanding 0.01
+    rad of elevator), beside `watcher` (make(namespace, context) -> Node): a harness whose
+    cockpit/controls show whether anything but the scripted SCAS moved the elevator. Paced
+    at twice real time, so that the watcher's node is discovered while it flies."""
+    from fspk_core.testing.harness import ClockConfig, Harness, NodeSpec, Script
+    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
+                constants="qstol", watchers=[watcher], scripts=[
+                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
+                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0}),
+                    Script("autopilot/scas", lambda k, seen: {"elevator": 0.01})])
+    h.clock = ClockConfig(dt=0.02, rate=2.0)
+    return h

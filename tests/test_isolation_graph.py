@@ -82,7 +82,8 @@ def test_messages_of_another_run_are_counted_named_and_never_used():
     from rclpy.node import Node
 
     from fspk_core.runtime import ros
-    from fspk_core.testing.harness import ClockConfig, Harness, NodeSpec, Script
+
+    from .helpers import scas_cockpit
     box = {"diag": []}
     other = 0x5EED
 
@@ -106,12 +107,7 @@ def test_messages_of_another_run_are_counted_named_and_never_used():
                     {"elevator": 0.5} if cls is AutopilotCommand else {})
                 pub.publish(cls(frame=self.k, run=other, **extra))
             self.k += 1
-    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
-                constants="qstol", watchers=[Impostor], scripts=[
-                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
-                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0}),
-                    Script("autopilot/scas", lambda k, seen: {"elevator": 0.01})])
-    h.clock = ClockConfig(dt=0.02, rate=2.0)          # paced: the impostor is heard
+    h = scas_cockpit(Impostor)
     out = h.run(frames=200, init_frames=1)
     controls = out["cockpit/controls"]
     assert len(controls) == 200 and all(abs(m.elevator - 0.01) < 1e-9 for m in controls[2:])

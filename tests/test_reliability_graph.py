@@ -18,6 +18,8 @@ from fspk_core.runtime.clock import ClockConfig
 from fspk_core.testing import Harness, Script
 from fspk_core.testing.harness import private_domain
 
+from .helpers import scas_cockpit
+
 pytestmark = pytest.mark.graph
 
 SCENARIO = "config/scenarios/approach_engine_failure.yaml"
@@ -320,13 +322,7 @@ def test_a_message_stamped_ahead_is_rejected_and_named():
             self.pub.publish(AutopilotCommand(frame=10000 + self.sent, run=self.run,
                                               elevator=0.5))
             self.sent += 1
-    h = Harness(NodeSpec("cockpit", "cockpit", {"flags": {"MASTER": 0, "SCAS": 1}}),
-                constants="qstol", watchers=[Bogus], scripts=[
-                    Script("airframe/air", lambda k, seen: {"eas": 40.0}),
-                    Script("airframe/trim", lambda k, seen: {"throttle_pct": 50.0}),
-                    Script("autopilot/scas", lambda k, seen: {"elevator": 0.01})])
-    h.clock = ClockConfig(dt=0.02, rate=2.0)          # paced: 3 s of wall time for discovery
-    out = h.run(frames=300, init_frames=1)["cockpit/controls"]
+    out = scas_cockpit(Bogus).run(frames=300, init_frames=1)["cockpit/controls"]
     assert all(abs(m.elevator - 0.01) < 1e-9 for m in out[2:])     # the bogus one never used
     texts = [s.message for m in box["diag"] for s in m.status]
     assert any("autopilot/scas" in t and "ahead" in t for t in texts), texts
