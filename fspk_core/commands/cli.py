@@ -9,6 +9,7 @@ import time
 from pathlib import Path
 
 from fspk_core.contract.presence import RunRefused
+from fspk_core.contract.protocol import DEFAULT_DEADLINE_S
 
 
 class InputError(Exception):
@@ -20,11 +21,8 @@ def _print_json(obj):
 
 
 def cmd_atmosphere(args):
-    from fspk_airframe.atmosphere import AtmosphereError, atmosphere
-    try:
-        t, p, rho, a = atmosphere([args.alt_m])
-    except AtmosphereError as e:
-        raise InputError(str(e)) from None
+    from fspk_airframe.atmosphere import atmosphere
+    t, p, rho, a = atmosphere([args.alt_m])
     _print_json({"alt_m": args.alt_m, "T_K": float(t[0]), "p_Pa": float(p[0]),
                  "rho_kg_m3": float(rho[0]), "a_m_s": float(a[0])})
     return 0
@@ -32,15 +30,11 @@ def cmd_atmosphere(args):
 
 def cmd_trim(args):
     from fspk_airframe.trim import InitialValues
-    from fspk_core.contract.model import CommandError
 
     from fspk_core.commands.offline_trim import solve_trim
-    try:
-        iv = InitialValues.from_request({"tas_kt": args.tas_kt, "gamma_deg": args.gamma_deg,
-                                         "h0_ft": args.h_ft, "flap_deg": args.flap_deg,
-                                         "spoiler_deg": args.spoiler_deg})
-    except CommandError as e:
-        raise InputError(str(e)) from None
+    iv = InitialValues.from_request({"tas_kt": args.tas_kt, "gamma_deg": args.gamma_deg,
+                                     "h0_ft": args.h_ft, "flap_deg": args.flap_deg,
+                                     "spoiler_deg": args.spoiler_deg})
     result = solve_trim(args.aircraft, iv)
     _print_json(result)
     return 0 if result["converged"] else 1
@@ -48,13 +42,9 @@ def cmd_trim(args):
 
 def _linear_point(args):
     from fspk_core.commands.linear import LinearizationError, trim_point
-    from fspk_core.contract.model import CommandError
-    from fspk_core.data.aircraft import DataError
     try:
         return trim_point(args.aircraft, args.tas_kt, args.gamma_deg, args.h_ft, args.flap_deg,
                           args.spoiler_deg)
-    except (CommandError, DataError) as e:
-        raise InputError(str(e)) from None
     except LinearizationError as e:
         print(f"fspk: {e}", file=sys.stderr)
         return None
@@ -96,13 +86,9 @@ def cmd_modes(args):
 
 def cmd_envelope(args):
     from fspk_core.commands.envelope import envelope
-    from fspk_core.data.aircraft import DataError
     if not 0.0 <= args.h_ft <= 40000.0:
         raise InputError(f"--h-ft {args.h_ft}: 0..40000 ft")
-    try:
-        result = envelope(args.aircraft, args.h_ft)
-    except DataError as e:
-        raise InputError(str(e)) from None
+    result = envelope(args.aircraft, args.h_ft)
     _print_json(result)
     return 0
 
@@ -115,12 +101,8 @@ def cmd_check(args):
 
 
 def cmd_verify(args):
-    from fspk_core.commands.verify import CaseError, ReferenceError, plot, suite, table, verify
-    from fspk_core.data.aircraft import DataError
-    try:
-        result, series = verify(args.cases or suite())
-    except (CaseError, ReferenceError, DataError) as e:
-        raise InputError(str(e)) from None
+    from fspk_core.commands.verify import plot, suite, table, verify
+    result, series = verify(args.cases or suite())
     if args.plot:
         result["plots"] = [str(p) for p in plot(result, series, args.plot)]
     if args.json:
@@ -161,34 +143,27 @@ def cmd_gyro(args):
 
 
 def cmd_run(args):
-    from fspk_core.data.aircraft import DataError
     from fspk_core.commands.run import execute
-    from fspk_core.commands.scenario import ScenarioError, load_scenario, parse_overrides
+    from fspk_core.commands.scenario import load_scenario, parse_overrides
     from fspk_core.numerics.units import RAD2DEG
-    try:
-        scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration,
-                            overrides=parse_overrides(args.set))
-        if args.params:
-            from fspk_core.commands.params import apply_params_file
-            apply_params_file(scn, args.params, args.namespace)
-    except ScenarioError as e:
-        raise InputError(str(e)) from None
+    scn = load_scenario(args.scenario, seed=args.seed, duration_s=args.duration,
+                        overrides=parse_overrides(args.set))
+    if args.params:
+        from fspk_core.commands.params import apply_params_file
+        apply_params_file(scn, args.params, args.namespace)
     rate = 1.0 if args.realtime else (args.rate or 0.0)
     out = Path(args.out) if args.out else Path("runs") / (
         f"{scn.name}-{time.strftime('%Y%m%d-%H%M%S')}")
     _check_join_timeout(args)
     _check_namespace(args.namespace)
     _use_domain(args)
-    try:
-        status, summary = execute(scn, out, composed=args.composed, rate=rate,
-                                  fixed_point=args.fixed_point, policy=args.policy,
-                                  deadline_s=args.deadline, expect=args.expect or (),
-                                  join_timeout_s=args.join_timeout,
-                                  allow_join=args.allow_late_join, isolated=args.isolated,
-                                  log=lambda m: print(m, flush=True), plots=not args.no_plots,
-                                  namespace=args.namespace, progress=not args.quiet)
-    except (ScenarioError, DataError) as e:
-        raise InputError(str(e)) from None
+    status, summary = execute(scn, out, composed=args.composed, rate=rate,
+                              fixed_point=args.fixed_point, policy=args.policy,
+                              deadline_s=args.deadline, expect=args.expect or (),
+                              join_timeout_s=args.join_timeout,
+                              allow_join=args.allow_late_join, isolated=args.isolated,
+                              log=lambda m: print(m, flush=True), plots=not args.no_plots,
+                              namespace=args.namespace, progress=not args.quiet)
     tr = summary.get("trim", {})
     if tr:
         print(f"  trim: converged={tr['converged']} after {tr['init_frames']} INIT frames, "
@@ -242,41 +217,31 @@ def _check_join_timeout(args):
 
 
 def cmd_node(args):
-    from fspk_core.commands.node import NodeError, resolve, run_node
+    from fspk_core.commands.node import resolve, run_node
     try:
         options = json.loads(args.options)
     except json.JSONDecodeError as e:
         raise InputError(f"--options: not JSON: {e}") from None
     _check_namespace(args.namespace)
     _use_domain(args)
-    try:
-        participant = resolve(args.kind, args.participant, options)
-    except NodeError as e:
-        raise InputError(str(e)) from None
+    participant = resolve(args.kind, args.participant, options)
     return run_node(args.kind, participant, args.namespace, options,
                     log=lambda m: print(m, flush=True))
 
 
 def cmd_replay(args):
-    from fspk_core.data.aircraft import DataError
-    from fspk_core.commands.record import RecordError
     from fspk_core.commands.replay import replay
-    from fspk_core.commands.scenario import ScenarioError
     if bool(args.inputs) == bool(args.as_sections):
         raise InputError("replay: give --inputs or --as SECTION[,SECTION...]")
     _check_join_timeout(args)
     _use_domain(args)
     out = Path(args.out) if args.out else Path(args.bag).with_name(
         Path(args.bag).name + "-replay")
-    try:
-        status, summary, result = replay(
-            Path(args.bag), out, inputs=args.inputs,
-            sections=[s for s in (args.as_sections or "").split(",") if s],
-            expect=args.expect or (), join_timeout_s=args.join_timeout,
-            log=lambda m: print(m, flush=True), plots=not args.no_plots,
-            isolated=args.isolated)
-    except (RecordError, ScenarioError, DataError) as e:
-        raise InputError(str(e)) from None
+    status, summary, result = replay(
+        Path(args.bag), out, inputs=args.inputs,
+        sections=[s for s in (args.as_sections or "").split(",") if s],
+        expect=args.expect or (), join_timeout_s=args.join_timeout,
+        log=lambda m: print(m, flush=True), plots=not args.no_plots, isolated=args.isolated)
     print(f"fspk: replayed {args.bag} -> {out}: {result['compared']} messages compared, "
           + ("identical" if result["identical"] else "DIFFERENT"))
     if not result["identical"]:
@@ -292,27 +257,17 @@ def cmd_replay(args):
 
 
 def cmd_report(args):
-    from fspk_core.commands.record import RecordError
     from fspk_core.commands.report import rebuild_run_report
-    from fspk_core.commands.scenario import ScenarioError
-    from fspk_core.data.aircraft import DataError
     run_dir = Path(args.dir)
     if not (run_dir / "metadata.yaml").exists():
         raise InputError(f"{run_dir}: not a run's folder (no metadata.yaml)")
-    try:
-        path = rebuild_run_report(run_dir)
-    except (RecordError, ScenarioError, DataError) as e:
-        raise InputError(str(e)) from None
-    print(f"fspk: {path}")
+    print(f"fspk: {rebuild_run_report(run_dir)}")
     return 0
 
 
 def cmd_bag_recover(args):
-    from fspk_core.recording.recovery import RecoveryError, recover
-    try:
-        info = recover(Path(args.dir))
-    except RecoveryError as e:
-        raise InputError(str(e)) from None
+    from fspk_core.recording.recovery import recover
+    info = recover(Path(args.dir))
     print(f"fspk: recovered {info['messages']} messages, {info['frames']} frames "
           f"(last {info['last_frame']}) into {Path(args.dir) / 'run.mcap'}")
     from fspk_core.commands.report import rebuild_run_report
@@ -335,10 +290,9 @@ def cmd_param(args):
 
 
 def cmd_batch(args):
-    from fspk_core.data.aircraft import DataError
     from fspk_core.commands.batch import parse_vary, run_batch
     from fspk_core.commands.run import validate
-    from fspk_core.commands.scenario import ScenarioError, load_scenario
+    from fspk_core.commands.scenario import load_scenario
     if not 1 <= args.n <= 100000:
         raise InputError(f"--n must be 1..100000, got {args.n}")
     if args.workers is not None and not 1 <= args.workers <= min(256, args.n):
@@ -347,14 +301,11 @@ def cmd_batch(args):
                          f"{args.workers}")
     if Path(args.out).exists() and not Path(args.out).is_dir():
         raise InputError(f"--out {args.out}: exists and is not a folder")
-    try:
-        scn = load_scenario(args.scenario, duration_s=args.duration)
-        validate(scn)                     # every event against the aircraft, as fspk run
-        vary = parse_vary(args.vary or [], args.n)
-        summary = run_batch(scn, args.n, vary, Path(args.out), progress=True,
-                            command=shlex.join(["fspk", *sys.argv[1:]]), workers=args.workers)
-    except (ScenarioError, DataError) as e:
-        raise InputError(str(e)) from None
+    scn = load_scenario(args.scenario, duration_s=args.duration)
+    validate(scn)                         # every event against the aircraft, as fspk run
+    vary = parse_vary(args.vary or [], args.n)
+    summary = run_batch(scn, args.n, vary, Path(args.out), progress=True,
+                        command=shlex.join(["fspk", *sys.argv[1:]]), workers=args.workers)
     print(f"fspk: {summary['n']} aircraft x {summary['frames']} frames in "
           f"{summary['wall_s']:.1f} s on {summary['processes']} process"
           f"{'es' if summary['processes'] > 1 else ''} "
@@ -386,7 +337,7 @@ def build_parser():
     r.add_argument("--seed", type=int, help="turbulence seed (overrides the file)")
     r.add_argument("--policy", choices=("abort", "hold"), default="abort",
                    help="what a late participant does to the run (default abort)")
-    r.add_argument("--deadline", type=float, default=5.0,
+    r.add_argument("--deadline", type=float, default=DEFAULT_DEADLINE_S,
                    help="wall-clock seconds a frame may take (default 5)")
     r.add_argument("--expect", action="append", metavar="NAME",
                    help="wait for this participant to join before the first frame "
@@ -554,8 +505,11 @@ def _use_domain(args):
 
 def _input_errors() -> tuple:
     """What bad input raises in any command (a data file, a scenario, an option, a
-    recording, a refused run): one line, exit 2, never a traceback. Each command turns its
-    own into InputError where it can say more; this catches the rest."""
+    recording, a refused run): the one place it becomes one line and exit 2, never a
+    traceback (a command raises InputError for what it checks itself)."""
+    from fspk_airframe.atmosphere import AtmosphereError
+    from fspk_core.commands.node import NodeError
+    from fspk_core.commands.verify import CaseError, ReferenceError
     from fspk_core.runtime.param_client import ParamError
     from fspk_core.commands.record import RecordError
     from fspk_core.commands.scenario import ScenarioError
@@ -564,7 +518,8 @@ def _input_errors() -> tuple:
     from fspk_core.recording.recovery import RecoveryError
     from fspk_core.runtime.registry import PluginError
     return (InputError, RunRefused, DataError, ScenarioError, CommandError, RecordError,
-            RecoveryError, PluginError, ParamError)
+            RecoveryError, PluginError, ParamError, AtmosphereError, NodeError, CaseError,
+            ReferenceError)
 
 
 def main(argv=None):

@@ -8,6 +8,7 @@ module, which imports none of them.
 from __future__ import annotations
 
 import json
+import signal
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -164,7 +165,8 @@ def _killed_result(series):
     return RunResult(ok=False, reason=f"killed after frame {last} (t = {t:.2f} s); recovered "
                                       f"from its flushed chunks (fspk bag recover)",
                      frames=last + 1, run_frames=int(run.sum()),
-                     first_run_frame=int(k[run][0]) if run.any() else None)
+                     first_run_frame=int(k[run][0]) if run.any() else None,
+                     interrupted=signal.SIGKILL)
 
 
 def _jitter(lateness):
@@ -194,8 +196,7 @@ def summarize(scn, result, series, events, wall, fixed_point, composed) -> dict:
         # a run that did not end normally (interrupted, killed) never flew to a metric it has
         # no value of (a first contact), nor to how the flight ends (the stop): those checks
         # are not reached, not FAIL; what it flew and failed stays FAIL
-        ended = not (result.interrupted or result.reason.startswith("killed"))
-        not_reached = not ended and (value is None or ch.metric in FINAL_METRICS)
+        not_reached = bool(result.interrupted) and (value is None or ch.metric in FINAL_METRICS)
         checks.append({"name": ch.name, "metric": ch.metric, "value": value,
                        "min": ch.min, "max": ch.max, "equals": ch.equals,
                        "passed": ch.judge(value) and not not_reached,

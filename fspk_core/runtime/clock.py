@@ -88,7 +88,8 @@ class RunResult:
     crash: str = ""               # the crash that ended the flight (Done.end), if any
     lateness_s: list[float] = field(default_factory=list)
     wall_s: float = 0.0
-    interrupted: int = 0          # the signal (SIGINT, SIGTERM) that ended the run, if one did
+    interrupted: int = 0          # the signal that ended the run (SIGINT, SIGTERM; SIGKILL: a
+                                  # killed run's recovered bag), if one did
     foreign: dict[str, int] = field(default_factory=dict)  # messages of other runs ignored
 
 
