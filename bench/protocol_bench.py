@@ -23,7 +23,7 @@ from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder
 from fspk_core.runtime.clock import ClockConfig
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.runtime.relay import report_dataflow
-from fspk_core.runtime.topics import topic_type
+from fspk_core.contract.topics import topic_type
 
 
 def scenario_dataflow() -> dict[str, dict]:

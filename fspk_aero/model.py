@@ -58,7 +58,7 @@ class AeroModel(SectionModel):
               InputSpec("flags", "cockpit/flags", 0),
               InputSpec("user", "aero/user_terms", 0, optional=True, untrusted=True))
     outputs = ("aero/coefficients",)
-    static_attrs = ("c", "t", "at")      # the data and its table groups: not state
+    state_attrs = ("eps_line", "sigma_line")      # the downwash and sidewash delay lines
 
     def __init__(self, constants: Constants, n: int = 1, tables=None):
         self.c = constants
@@ -252,12 +252,7 @@ class AeroModel(SectionModel):
         dyn = self.dynamic(a, m, flap, air)
         ge, eps_ge = self.ground(inputs["state"]["h"], cj, alpha, flags.get("GRNSW", 1) == 1)
         eps = eps_wb + eps_ge                                                   # (6.1.5)
-        if self.eps_line is None or frame.init:
-            self.eps_line = DelayLine(frame.dt, MAX_TAIL_DELAY_S, eps)
-            self.sigma_line = DelayLine(frame.dt, MAX_TAIL_DELAY_S, sigma)
-        elif frame.drive:
-            self.eps_line.push(eps)
-            self.sigma_line.push(sigma)
+        self._carry_to_tails(frame, eps, sigma)
         v = np.maximum(air["tas"], 1.0)
         ht, qh, alpha_h, x_ha = self.htail(
             a, m, alpha_a, self.eps_line.at(self._delay_h(alpha_a, v)), air,
@@ -273,17 +268,8 @@ class AeroModel(SectionModel):
         u = [user[k] if user is not None else 0.0 for k in
              ("d_c_l", "d_c_d", "d_c_m", "d_c_y", "d_c_roll", "d_c_n")]
         z = np.zeros(n)
-        c_l = wb[0] + dyn[0] + ht[0] + sp[0] + ge[0] + u[0]                      # (6.1.1)
-        c_d = wb[1] + ht[1] + vt[0] + sp[1] + ail[0] + ge[1] + u[1]              # (6.1.2)
-        ca, sa = air["cos_alpha"], air["sin_alpha"]
-        xcg, zcg = c["XCG"], c["ZCG"]
-        dcm_cg = (c_l * (xcg * ca + zcg * sa) - c_d * (zcg * ca - xcg * sa)) / c["MAC"]  # (6.1.4)
-        c_m = wb[2] + dyn[2] + ht[2] + sp[2] + ge[2] + u[2] + dcm_cg             # (6.1.3)
-        c_y = wb[3] + dyn[3] + vt[1] + sp[3] + ail[1] + u[3]                     # (6.2.1)
-        dcl_cg = -c_y * (zcg * ca - xcg * sa) / c["SPAN"]                        # (6.2.4)
-        dcn_cg = c_y * (xcg * ca + zcg * sa) / c["SPAN"]                         # (6.2.5)
-        c_roll = wb[4] + dyn[4] + vt[2] + sp[4] + ail[2] + u[4] + dcl_cg         # (6.2.2)
-        c_n = wb[5] + dyn[5] + vt[3] + sp[5] + ail[3] + u[5] + dcn_cg            # (6.2.3)
+        c_l, c_d, c_m, c_y, c_roll, c_n, dcm_cg, dcl_cg, dcn_cg = self._totals(
+            wb, dyn, ht, vt, sp, ail, ge, u, air)
 
         def six(cl=z, cd=z, cm=z, cy=z, cr=z, cn=z):
             return columns([cl, cd, cm, cy, cr, cn])
@@ -297,6 +283,33 @@ class AeroModel(SectionModel):
             ground=six(ge[0], ge[1], ge[2]), user=six(*[z + x for x in u]),
             cg_correction=six(z, z, dcm_cg, z, dcl_cg, dcn_cg),
             epsilon_wb_deg=eps_wb / DEG, epsilon_ge_deg=eps_ge / DEG)}
+
+    def _carry_to_tails(self, frame, eps, sigma):
+        """The downwash and sidewash at the wing into their delay lines (the tails read
+        them as they were a flow's travel time ago, _delay_h, _delay_v)."""
+        if self.eps_line is None or frame.init:
+            self.eps_line = DelayLine(frame.dt, MAX_TAIL_DELAY_S, eps)
+            self.sigma_line = DelayLine(frame.dt, MAX_TAIL_DELAY_S, sigma)
+        elif frame.drive:
+            self.eps_line.push(eps)
+            self.sigma_line.push(sigma)
+
+    def _totals(self, wb, dyn, ht, vt, sp, ail, ge, u, air):
+        """The six coefficients summed over the parts (6.1.1)-(6.2.3), moments moved to the
+        CG (6.1.4), (6.2.4), (6.2.5); returns them and the three CG corrections."""
+        c = self.c
+        c_l = wb[0] + dyn[0] + ht[0] + sp[0] + ge[0] + u[0]                      # (6.1.1)
+        c_d = wb[1] + ht[1] + vt[0] + sp[1] + ail[0] + ge[1] + u[1]              # (6.1.2)
+        ca, sa = air["cos_alpha"], air["sin_alpha"]
+        xcg, zcg = c["XCG"], c["ZCG"]
+        dcm_cg = (c_l * (xcg * ca + zcg * sa) - c_d * (zcg * ca - xcg * sa)) / c["MAC"]  # (6.1.4)
+        c_m = wb[2] + dyn[2] + ht[2] + sp[2] + ge[2] + u[2] + dcm_cg             # (6.1.3)
+        c_y = wb[3] + dyn[3] + vt[1] + sp[3] + ail[1] + u[3]                     # (6.2.1)
+        dcl_cg = -c_y * (zcg * ca - xcg * sa) / c["SPAN"]                        # (6.2.4)
+        dcn_cg = c_y * (xcg * ca + zcg * sa) / c["SPAN"]                         # (6.2.5)
+        c_roll = wb[4] + dyn[4] + vt[2] + sp[4] + ail[2] + u[4] + dcl_cg         # (6.2.2)
+        c_n = wb[5] + dyn[5] + vt[3] + sp[5] + ail[3] + u[5] + dcn_cg            # (6.2.3)
+        return c_l, c_d, c_m, c_y, c_roll, c_n, dcm_cg, dcl_cg, dcn_cg
 
     def _delay_h(self, alpha_a, v):
         """Delta T_H (6.5.5): the time the flow takes from the CG to the tail."""

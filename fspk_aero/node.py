@@ -1,6 +1,4 @@
 """The aerodynamic-model node."""
-from fspk_core.runtime.section import section_kind
+from fspk_core.runtime.section import model_node
 
-from .model import AeroModel
-
-make_node, participant_spec = section_kind(AeroModel, lambda c, options: AeroModel(c))
+make_node, participant_spec = model_node("aero")

@@ -8,7 +8,7 @@ from fspk_core.runtime import ros
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.data.aircraft import load_constants
 from fspk_core.contract.protocol import ParticipantSpec
-from fspk_core.runtime.topics import full, topic_frame
+from fspk_core.contract.topics import full, topic_frame
 
 
 class ConstantsNode(Node):

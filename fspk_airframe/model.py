@@ -12,15 +12,14 @@ import numpy as np
 
 from fspk_core.data.aircraft import Constants
 from fspk_core.numerics.integrators import AB2
-from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, flag_values,
-                                      number, switch)
+from fspk_core.contract.model import (FrameInfo, SectionModel, ServiceSpec, flag_values, number,
+                                      switch)
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.units import KT
 from fspk_core.numerics.stacking import rows
 
 from . import tasks
 from .trim import InitialValues, TrimSet, load_trim_gains
-from .wind import SEEDS, Wind, WindSettings
+from .wind import SEEDS, Wind, WindSettings, wind_settings
 
 STATE_KEYS = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_e", "y_e", "z_e")
 
@@ -39,9 +38,12 @@ class AirframeModel(SectionModel):
     commands = ("wind", "trim")
     services = (ServiceSpec("airframe/wind", "fspk_msgs/srv/Wind", "wind"),
                 ServiceSpec("airframe/trim", "fspk_msgs/srv/Trim", "trim"))
+    state_attrs = ("trim", "wind", "ab_motion", "ab_euler", "ab_earth", "ab_attitude", "state",
+                   "quat", "principal", "prev_air", "view", "prev_alpha", "prev_beta", "was_run")
 
     def __init__(self, constants: Constants, initial: InitialValues, n: int = 1,
-                 seeds=SEEDS, wind: WindSettings | None = None, gains: dict | None = None):
+                 seeds=SEEDS, wind: WindSettings | None = None, gains: dict | None = None,
+                 strict: bool = True):
         self.c = constants
         self.n = n
         self.trim = TrimSet(constants, initial, n, gains or load_trim_gains())
@@ -58,7 +60,7 @@ class AirframeModel(SectionModel):
         self.view = True
         self.prev_alpha = self.prev_beta = None
         self.was_run = False
-        self.strict = True           # batch runs clear it (tasks.airflow)
+        self.strict = strict         # False in a batch: a member's bad value is its own (tasks.airflow)
 
     # ---- commands -------------------------------------------------------------------
     def check_command(self, kind, args):
@@ -75,11 +77,7 @@ class AirframeModel(SectionModel):
 
     def apply_command(self, kind, args):
         if kind == "wind":
-            self.wind.settings = WindSettings(
-                north=args.get("north_kt", 0.0) * KT, west=args.get("west_kt", 0.0) * KT,
-                down=args.get("down_kt", 0.0) * KT, gust=args.get("gust_kt", 0.0) * KT,
-                sigma_u=args.get("sigma_u", 0.0), gust_x=bool(args.get("gust_x")),
-                gust_y=bool(args.get("gust_y")), gust_z=bool(args.get("gust_z")))
+            self.wind.settings = wind_settings(args)
         elif kind == "trim":
             self.trim.restart(InitialValues.from_request(args))
         else:

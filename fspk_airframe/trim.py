@@ -13,9 +13,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import yaml
 
-from fspk_core.data.aircraft import Constants
+from fspk_core.data.files import read_document
+from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import CommandError, number, switch, unknown_keys
 from fspk_core.paths import CONFIG
 from fspk_core.numerics.units import DEG, FT, G0, KT, NM
@@ -25,7 +25,7 @@ GROUND_START_KT = 30.0
 
 
 def load_trim_gains(path=CONFIG / "trim.yaml") -> dict:
-    doc = yaml.safe_load(open(path))
+    doc = read_document(path, DataError)
     for key in ("K_wO", "K_dT", "K_cm", "tol_acc", "tol_qdot", "settle_frames"):
         if not isinstance(doc.get(key), (int, float)) or doc[key] <= 0:
             raise ValueError(f"{path}: {key}: must be a positive number")

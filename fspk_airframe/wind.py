@@ -18,6 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from fspk_core.numerics.units import KT
+
 SEEDS = (7, 5, 3, 1)              # u, v, w, p (§4.10 (ii))
 LCG_A, LCG_C, LCG_M = 1103515245, 12345, 2 ** 31   # ANSI C rand(); the report gives none
 H_SCALE = 533.4                   # m: (4.10.8)-(4.10.9), MIL-F-8785B 1750 ft
@@ -120,6 +122,16 @@ class WindSettings:
     gust_z: bool = False   # GUST:Z steady wind and turbulence on
 
 
+def wind_settings(args: dict) -> WindSettings:
+    """TASK WIND's settings from a wind command (a scenario's `wind:`, the airframe/wind
+    service): speeds in kt, sigma_u in m/s (one per member in a batch that spreads it)."""
+    return WindSettings(
+        north=args.get("north_kt", 0.0) * KT, west=args.get("west_kt", 0.0) * KT,
+        down=args.get("down_kt", 0.0) * KT, gust=args.get("gust_kt", 0.0) * KT,
+        sigma_u=args.get("sigma_u", 0.0), gust_x=bool(args.get("gust_x")),
+        gust_y=bool(args.get("gust_y")), gust_z=bool(args.get("gust_z")))
+
+
 class Wind:
     """The WIND task's state for a batch of aircraft."""
 
@@ -141,6 +153,8 @@ class Wind:
         s = self.settings
         return (s.north, s.west, s.down) if s.gust_z else (0.0, 0.0, 0.0)
 
+    # (over 60 lines: TASK WIND's equations (4.10.1)-(4.10.21) in the report's order, read
+    # against it line by line; each part would need most of its inputs)
     def step(self, dt, tas, h, span, dcm, advance: bool):
         """Advance the turbulence one frame (when `advance`) and return the six body-axis
         wind components (4.10.13)-(4.10.18) and the earth-axis ones (4.10.19)-(4.10.21)."""

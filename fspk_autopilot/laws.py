@@ -6,6 +6,8 @@ autopilot computer would: airframe state and air data, instruments, gear contact
 """
 from __future__ import annotations
 
+import inspect
+
 import numpy as np
 
 from fspk_core.contract.model import FrameInfo, SectionModel
@@ -28,13 +30,15 @@ class ScasModel(SectionModel):
     inputs = (InputSpec("state", "airframe/state", 0),)
     outputs = ("autopilot/scas",)
 
+    state_attrs = ("r_low", "k_q", "k_p", "k_r", "washout_s")   # (the options: tunable)
+
     def __init__(self, n=1, k_q=0.6, k_p=1.5, k_r=3.0, washout_s=2.0):
-        self.n, self.k_q, self.k_p, self.k_r, self.tau = n, k_q, k_p, k_r, washout_s
+        self.n, self.k_q, self.k_p, self.k_r, self.washout_s = n, k_q, k_p, k_r, washout_s
         self.r_low = np.zeros(n)
 
     def step(self, frame: FrameInfo, inputs):
         s = inputs["state"]
-        a = 1 - np.exp(-frame.dt / self.tau)
+        a = 1 - np.exp(-frame.dt / self.washout_s)
         self.r_low = s["r"] if frame.init else self.r_low + a * (s["r"] - self.r_low)
         out = _zero(self.n)
         out["elevator"] = self.k_q * s["q"]              # nose-up rate -> trailing edge down
@@ -63,35 +67,32 @@ class DcsModel(SectionModel):
               InputSpec("engine", "engine/outputs", 0))
     outputs = ("autopilot/dcs",)
 
-    def __init__(self, n=1, glide_slope_deg=6.0, flare_height_m=8.0, flare_sink_m_s=0.9,
-                 flare_tau_s=2.2, flare_entry_s=3.0, beam_tau_s=6.0, aim_past_antenna_m=30.0,
-                 touchdown_pitch_deg=5.0, main_gear_height_m=3.0,
-                 k_gamma=12.0, ki_gamma=4.0, k_speed=0.05, k_theta=1.5, ki_theta=0.4,
-                 k_theta_flare=4.0, k_path=1.0, k_sink=1.0,
-                 track_omega=0.2, track_zeta=1.0, ki_y=0.004, bank_max_deg=12.0,
-                 k_phi=15.0, ki_phi=0.5, k_beta=0.5, ki_beta=0.0, k_psi=1.0, k_dlc=30.0,
-                 lift_dump_deg=60.0, derotation_deg_s=1.5, k_asym_wheel=120.0,
-                 k_asym_rudder=25.0, flare_bank_max_deg=4.5, k_wing_low=0.3, idle_ramp_s=2.0):
+    # every option of the DCS with its default, by its declared name: its node's ROS
+    # parameters, all of them tunable during a run (set_option) and kept in the checkpoint
+    OPTIONS = dict(
+        # the approach: beam, aim point past the antenna, the flare and the touchdown
+        glide_slope_deg=6.0, flare_height_m=8.0, flare_sink_m_s=0.9, flare_tau_s=2.2,
+        flare_entry_s=3.0, beam_tau_s=6.0, aim_past_antenna_m=30.0, touchdown_pitch_deg=5.0,
+        main_gear_height_m=3.0,
+        # path (throttle) and attitude (elevator) loops
+        k_gamma=12.0, ki_gamma=4.0, k_speed=0.05, k_theta=1.5, ki_theta=0.4,
+        k_theta_flare=4.0, k_path=1.0, k_sink=1.0,
+        # track (bank), roll, sideslip and heading loops
+        track_omega=0.2, track_zeta=1.0, ki_y=0.004, bank_max_deg=12.0, k_phi=15.0,
+        ki_phi=0.5, k_beta=0.5, ki_beta=0.0, k_psi=1.0, k_dlc=30.0,
+        # the roll-out, and an engine out's feed-forward
+        lift_dump_deg=60.0, derotation_deg_s=1.5, k_asym_wheel=120.0, k_asym_rudder=25.0,
+        flare_bank_max_deg=4.5, k_wing_low=0.3, idle_ramp_s=2.0)
+    state_attrs = ("g", "i_gamma", "i_theta", "i_phi", "i_beta", "i_y", "v_ref", "theta_ref",
+                   "theta_flare0", "h_flare0", "flaring", "touched", "theta_touch", "ground_s",
+                   "nose_s")
+
+    def __init__(self, n=1, **options):
+        unknown = sorted(set(options) - set(self.OPTIONS))
+        if unknown:
+            raise TypeError(f"unknown option(s) {', '.join(unknown)}")
         self.n = n
-        self.gs = glide_slope_deg * DEG
-        self.flare_h, self.flare_sink, self.flare_tau = flare_height_m, flare_sink_m_s, \
-            flare_tau_s
-        self.flare_entry_s = flare_entry_s
-        self.beam_tau = beam_tau_s
-        self.aim_past_antenna = aim_past_antenna_m
-        self.theta_td = touchdown_pitch_deg * DEG
-        self.wheel = main_gear_height_m
-        self.k = dict(k_gamma=k_gamma, ki_gamma=ki_gamma, k_speed=k_speed, k_theta=k_theta,
-                      ki_theta=ki_theta, k_theta_flare=k_theta_flare, k_path=k_path,
-                      k_sink=k_sink, k_y=track_omega ** 2, k_ydot=2 * track_zeta * track_omega,
-                      ki_y=ki_y, bank_max=bank_max_deg * DEG, k_phi=k_phi, ki_phi=ki_phi,
-                      k_beta=k_beta, ki_beta=ki_beta, k_psi=k_psi, k_dlc=k_dlc,
-                      k_asym_wheel=k_asym_wheel, k_asym_rudder=k_asym_rudder,
-                      k_wing_low=k_wing_low)
-        self.lift_dump = lift_dump_deg * DEG
-        self.derotation = derotation_deg_s * DEG
-        self.flare_bank_max = flare_bank_max_deg * DEG
-        self.idle_ramp = idle_ramp_s
+        self.g = {**self.OPTIONS, **options}
         z = np.zeros(n)
         self.i_gamma, self.i_theta, self.i_phi, self.i_beta, self.i_y = (z.copy() for _ in range(5))
         self.v_ref = None
@@ -103,157 +104,206 @@ class DcsModel(SectionModel):
         self.theta_touch, self.ground_s = np.zeros(n), np.zeros(n)
         self.nose_s = np.zeros(n)       # since the nose wheel came down
 
+    # (the options as keyword arguments: what the registry reads as the plug-in's options)
+    __init__.__signature__ = inspect.Signature(
+        [inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD),
+         inspect.Parameter("n", inspect.Parameter.POSITIONAL_OR_KEYWORD, default=1)]
+        + [inspect.Parameter(k, inspect.Parameter.KEYWORD_ONLY, default=v)
+           for k, v in OPTIONS.items()])
+
     def tunable_options(self, options: dict) -> set[str]:
-        return {name for name in options if name in self.k} | super().tunable_options(options)
+        return {name for name in options if name in self.g}
 
     def set_option(self, name: str, value) -> None:
-        if name in self.k:
-            self.k[name] = value
-        else:
-            super().set_option(name, value)
+        self.g[name] = value
 
     def step(self, frame: FrameInfo, inputs):
         s, air, trim = inputs["state"], inputs["air"], inputs["trim"]
-        ins, gear = inputs["instruments"], inputs["gear"]
-        k, dt = self.k, frame.dt
         out = _zero(self.n)
         if frame.init or self.v_ref is None:
             self.v_ref = air["tas"].copy()
             self.theta_ref = trim["theta0"].copy()
             self.theta_flare0 = trim["theta0"].copy()
-            self.h_flare0 = np.full(self.n, self.flare_h)
+            self.h_flare0 = np.full(self.n, self.g["flare_height_m"])
             return {"autopilot/dcs": out}
+        h_wheel = s["h"] - self.g["main_gear_height_m"]
+        fade = self._phases(s, inputs["gear"], h_wheel, frame.dt)
+        gamma_cmd, sink_cmd = self._path_command(s, air, inputs["instruments"], h_wheel, fade)
+        e_gamma = (gamma_cmd - inputs["instruments"]["gamma"]) / DEG
+        asym = _thrust_asymmetry(inputs["engine"])
+        throttle = self._throttle(trim, inputs["engine"], e_gamma, frame.dt)
+        saturated = throttle >= 39.0
+        elevator = self._pitch(s, air, inputs["instruments"], h_wheel, fade, gamma_cmd,
+                               sink_cmd, saturated, frame.dt)
+        wheel = self._roll(s, air, h_wheel, asym, frame.dt)
+        rudder = self._yaw(s, air, asym, frame.dt)
+        # -- direct lift: the spoilers about the trim's bias (the scenario's spoiler_deg)
+        # answer the path error at once, where the engines take 1.5 s; with the throttle at
+        # its stop they are stowed, for the lift and the drag they cost
+        bias = trim["spoiler"]
+        dlc = np.where(saturated, -bias, clamp(-self.g["k_dlc"] * e_gamma * DEG, -bias, bias))
+        out.update(throttle_pct=throttle, spoiler=dlc, elevator=elevator, wheel_deg=wheel,
+                   rudder=rudder)
+        self._rollout(out, s, trim, inputs["gear"], frame.dt)
+        return {"autopilot/dcs": out}
+
+    # ---- the phases: touchdown, flare -------------------------------------------------
+    def _phases(self, s, gear, h_wheel, dt):
+        """Touchdown and flare entry latched; returns the beam's fade: from 1 at 30 m of
+        wheel height to 0 at the flare (near the antenna the beam grows too sensitive to
+        follow, and the path is held instead)."""
+        g = self.g
         on_ground = np.asarray(gear["on_ground"])[:, 1:].any(axis=1)
         # the pitch attitude the nose is lowered from at the touchdown, and how far since
         self.theta_touch = np.where(on_ground & ~self.touched, s["theta"], self.theta_touch)
-        self.ground_s = np.where(self.touched, self.ground_s + frame.dt, 0.0)
+        self.ground_s = np.where(self.touched, self.ground_s + dt, 0.0)
         self.touched |= on_ground
-        h_wheel = s["h"] - self.wheel
-        sink = s["z_e_dot"]
-        v = air["tas"]
-        gamma = ins["gamma"]
-        # the flare begins at a height of flare_tau seconds of the sink rate (at least
+        # the flare begins at a height of flare_entry_s seconds of the sink rate (at least
         # flare_height_m), and once begun it goes on
-        entry = ~self.flaring & (h_wheel < clamp(self.flare_entry_s * sink + 2.0,
-                                                 self.flare_h, 20.0))
+        entry = ~self.flaring & (h_wheel < clamp(g["flare_entry_s"] * s["z_e_dot"] + 2.0,
+                                                 g["flare_height_m"], 20.0))
         self.h_flare0 = np.where(entry, h_wheel, self.h_flare0)
         self.theta_flare0 = np.where(entry, s["theta"], self.theta_flare0)
         self.flaring |= entry
-        flaring = self.flaring
-        # fades from 1 at 30 m of wheel height to 0 at the flare: near the antenna the beam
-        # grows too sensitive to follow, and the path is held instead
-        fade = clamp((h_wheel - self.flare_h) / (30.0 - self.flare_h), 0.0, 1.0)
-        # -- flight path through the throttle: the beam, then an exponential flare of the sink
+        return clamp((h_wheel - g["flare_height_m"]) / (30.0 - g["flare_height_m"]), 0.0, 1.0)
+
+    # ---- flight path through the throttle: the beam, then an exponential flare ----------
+    def _path_command(self, s, air, ins, h_wheel, fade):
+        """(the path angle commanded, the flare's sink rate commanded)."""
+        g = self.g
+        gs = g["glide_slope_deg"] * DEG
+        v = air["tas"]
         # the beam error as a height (the DME range times the angle), corrected in
         # beam_tau_s: the same response at 500 ft and at 100 ft
         e_h = ins["distance_nm"] * NM * np.tan(ins["gs_error_deg"] * DEG)
-        gamma_cmd = -self.gs - fade * clamp(e_h / (np.maximum(v, 20.0) * self.beam_tau),
-                                            -3 * DEG, 3 * DEG)
+        gamma_cmd = -gs - fade * clamp(e_h / (np.maximum(v, 20.0) * g["beam_tau_s"]),
+                                       -3 * DEG, 3 * DEG)
         # below the beam: the wheels' path to an aim point past the antenna (where the DME
         # range (9.2.2) says the antenna is), between 4 deg and the beam's angle + 0.5 deg
         range_m = ins["distance_nm"] * NM
         antenna_x = s["x_e"] + np.sqrt(np.maximum(range_m ** 2 - s["y_e"] ** 2
                                                   - s["h"] ** 2, 0.0))
-        to_aim = np.maximum(antenna_x + self.aim_past_antenna - s["x_e"], 1.0)
+        to_aim = np.maximum(antenna_x + g["aim_past_antenna_m"] - s["x_e"], 1.0)
         gamma_aim = -clamp(np.arctan2(np.maximum(h_wheel, 0.0), to_aim), 4 * DEG,
-                           self.gs + 0.5 * DEG)
+                           gs + 0.5 * DEG)
         gamma_cmd = fade * gamma_cmd + (1.0 - fade) * gamma_aim
-        sink_cmd = np.maximum(self.flare_sink, np.maximum(h_wheel, 0.0) / self.flare_tau)
-        gamma_cmd = np.where(flaring, np.maximum(gamma_cmd, -np.arcsin(
+        sink_cmd = np.maximum(g["flare_sink_m_s"], np.maximum(h_wheel, 0.0) / g["flare_tau_s"])
+        gamma_cmd = np.where(self.flaring, np.maximum(gamma_cmd, -np.arcsin(
             clamp(sink_cmd / np.maximum(v, 1.0), 0, 1))), gamma_cmd)
-        e_gamma = (gamma_cmd - gamma) / DEG
-        # autothrottle feed-forward: an engine that stops hands its share of the trim
-        # thrust to the running ones at once (the path error would find it seconds later)
-        eng = inputs["engine"]
+        return gamma_cmd, sink_cmd
+
+    def _throttle(self, trim, eng, e_gamma, dt):
+        """The path error through the throttle [%], with the autothrottle's feed-forward:
+        an engine that stops hands its share of the trim thrust to the running ones at once
+        (the path error would find it seconds later)."""
+        g = self.g
         n_eng = np.maximum(np.asarray(eng["n_engines"], dtype=float), 1.0)
         running = np.maximum(np.asarray(eng["running"])[:, :4].sum(axis=1), 1.0)
         ff = trim["throttle_pct"] * (n_eng / np.minimum(running, n_eng) - 1.0)
-        demand = ff + k["k_gamma"] * e_gamma + self.i_gamma
+        demand = ff + g["k_gamma"] * e_gamma + self.i_gamma
         throttle = clamp(demand, -60, 40)
         # anti-windup: the integral holds while the throttle is at the stop it pushes against
         # (an engine out at full power), so it does not overshoot the path once it is back
         pushing = ((demand >= 40) & (e_gamma > 0)) | ((demand <= -60) & (e_gamma < 0))
         self.i_gamma = np.where(pushing, self.i_gamma, clamp(
-            self.i_gamma + k["ki_gamma"] * e_gamma * dt, -40, 40))
-        # -- pitch: the trim attitude on the approach with a weak speed term (faster -> nose
-        # up; with the throttle at its stop the speed gives way by up to 8 kt; a stiffer
-        # speed hold fights the path loops in turbulence, docs/autopilot.md), within -2..+4
-        # deg, and the path error through the attitude (the throttle may be at its stop, one
-        # engine out); in the flare the attitude rises from
-        # where the flare began to the touchdown pitch at 1 m, and more while the sink is
-        # above its schedule
-        saturated = throttle >= 39.0
+            self.i_gamma + g["ki_gamma"] * e_gamma * dt, -40, 40))
+        return throttle
+
+    # ---- pitch: the trim attitude, the speed and the path; the flare's rotation ---------
+    def _pitch(self, s, air, ins, h_wheel, fade, gamma_cmd, sink_cmd, saturated, dt):
+        """The elevator: on the approach the trim attitude with a weak speed term (faster ->
+        nose up; with the throttle at its stop the speed gives way by up to 8 kt; a stiffer
+        speed hold fights the path loops in turbulence, docs/autopilot.md), within -2..+4
+        deg, and the path error through the attitude (the throttle may be at its stop, one
+        engine out); in the flare the attitude rises from where the flare began to the
+        touchdown pitch at 1 m, and more while the sink is above its schedule."""
+        g = self.g
+        v = air["tas"]
         v_ref = np.where(saturated, np.maximum(self.v_ref - 8 * KT, v), self.v_ref)
-        speed_term = clamp(k["k_speed"] * DEG * (v - v_ref) / KT, -2 * DEG, 4 * DEG)
-        path_term = clamp(k["k_path"] * (gamma_cmd - gamma), -2 * DEG, 3 * DEG)
+        speed_term = clamp(g["k_speed"] * DEG * (v - v_ref) / KT, -2 * DEG, 4 * DEG)
+        path_term = clamp(g["k_path"] * (gamma_cmd - ins["gamma"]), -2 * DEG, 3 * DEG)
         theta_approach = self.theta_ref + fade * speed_term + path_term
         progress = clamp((self.h_flare0 - h_wheel) / np.maximum(self.h_flare0 - 1.0, 1.0),
                          0.0, 1.0)
+        theta_td = g["touchdown_pitch_deg"] * DEG
         theta_flare = self.theta_flare0 + progress * (
-            np.maximum(self.theta_td, self.theta_flare0) - self.theta_flare0) + clamp(
-            k["k_sink"] * DEG * (sink - sink_cmd), 0.0, 4 * DEG)
-        theta_cmd = np.where(flaring, theta_flare, theta_approach)
+            np.maximum(theta_td, self.theta_flare0) - self.theta_flare0) + clamp(
+            g["k_sink"] * DEG * (s["z_e_dot"] - sink_cmd), 0.0, 4 * DEG)
+        theta_cmd = np.where(self.flaring, theta_flare, theta_approach)
         e_theta = (s["theta"] - theta_cmd) / DEG
-        self.i_theta = clamp(self.i_theta + k["ki_theta"] * e_theta * dt, -10, 10)
-        k_theta = np.where(flaring, k["k_theta_flare"], k["k_theta"])   # the flare is short
-        elevator = clamp(k_theta * e_theta + self.i_theta, -25, 15) * DEG   # DE:MIN -25
-        # -- track: bank toward the centre line, a damped second-order loop on the offset
-        # (y'' = g tan phi): phi = -(w^2 y + 2 zeta w y' + ki int y) / g, less bank near the
-        # ground, and in the flare at most flare_bank_max_deg (3 deg let gusts drift it 6 m)
+        self.i_theta = clamp(self.i_theta + g["ki_theta"] * e_theta * dt, -10, 10)
+        k_theta = np.where(self.flaring, g["k_theta_flare"], g["k_theta"])  # the flare is short
+        return clamp(k_theta * e_theta + self.i_theta, -25, 15) * DEG   # DE:MIN -25
+
+    # ---- track and roll: bank toward the centre line ------------------------------------
+    def _roll(self, s, air, h_wheel, asym, dt):
+        """The wheel [deg]: a damped second-order loop on the offset (y'' = g tan phi):
+        phi = -(w^2 y + 2 zeta w y' + ki int y) / g, less bank near the ground, and in the
+        flare at most flare_bank_max_deg (3 deg let gusts drift it 6 m); an engine out's
+        thrust asymmetry fed forward."""
+        g = self.g
+        omega = g["track_omega"]
         self.i_y = clamp(self.i_y + s["y_e"] * dt, -200.0, 200.0)
-        bank_max = np.where(flaring, self.flare_bank_max,
-                            clamp(k["bank_max"] * (h_wheel + 10.0) / 60.0, 5 * DEG,
-                                  k["bank_max"]))
+        bank_max = g["bank_max_deg"] * DEG
+        bank_max = np.where(self.flaring, g["flare_bank_max_deg"] * DEG,
+                            clamp(bank_max * (h_wheel + 10.0) / 60.0, 5 * DEG, bank_max))
         # in the flare, wing low into the sideslip the decrab leaves (a crosswind from the
         # left: beta < 0, bank left), or the side force drifts it downwind
-        phi_cmd = clamp(-(k["k_y"] * s["y_e"] + k["k_ydot"] * s["y_e_dot"]
-                          + k["ki_y"] * self.i_y) / G0
-                        + np.where(flaring, k["k_wing_low"] * air["beta_body"], 0.0),
+        phi_cmd = clamp(-(omega ** 2 * s["y_e"] + 2 * g["track_zeta"] * omega * s["y_e_dot"]
+                          + g["ki_y"] * self.i_y) / G0
+                        + np.where(self.flaring, g["k_wing_low"] * air["beta_body"], 0.0),
                         -bank_max, bank_max)
         e_phi = (phi_cmd - s["phi"]) / DEG
-        self.i_phi = clamp(self.i_phi + k["ki_phi"] * e_phi * dt, -60, 60)
-        # an engine out: feed-forward of the thrust asymmetry (left minus right over the
-        # total; 1/3 with an outboard engine out) to the wheel and the rudder, at once, as the
-        # autothrottle's (the loops' integrals would take seconds, and drift the track)
-        t_eng = np.asarray(eng["thrust_engine"], dtype=float)[:, :4]
-        half = t_eng.shape[1] // 2
-        asym = (t_eng[:, :half].sum(axis=1) - t_eng[:, half:].sum(axis=1)) / np.maximum(
-            t_eng.sum(axis=1), 1.0)
+        self.i_phi = clamp(self.i_phi + g["ki_phi"] * e_phi * dt, -60, 60)
         # roll through the wheel channel, so that the roll spoilers join the ailerons
-        wheel = clamp(k["k_phi"] * e_phi + self.i_phi - k["k_asym_wheel"] * asym, -90, 90)
+        return clamp(g["k_phi"] * e_phi + self.i_phi - g["k_asym_wheel"] * asym, -90, 90)
+
+    def _yaw(self, s, air, asym, dt):
+        """The rudder: sideslip to the right (beta > 0) is removed by yawing right
+        (delta_r < 0); in the flare the nose is brought to the runway heading (decrab). No
+        integral by default (ki_beta 0): nulling every gust's sideslip turns the aircraft
+        into each side gust, and it drifts with the air mass (centre line at first contact:
+        90 -> 95/100)."""
+        g = self.g
         beta = air["beta_body"] / DEG
-        self.i_beta = clamp(self.i_beta + k["ki_beta"] * beta * dt, -20, 20)
-        # sideslip to the right (beta > 0) is removed by yawing right: delta_r < 0; in the
-        # flare the nose is brought to the runway heading (decrab). No integral by default
-        # (ki_beta 0): nulling every gust's sideslip turns the aircraft into each side gust,
-        # and it drifts with the air mass (centre line at first contact: 90 -> 95/100)
-        rudder = clamp(-(k["k_beta"] * beta + self.i_beta) + k["k_asym_rudder"] * asym
-                       + np.where(flaring, k["k_psi"] * s["psi"] / DEG, 0.0), -25, 25) * DEG
-        # -- direct lift: the spoilers about the trim's bias (the scenario's spoiler_deg)
-        # answer the path error at once, where the engines take 1.5 s; with the throttle at
-        # its stop they are stowed, for the lift and the drag they cost
-        bias = trim["spoiler"]
-        dlc = np.where(saturated, -bias, clamp(-k["k_dlc"] * e_gamma * DEG, -bias, bias))
-        # -- after touchdown: spoilers up, the nose lowered gently, then idle; wings level,
-        # keep straight
+        self.i_beta = clamp(self.i_beta + g["ki_beta"] * beta * dt, -20, 20)
+        return clamp(-(g["k_beta"] * beta + self.i_beta) + g["k_asym_rudder"] * asym
+                     + np.where(self.flaring, g["k_psi"] * s["psi"] / DEG, 0.0), -25, 25) * DEG
+
+    # ---- after touchdown ------------------------------------------------------------------
+    def _rollout(self, out, s, trim, gear, dt):
+        """After touchdown: spoilers up, the nose lowered gently, then idle; wings level,
+        keep straight. The trim's power stays until the nose wheel is down, then goes to
+        idle over idle_ramp_s: cut at the touchdown the powered lift goes with it and the
+        nose falls faster than the elevator can hold; cut when the nose wheel touches, the
+        weight the lift let go of lands on the nose leg (above its limit load in 28 of 100
+        crosswind landings, 6 with the ramp)."""
+        g = self.g
         after = self.touched
-        # the trim's power until the nose wheel is down, then to idle over idle_ramp_s: cut at
-        # the touchdown the powered lift goes with it and the nose falls faster than the
-        # elevator can hold; cut when the nose wheel touches, the weight the lift let go of
-        # lands on the nose leg (above its limit load in 28 of 100 crosswind landings, 6
-        # with the ramp)
         nose_down = np.asarray(gear["on_ground"])[:, 0]
-        self.nose_s = np.where(after & (nose_down | (self.nose_s > 0)),
-                               self.nose_s + frame.dt, 0.0)
-        to_idle = clamp(self.nose_s / max(self.idle_ramp, frame.dt), 0.0, 1.0)
-        out["throttle_pct"] = np.where(after, -trim["throttle_pct"] * to_idle, throttle)
-        out["spoiler"] = np.where(after, self.lift_dump - bias, dlc)     # lift dump
+        self.nose_s = np.where(after & (nose_down | (self.nose_s > 0)), self.nose_s + dt, 0.0)
+        to_idle = clamp(self.nose_s / max(g["idle_ramp_s"], dt), 0.0, 1.0)
+        out["throttle_pct"] = np.where(after, -trim["throttle_pct"] * to_idle,
+                                       out["throttle_pct"])
+        out["spoiler"] = np.where(after, g["lift_dump_deg"] * DEG - trim["spoiler"],
+                                  out["spoiler"])                        # lift dump
         # the nose lowered at derotation_deg_s from the touchdown attitude, the elevator
         # holding it there (a nose wheel dropped from 5-6 deg breaks its leg)
-        lowered = np.maximum(self.theta_touch - self.derotation * self.ground_s, -1.0 * DEG)
-        derotate = clamp(k["k_theta_flare"] * (s["theta"] - lowered) / DEG, -25, 15) * DEG
-        out["elevator"] = np.where(after, derotate, elevator)
-        out["wheel_deg"] = np.where(after, -4.0 * s["phi"] / DEG, wheel)
+        lowered = np.maximum(self.theta_touch - g["derotation_deg_s"] * DEG * self.ground_s,
+                             -1.0 * DEG)
+        derotate = clamp(g["k_theta_flare"] * (s["theta"] - lowered) / DEG, -25, 15) * DEG
+        out["elevator"] = np.where(after, derotate, out["elevator"])
+        out["wheel_deg"] = np.where(after, -4.0 * s["phi"] / DEG, out["wheel_deg"])
         out["rudder"] = np.where(after, clamp(3.0 * s["psi"] / DEG + 0.2 * s["y_e"]
-                                              + 1.0 * s["y_e_dot"], -25, 25) * DEG, rudder)
-        return {"autopilot/dcs": out}
+                                              + 1.0 * s["y_e_dot"], -25, 25) * DEG,
+                                 out["rudder"])
+
+
+def _thrust_asymmetry(eng):
+    """Left minus right thrust over the total (1/3 with an outboard engine out): fed
+    forward to the wheel and the rudder at once, as the autothrottle's (the loops'
+    integrals would take seconds, and drift the track)."""
+    t_eng = np.asarray(eng["thrust_engine"], dtype=float)[:, :4]
+    half = t_eng.shape[1] // 2
+    return (t_eng[:, :half].sum(axis=1) - t_eng[:, half:].sum(axis=1)) / np.maximum(
+        t_eng.sum(axis=1), 1.0)

@@ -6,8 +6,9 @@ from __future__ import annotations
 import math
 
 import numpy as np
-import yaml
 
+from fspk_core.data.aircraft import DataError
+from fspk_core.data.files import read_document
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
 
@@ -21,7 +22,7 @@ class JoystickMapError(ValueError):
 
 
 def load_map(path=CONFIG / "joystick.yaml") -> dict:
-    doc = yaml.safe_load(open(path)) or {}
+    doc = read_document(path, DataError) or {}
     axes, buttons = doc.get("axes", {}) or {}, doc.get("buttons", {}) or {}
     for name, spec in axes.items():
         if name not in SIGNALS:

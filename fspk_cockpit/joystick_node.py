@@ -6,7 +6,7 @@ from sensor_msgs.msg import Joy
 from fspk_core.contract.protocol import ParticipantSpec
 from fspk_core.runtime import ros
 from fspk_core.runtime.section import SectionNode
-from fspk_core.runtime.topics import full
+from fspk_core.contract.topics import full
 
 from .joystick import JoystickModel
 

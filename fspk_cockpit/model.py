@@ -56,6 +56,8 @@ class CockpitModel(SectionModel):
     services = (ServiceSpec("cockpit/set_flags", "fspk_msgs/srv/SetFlags", "flags"),
                 ServiceSpec("cockpit/pulse", "fspk_msgs/srv/Pulse", "pulse"),
                 ServiceSpec("cockpit/engage", "fspk_msgs/srv/Engage", "engage"))
+    state_attrs = ("flags", "filtered", "flap_cmd", "stab", "feel", "positions", "pulse",
+                   "pulse_amplitude", "pulse_width", "clamped")
 
     def __init__(self, constants: Constants, n: int = 1, tables=None, flags: FlagSet | None = None):
         self.c = constants
@@ -86,7 +88,6 @@ class CockpitModel(SectionModel):
             "elevator": max(abs(c["DE:MAX"]), abs(c["DE:MIN"])), "aileron": c["DA:MAX"],
             "rudder": c["DR:MAX"]}
         self.clamped = 0
-        self.warnings = []
 
     # ---- commands -------------------------------------------------------------------
     def check_command(self, kind, args):
@@ -235,6 +236,7 @@ class CockpitModel(SectionModel):
             sig[name] = amp
         return sig
 
+    # (over 60 lines: one task of the report, Tables 8.3 and 8.4 in their order)
     def connector(self, pilot, pulse, trim, scas, dcs, stab):
         """TASK CONNECTOR (§8.5): levers from the pilot (connected) or from trim, pulse and
         zero signals (cut off, Table 8.3); surfaces from the levers through the gear

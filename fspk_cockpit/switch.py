@@ -10,8 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import cached_property
 
-import yaml
 
+from fspk_core.data.aircraft import DataError
+from fspk_core.data.files import read_document
 from fspk_core.contract.model import CommandError
 from fspk_core.paths import CONFIG
 
@@ -33,7 +34,7 @@ class FlagSet:
 
     @classmethod
     def load(cls, path=FLAGS_FILE, overrides: dict | None = None) -> "FlagSet":
-        doc = yaml.safe_load(open(path))
+        doc = read_document(path, DataError)
         report, fspk = doc.get("report", {}), doc.get("fspk", {})
         names = list(report) + list(fspk)
         if len(set(names)) != len(names):

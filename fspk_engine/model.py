@@ -42,7 +42,7 @@ class EngineModel(SectionModel):
     outputs = ("engine/outputs",)
     commands = ("engine_failure",)
     services = (ServiceSpec("engine/failure", "fspk_msgs/srv/EngineFailure", "engine_failure"),)
-    static_attrs = ("c", "f_max", "idle", "bleed")
+    state_attrs = ("level", "running", "failed")
 
     def __init__(self, constants: Constants, n: int = 1, tables=None):
         self.c = constants

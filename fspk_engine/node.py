@@ -1,6 +1,4 @@
 """The engine node."""
-from fspk_core.runtime.section import section_kind
+from fspk_core.runtime.section import model_node
 
-from .model import EngineModel
-
-make_node, participant_spec = section_kind(EngineModel, lambda c, options: EngineModel(c))
+make_node, participant_spec = model_node("engine")

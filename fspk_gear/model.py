@@ -30,11 +30,13 @@ class GearModel(SectionModel):
     inputs = (InputSpec("state", "airframe/state", 0),
               InputSpec("cockpit", "cockpit/controls", 0))
     outputs = ("gear/loads",)
+    state_attrs = ("x", "xdot", "grip", "touched", "struck", "over_load", "collapsed",
+                   "off_runway")
 
+    # (over 60 lines: one statement a quantity of the gear's data, in the order of §5)
     def __init__(self, constants: Constants, n: int = 1, tables=None, runway: dict | None = None):
         c = self.c = constants
         self.n = n
-        self.events = []                # (kind, args) of crashes and limits, for the node
         t = tables or load_tables(constants.directory, "gear.json")
         t.require({"TIRE_NOSE": ("tire",), "TIRE_MAIN": ("tire",), "OLEO_NOSE": ("oleo",),
                    "OLEO_MAIN": ("oleo",), "MU1_NOSE": ("oleo",), "MU1_MAIN": ("oleo",),
@@ -159,10 +161,22 @@ class GearModel(SectionModel):
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         s, ck = inputs["state"], inputs["cockpit"]
+        hg, dx, dx_rate, ug, vg, phi_c = self._motion_g(s, ck)
+        y, fv, loaded, fs = self._oleotire(frame, dx, dx_rate)
+        loads = self._gear(s, ck, ug, vg, phi_c, fv, frame)
+        if frame.drive:
+            self._watch(s, s["h"], loaded, -loads["rz"])
+        return {"gear/loads": dict(
+            loads, hga=s["h"], wheel_height=hg, deflection=dx, cornering=phi_c,
+            oleo=self.x.copy(), oleo_rate=self.xdot.copy(), tire=np.maximum(y, 0.0),
+            tire_force=fv, oleo_force=fs, on_ground=loaded)}
+
+    def _motion_g(self, s, ck):
+        """MOTION:G (5.1.1)-(5.1.17): each wheel's height, the legs' deflections and their
+        rates, the wheels' velocities along and across their heading, the cornering angle."""
         n1, n2, n3 = s["n1"][:, None], s["n2"][:, None], s["n3"][:, None]
         h_a = s["h"][:, None]
         lx, ly, lz = self.lx, self.ly, self.lz
-        # MOTION:G
         hg = h_a - lx * n1 - ly * n2 - lz * n3                          # (5.1.1)-(5.1.3)
         dx = np.where(hg < 0.0, -hg / n3, 0.0)                          # (5.1.4)-(5.1.6)
         u, v = s["u"][:, None], s["v"][:, None]
@@ -181,7 +195,11 @@ class GearModel(SectionModel):
         wheel_down = (n1 * (u + lz * q - ly * r) + n2 * (v + lx * r - lz * p)
                       + n3 * (s["w"][:, None] + ly * p - lx * q))
         dx_rate = np.where(hg < 0.0, wheel_down / n3, 0.0)
-        # OLEOTIRE
+        return hg, dx, dx_rate, ug, vg, phi_c
+
+    def _oleotire(self, frame, dx, dx_rate):
+        """OLEOTIRE (5.2.1)-(5.2.21): oleo and tire in series, sub-stepped; (the tire's
+        deflection, its force, the wheels loaded, the oleo's force)."""
         if frame.drive == 0 and frame.init:
             self._settle(dx)
         elif frame.drive and ((dx > 0.0).any() or (self.x > 0.0).any()):
@@ -197,7 +215,12 @@ class GearModel(SectionModel):
             fv = np.maximum(fv + self._damping(y, frame.dt) * (dx_rate - self.xdot), 0.0)
         loaded = fv > 0.0
         fs = np.where(loaded | (self.x > 0), self.oleo_force(self.x), 0.0)   # (5.2.7)-(5.2.9)
-        # GEAR
+        return y, fv, loaded, fs
+
+    def _gear(self, s, ck, ug, vg, phi_c, fv, frame) -> dict:
+        """GEAR (5.3.1)-(5.3.36): the wheels' reactions with rolling, braking and side
+        friction, and their forces and moments about the CG."""
+        lx, ly, lz = self.lx, self.ly, self.lz
         brakes = columns([0.0, ck["brake_left"], ck["brake_right"]])
         theta, phi = s["theta"][:, None], s["phi"][:, None]
         ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
@@ -227,14 +250,9 @@ class GearModel(SectionModel):
         lg = ly * zg - lz * yg                                          # (5.3.22), (5.3.25), (5.3.28)
         mg = lz * xg - lx * zg                                          # (5.3.23), (5.3.26), (5.3.29)
         ng = lx * yg - ly * xg                                          # (5.3.24), (5.3.27), (5.3.30)
-        if frame.drive:
-            self._watch(s, h_a[:, 0], loaded, load)
-        return {"gear/loads": dict(
-            x_g=xg.sum(1), y_g=yg.sum(1), z_g=zg.sum(1),                # (5.3.31)-(5.3.33)
-            l_g=lg.sum(1), m_g=mg.sum(1), n_g=ng.sum(1),                # (5.3.34)-(5.3.36)
-            hga=h_a[:, 0], wheel_height=hg, deflection=dx, cornering=phi_c, oleo=self.x.copy(),
-            oleo_rate=self.xdot.copy(), tire=np.maximum(y, 0.0), tire_force=fv, oleo_force=fs,
-            rx=rx, ry=ry, rz=rz, on_ground=loaded)}
+        return dict(x_g=xg.sum(1), y_g=yg.sum(1), z_g=zg.sum(1),           # (5.3.31)-(5.3.33)
+                    l_g=lg.sum(1), m_g=mg.sum(1), n_g=ng.sum(1),           # (5.3.34)-(5.3.36)
+                    rx=rx, ry=ry, rz=rz)
 
     def _watch(self, s, h, loaded, load):
         """Crashes and limits of this frame as events: a structure point below the ground,

@@ -1,7 +1,4 @@
-"""The landing-gear node."""
-from fspk_core.runtime.section import section_kind
+"""The landing-gear node (options: runway)."""
+from fspk_core.runtime.section import model_node
 
-from .model import GearModel
-
-make_node, participant_spec = section_kind(
-    GearModel, lambda c, options: GearModel(c, runway=options.get("runway")))
+make_node, participant_spec = model_node("gear")

@@ -6,9 +6,9 @@ in frame k (airframe/forces stamped k-1): the latest the report's program would 
 from __future__ import annotations
 
 import numpy as np
-import yaml
 
-from fspk_core.data.aircraft import Constants
+from fspk_core.data.files import read_document
+from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import FrameInfo, SectionModel, flag_values
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
@@ -22,7 +22,7 @@ P0, A0 = 101325.0, 340.294     # sea-level pressure [Pa], speed of sound [m/s]
 
 
 def load_settings(path=CONFIG / "instruments.yaml") -> dict:
-    doc = yaml.safe_load(open(path))
+    doc = read_document(path, DataError)
     if doc.get("glide_slope_deg") not in (2.5, 6.0, 10.0):
         raise ValueError(f"{path}: glide_slope_deg must be 2.5, 6.0 or 10.0 (9.2.3)")
     return doc
@@ -61,6 +61,7 @@ class InstrumentsModel(SectionModel):
               InputSpec("flags", "cockpit/flags", 0),
               InputSpec("forces", "airframe/forces", 1))
     outputs = ("instruments/signals", "instruments/imu")
+    state_attrs = ("lag", "gyro")                  # the display lags, the gyro horizon
 
     def __init__(self, constants: Constants, n: int = 1, settings: dict | None = None):
         self.c = constants
@@ -71,21 +72,41 @@ class InstrumentsModel(SectionModel):
         self.scale = self.s["full_scale"]
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
-        st, air, gear, aero = inputs["state"], inputs["air"], inputs["gear"], inputs["aero"]
-        eng, ck, forces = inputs["engine"], inputs["cockpit"], inputs["forces"]
+        st, air, forces = inputs["state"], inputs["air"], inputs["forces"]
         flags = flag_values(inputs["flags"])
         dt, reset = frame.dt, frame.init
+        accel = self._accelerations(st, forces)
+        out = self._unit_cnv(st, air)
+        self._adi_hsi(out, st, accel, forces, dt, reset)
+        self._flow_ind(out, st, air, inputs["aero"], flags, dt, reset)
+        self._trim_ind(out, frame, st, air, inputs["engine"], inputs["gear"],
+                       inputs["cockpit"], flags)
+        self._analog(out, flags)
+        return {"instruments/signals": out, "instruments/imu": self._imu(st, accel)}
+
+    def _accelerations(self, st, forces) -> dict:
+        """The specific force and angular accelerations of frame k-1 (the airframe's
+        forces, lagged); before the first, 1 g along the body's vertical."""
+        if forces is not None:
+            return {k: forces[k] for k in ("a_x", "a_y", "a_z", "q_dot", "r_dot")}
         z = np.zeros(self.n)
-        # UNIT:CNV (§9.1)
+        return {"a_x": z, "a_y": z, "a_z": -G0 * st["n3"], "q_dot": z, "r_dot": z}
+
+    def _unit_cnv(self, st, air) -> dict:
+        """UNIT:CNV (§9.1): the state in the cockpit's units, and the path angle (9.2.1)."""
         xed, yed, zed = st["x_e_dot"], st["y_e_dot"], st["z_e_dot"]
         gamma = np.arctan2(-zed, np.sqrt(xed * xed + yed * yed))           # (9.2.1)
-        out = dict(tas_kt=air["tas"] / KT, eas_kt=air["eas"] / KT, alt_ft=-st["z_e"] / FT,
-                   gamma_deg=gamma * RAD2DEG, alpha_deg=air["alpha_body"] * RAD2DEG,
-                   beta_deg=air["beta_body"] * RAD2DEG, p_deg_s=st["p"] * RAD2DEG,
-                   q_deg_s=st["q"] * RAD2DEG, r_deg_s=st["r"] * RAD2DEG,
-                   phi_deg=st["phi"] * RAD2DEG, theta_deg=st["theta"] * RAD2DEG,
-                   psi_deg=st["psi"] * RAD2DEG)
-        # ADI:HSI (9.2.1)-(9.2.9)
+        return dict(tas_kt=air["tas"] / KT, eas_kt=air["eas"] / KT, alt_ft=-st["z_e"] / FT,
+                    gamma_deg=gamma * RAD2DEG, alpha_deg=air["alpha_body"] * RAD2DEG,
+                    beta_deg=air["beta_body"] * RAD2DEG, p_deg_s=st["p"] * RAD2DEG,
+                    q_deg_s=st["q"] * RAD2DEG, r_deg_s=st["r"] * RAD2DEG,
+                    phi_deg=st["phi"] * RAD2DEG, theta_deg=st["theta"] * RAD2DEG,
+                    psi_deg=st["psi"] * RAD2DEG, gamma=gamma)
+
+    def _adi_hsi(self, out, st, accel, forces, dt, reset):
+        """ADI:HSI (9.2.1)-(9.2.9): the ILS and DME, the ball, the load factor, the turn
+        needle and the attitude indicator (the 1942 gyro horizon, if chosen)."""
+        z = np.zeros(self.n)
         x, y, ze = st["x_e"], st["y_e"], st["z_e"]
         gs_x, loc_x, gs = self.s["glide_slope_x_m"], self.s["localizer_x_m"], \
             self.s["glide_slope_deg"]
@@ -109,11 +130,7 @@ class InstrumentsModel(SectionModel):
         dots_gs = clamp(self.lag("beam", d_gs / 0.5, dt, reset), -full, full)   # (9.2.6)
         dots_loc = clamp(d_loc / 1.0, -full, full)                             # (9.2.7)
         xcp = self.c["X:CP"]
-        if forces is not None:
-            ay, az = forces["a_y"], forces["a_z"]
-            qd, rd = forces["q_dot"], forces["r_dot"]
-        else:
-            ay, az, qd, rd = z, -G0 * st["n3"], z, z
+        ay, az, qd, rd = accel["a_y"], accel["a_z"], accel["q_dot"], accel["r_dot"]
         p, q, r = st["p"], st["q"], st["r"]
         # (9.2.8), (9.2.9) at the cockpit X_C/P ahead of the CG: a = a_CG + w' x r + w x (w x r)
         # gives a_z - (Q' - P R) X_C/P; the report prints (Q' - R Q), a slip
@@ -138,35 +155,41 @@ class InstrumentsModel(SectionModel):
                 self.gyro.x, self.gyro.y = app_lat - bank, z + app_lon
             gx, gy = self.gyro.step(dt, app_lat, app_lon, st["psi_dot"])
             bank, pitch = bank - gx, pitch - gy
-        out.update(gamma=gamma, distance_nm=dist, glide_slope_deg=z + gs, gs_error_deg=d_gs,
+        out.update(distance_nm=dist, glide_slope_deg=z + gs, gs_error_deg=d_gs,
                    loc_error_deg=d_loc, gs_dots=dots_gs, loc_dots=dots_loc, gs_valid=gs_valid,
                    loc_valid=loc_valid, ball_angle=ball_f,
                    n_z=nz_f, turn_needle=needle, sin_psi=np.sin(st["psi"]),
                    cos_psi=np.cos(st["psi"]),
                    adi_pitch_deg=self.lag("adi", pitch, dt, reset) * RAD2DEG,
                    adi_bank_deg=bank * RAD2DEG)
-        # FLOW:IND (§9.3)
+
+    def _flow_ind(self, out, st, air, aero, flags, dt, reset):
+        """FLOW:IND (§9.3): airspeed, climb rate, altitude, angle of attack against its
+        maximum (the stall warning), sideslip and path angle, each through its lag."""
         ias = calibrated_airspeed(air["pressure"], air["mach"]) / KT
         ias_f = self.lag("ias", ias, dt, reset)
-        roc = self.lag("roc", -zed / FT * 60.0, dt, reset)
+        roc = self.lag("roc", -st["z_e_dot"] / FT * 60.0, dt, reset)
         # ZO, UO (TRIM:SET's): in INIT the state is the trim point (X0, Y0, Z0, U0, W0), so
         # the altimeter's filter starts at -Z_E = -Z0 and the trim panel reads U0 as u
         alpha_ind = self.lag("alpha", air["alpha_ref_deg"], dt, reset)       # ALPR
         amax = self.lag("alpha_max", aero["alpha_max_deg"], dt, reset)      # ALPMX, filtered
         stall = (flags.get("STALL", 1) == 1) & (alpha_ind >= amax - self.s["stall_margin_deg"])
         out.update(ias_kt=ias_f, ias_digital_kt=np.rint(ias_f).astype(int), roc_ft_min=roc,
-                   alt_ind_ft=self.lag("alt", -ze / FT, dt, reset), alpha_ind_deg=alpha_ind,
-                   alpha_max_ind_deg=amax, stall_warning=stall,
+                   alt_ind_ft=self.lag("alt", -st["z_e"] / FT, dt, reset),
+                   alpha_ind_deg=alpha_ind, alpha_max_ind_deg=amax, stall_warning=stall,
                    # BET:DG: the sideslip at the CG (UNIT:CNV's BETA), as Table 3.1 says
                    beta_ind_deg=self.lag("beta", out["beta_deg"], dt, reset),
-                   gamma_ind_deg=self.lag("gamma", gamma * RAD2DEG, dt, reset))
-        # TRIM:IND (§9.4; Fig. 9.5's logic and F:LED are not in the text: docs/report-gaps.md)
+                   gamma_ind_deg=self.lag("gamma", out["gamma"] * RAD2DEG, dt, reset))
+
+    def _trim_ind(self, out, frame, st, air, eng, gear, ck, flags):
+        """TRIM:IND (§9.4; Fig. 9.5's logic and F:LED are not in the text:
+        docs/report-gaps.md): the power, surface and flap pointers, the gear lamps and the
+        digital readout."""
         level = np.asarray(eng["thrust_level"]).reshape(self.n, -1)
         n_e = int(np.ravel(eng["n_engines"])[0])
         half = max(n_e // 2, 1)
         lamps = np.asarray(gear["tire_force"]) > 0.0                 # GLMP:N, GLMP:L, GLMP:R
-        setting = frame.drive == 0 and flags.get("MASTER", 1) == 1
-        if setting:
+        if frame.drive == 0 and flags.get("MASTER", 1) == 1:
             # INIT with the cockpit connected: the pointers show the cockpit's levers
             # (DT:CP, DE:CP, DF:CP, DH:CP), which the pilot brings to the trim before DRIVE
             lever = np.asarray(ck["throttle_cp_pct"]) / 100.0
@@ -184,13 +207,18 @@ class InstrumentsModel(SectionModel):
             led = np.sqrt(np.maximum(np.asarray(air["u_rms"], dtype=float), 0.0))
         out.update(power_left=power_l, power_right=power_r, elevator_deg=elv,
                    stabilizer_deg=stb, flap_deg=flp, spoiler_deg=ck["speedbrake_deg"],
-                   gear_lamp=lamps, led_ao=z + led, ground=lamps.any(axis=1))
-        # normalised analog signals; INSTSW = 0 cuts them off (§9)
+                   gear_lamp=lamps, led_ao=np.zeros(self.n) + led, ground=lamps.any(axis=1))
+
+    def _analog(self, out, flags):
+        """The normalised analog signals of the instrument panel; INSTSW = 0 cuts them off
+        (§9)."""
         on = flags.get("INSTSW", 1) == 1
         raw = {"THEADI": out["adi_pitch_deg"], "PHIADI": out["adi_bank_deg"],
-               "DEV:GS": dots_gs, "DEV:LC": dots_loc, "DME:AO": dist, "BALLIN": ball_f,
-               "NEEDLE": needle, "NZ:AO": nz_f, "IAS:IN": ias_f, "ROC:IN": roc,
-               "ALT:IN": out["alt_ind_ft"], "ALP:IN": alpha_ind, "AMX:IN": amax,
+               "DEV:GS": out["gs_dots"], "DEV:LC": out["loc_dots"], "DME:AO": out["distance_nm"],
+               "BALLIN": out["ball_angle"], "NEEDLE": out["turn_needle"], "NZ:AO": out["n_z"],
+               "IAS:IN": out["ias_kt"], "ROC:IN": out["roc_ft_min"],
+               "ALT:IN": out["alt_ind_ft"], "ALP:IN": out["alpha_ind_deg"],
+               "AMX:IN": out["alpha_max_ind_deg"],
                "BET:IN": out["beta_ind_deg"], "GAM:IN": out["gamma_ind_deg"],
                "PWR:LH": out["power_left"], "PWR:RH": out["power_right"],
                "ELV:AO": out["elevator_deg"], "STB:AO": out["stabilizer_deg"],
@@ -200,13 +228,13 @@ class InstrumentsModel(SectionModel):
         analog = clamp(columns([np.ravel(raw[k])[:self.n] / self.scale[k] for k in names]),
                        -1, 1) * (1.0 if on else 0.0)
         out.update(analog_names=names, analog=analog)
-        # sensor_msgs/Imu for ecosystem tools: body rates and specific force at the CG
-        fx = forces["a_x"] if forces is not None else z
+
+    def _imu(self, st, accel) -> dict:
+        """sensor_msgs/Imu for ecosystem tools: body rates and specific force at the CG."""
         cr, sr = np.cos(st["phi"] / 2), np.sin(st["phi"] / 2)
         cp, sp = np.cos(st["theta"] / 2), np.sin(st["theta"] / 2)
         cy, sy = np.cos(st["psi"] / 2), np.sin(st["psi"] / 2)
         quat = columns([sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
                         cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy])
-        imu = {"orientation": quat, "angular_velocity": columns([p, q, r]),
-               "linear_acceleration": columns([fx, ay, az])}
-        return {"instruments/signals": out, "instruments/imu": imu}
+        return {"orientation": quat, "angular_velocity": columns([st["p"], st["q"], st["r"]]),
+                "linear_acceleration": columns([accel["a_x"], accel["a_y"], accel["a_z"]])}

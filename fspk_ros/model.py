@@ -2,18 +2,18 @@
 poses of REP 103/105's frames, the odometry, the geographic fix and the joint positions.
 Plain numpy, no ROS (the node, fspk_ros/node.py, turns it into messages).
 
-Frames (fspk_core/runtime/topics.py): map (ENU, at the runway threshold) -> runway_ned (the
+Frames (fspk_core/contract/topics.py): map (ENU, at the runway threshold) -> runway_ned (the
 report's earth axes, x along the centre line at the runway heading) and -> odom (= map) ->
 base_link (FLU) -> base_link_frd (the report's body axes) -> the fixed points and joints.
 """
 from __future__ import annotations
 
 import numpy as np
-import yaml
 
+from fspk_core.data.files import read_document
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.data.aircraft import Constants
+from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.paths import CONFIG
 
 # The moving joints of the URDF (fspk_ros/urdf.py) and what drives each.
@@ -23,7 +23,7 @@ FRD_TO_FLU = np.diag([1.0, -1.0, -1.0])          # the same in both directions
 
 
 def load_settings(site: dict | None = None) -> dict:
-    s = yaml.safe_load(open(CONFIG / "ros.yaml"))
+    s = read_document(CONFIG / "ros.yaml", DataError)
     s["site"] = {**s["site"], **(site or {})}
     return s
 
@@ -65,6 +65,7 @@ class EcosystemModel(SectionModel):
     inputs = (InputSpec("state", "airframe/state", 0),
               InputSpec("controls", "cockpit/controls", 0),
               InputSpec("gear", "gear/loads", 0))
+    state_attrs = ("view",)
 
     def __init__(self, constants: Constants, n: int = 1, site: dict | None = None,
                  instruments: dict | None = None):
@@ -78,7 +79,6 @@ class EcosystemModel(SectionModel):
                          "loc_antenna": float(ils["localizer_x_m"])}
         self.r_enu_ned = ned_to_enu(self.s["site"]["heading_deg"])
         self.view: dict = {}
-        self.static_attrs = ("c", "s", "antennas", "r_enu_ned")
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         st, ct, gr = inputs["state"], inputs["controls"], inputs["gear"]

@@ -10,8 +10,10 @@ import numpy as np
 from fspk_core.contract.protocol import ParticipantSpec
 from fspk_core.data.aircraft import Constants
 from fspk_core.runtime import ros
+from fspk_core.assembly import sections as assembly
+from fspk_core.assembly.sections import VIEW
 from fspk_core.runtime.section import SectionNode
-from fspk_core.runtime.topics import frame_id, full
+from fspk_core.contract.topics import frame_id, full
 
 from .model import EcosystemModel, JOINTS, quaternion
 from .urdf import joint_transform, joints, urdf
@@ -30,8 +32,7 @@ class EcosystemNode(SectionNode):
 
         def build(msg):
             c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
-            return EcosystemModel(c, site=options.get("site"),
-                                  instruments=options.get("instruments"))
+            return assembly.build(VIEW, c, options)
         super().__init__(EcosystemModel, namespace=namespace, build=build,
                          participant=participant, context=context)
         self._msgs = (TransformStamped, Odometry, JointState, NavSatFix, String, TFMessage)

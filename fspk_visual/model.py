@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import numpy as np
-import yaml
 
-from fspk_core.data.aircraft import Constants
+from fspk_core.data.files import read_document
+from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
@@ -18,11 +18,12 @@ class VisualModel(SectionModel):
               InputSpec("air", "airframe/air", 0),
               InputSpec("instruments", "instruments/signals", 0))
     outputs = ("visual/eyepoint",)
+    state_attrs = ("filt",)
 
     def __init__(self, constants: Constants, n: int = 1, settings: dict | None = None):
         self.c = constants
         self.n = n
-        self.s = settings or yaml.safe_load(open(CONFIG / "visual.yaml"))
+        self.s = settings or read_document(CONFIG / "visual.yaml", DataError)
         self.filt = None
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:

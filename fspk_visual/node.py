@@ -1,6 +1,4 @@
 """The visual node."""
-from fspk_core.runtime.section import section_kind
+from fspk_core.runtime.section import model_node
 
-from .model import VisualModel
-
-make_node, participant_spec = section_kind(VisualModel, lambda c, options: VisualModel(c))
+make_node, participant_spec = model_node("visual")

@@ -3,7 +3,7 @@ import numpy as np
 
 from fspk_airframe.trim import InitialValues
 from fspk_core.data.aircraft import load_constants
-from fspk_core.commands.assembly import section_models
+from fspk_core.assembly.sections import section_models
 from fspk_core.runtime.core import MODE_INIT, CoreLoop
 
 QSTOL = load_constants("qstol")
@@ -12,10 +12,9 @@ CRUISE = InitialValues(tas_kt=140.0, gamma_deg=0.0, x0_nm=-10.0, h0_ft=3000.0, f
 
 
 def trimmed_loop(initial, flags=None, max_frames=2000, extra=(), wind=None):
-    """The models trimmed through INIT frames (a `wind` command first, if given)."""
-    models = section_models(QSTOL, initial, flags=flags or {"MASTER": 0})
-    if wind:
-        next(m for m in models if m.name == "airframe").apply_command("wind", wind)
+    """The models trimmed through INIT frames (in a `wind`, if given)."""
+    models = section_models(QSTOL, {"airframe": {"initial": initial, "wind": wind},
+                                    "cockpit": {"flags": flags or {"MASTER": 0}}})
     loop = CoreLoop(models + list(extra))
     for _ in range(max_frames):
         loop.frame(MODE_INIT)

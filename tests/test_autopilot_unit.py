@@ -149,7 +149,7 @@ def test_the_crosswind_landing_crabs_on_the_approach_and_decrabs_in_the_flare():
     from fspk_core.commands.batch import build, fly, member_events
     from fspk_core.commands.scenario import load_scenario
     scn = load_scenario("config/scenarios/crosswind_landing.yaml", duration_s=46.0)
-    loop, _, _ = build(scn, 1)
+    loop, _ = build(scn, 1)
     s = fly(loop, scn)
     st, run = s["airframe/state"], s["frame"]["mode"] == MODE_RUN
     h, psi = st["h"][:, 0], np.degrees(st["psi"][:, 0])
@@ -171,7 +171,7 @@ def test_the_take_off_meets_its_stol_numbers_at_the_take_off_weight():
     from fspk_core.commands.scenario import glide_slope_x_m, load_scenario
     scn = load_scenario("config/scenarios/takeoff.yaml", duration_s=30.0)
     assert scn.loading == {"weight_kgf": 38500.0, "xcg_mac": 0.30}
-    loop, _, _ = build(scn, 1)
+    loop, _ = build(scn, 1)
     assert loop.by_name["airframe"].c["MASS"] == 38500.0
     m = metrics(member(fly(loop, scn), 0), scn.runway, scn.dt, glide_slope_x_m(scn))
     assert member_events(loop)[0] == {}
@@ -239,3 +239,48 @@ def test_the_envelope_gives_minimum_speeds_that_fall_with_flap_and_power():
     bad = subprocess.run([sys.executable, "-m", "fspk_core.commands.cli", "envelope",
                           "--h-ft", "-5"], capture_output=True, text=True, timeout=60)
     assert bad.returncode == 2 and "--h-ft -5.0: 0..40000 ft" in bad.stderr
+
+
+def test_every_dcs_option_is_read_by_the_law_under_its_declared_name():
+    """No option renamed inside the law (a renamed one could not be tuned by its name)."""
+    import ast
+    import inspect
+
+    from fspk_autopilot.laws import DcsModel
+    tree = ast.parse(inspect.getsource(DcsModel))
+    read = {n.slice.value for n in ast.walk(tree) if isinstance(n, ast.Subscript)
+            and isinstance(n.slice, ast.Constant) and (
+                isinstance(n.value, ast.Name) and n.value.id == "g"            # g[...]
+                or isinstance(n.value, ast.Attribute) and n.value.attr == "g")}  # self.g[...]
+    assert read == set(DcsModel.OPTIONS)
+
+
+def test_every_dcs_option_is_tunable_during_a_run_through_its_node():
+    """Each declared option set as a ROS parameter of the DCS's node (rclpy's parameter
+    machinery: descriptors, the node's callback), scheduled for the next frame and applied
+    there under its name."""
+    import rclpy
+    from rclpy.parameter import Parameter
+
+    from fspk_autopilot.laws import DcsModel
+    from fspk_core.runtime.section import model_node
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx)
+    try:
+        node = model_node("dcs")[0]("/fspk", "dcs", {"k_gamma": 10.0}, ctx)
+        declared = {name: node.get_parameter(name).value for name in DcsModel.OPTIONS}
+        assert declared == {**DcsModel.OPTIONS, "k_gamma": 10.0}
+        new = {name: float(v) * 1.5 + 0.25 for name, v in declared.items()}
+        results = node.set_parameters([Parameter(k, Parameter.Type.DOUBLE, v)
+                                       for k, v in new.items()])
+        assert all(r.successful for r in results), [r.reason for r in results]
+        due = [args for k in sorted(node.commands.by_frame)
+               for kind, args in node.commands.by_frame[k] if kind == "parameter"]
+        assert {k: v for args in due for k, v in args.items()} == new
+        for args in due:                         # what the node does at that frame
+            for name, value in args.items():
+                node.model.set_option(name, value)
+        assert node.model.g == new
+        node.destroy_node()
+    finally:
+        rclpy.try_shutdown(context=ctx)

@@ -66,9 +66,11 @@ def test_a_malformed_scenario_is_refused_naming_the_file(tmp_path_factory, path,
 def _models():
     from fspk_airframe.trim import InitialValues
 
-    from fspk_core.commands.assembly import section_models
+    from fspk_core.assembly.sections import section_models
+    from fspk_core.data.aircraft import load_constants
     initial = InitialValues(**BASE["initial"])
-    return {m.name: m for m in section_models("qstol", initial)}
+    return {m.name: m for m in section_models(load_constants("qstol"),
+                                               {"airframe": {"initial": initial}})}
 
 
 MODELS = _models()

@@ -51,7 +51,7 @@ pilot: {hold_trim: true, inputs: {brakes: [[0.0, 1.0]]}}
 checks: []
 """)
     scn = load_scenario(str(path))
-    loop, _, _ = build(scn, 1)
+    loop, _ = build(scn, 1)
     series = {"airframe/state": [], "gear/loads": []}
     from fspk_core.runtime.core import MODE_INIT
     for i in range(5 + scn.run_frames):

@@ -23,8 +23,8 @@ ROOT = Path(__file__).resolve().parent.parent
 SECTION_PACKAGES = ("fspk_airframe", "fspk_gear", "fspk_aero", "fspk_engine", "fspk_cockpit",
                     "fspk_instruments", "fspk_visual", "fspk_autopilot", "fspk_ros")
 # layer -> rank; lowest first (docs/architecture.md draws the same order)
-RANKS = {"base": 0, "numerics": 1, "contract": 2, "data": 3, "section model": 4, "runtime": 5,
-         "section node": 6, "recording": 6, "testing": 7, "commands": 8}
+RANKS = {"base": 0, "numerics": 1, "contract": 2, "data": 3, "section model": 4, "assembly": 5,
+         "runtime": 6, "section node": 7, "recording": 7, "testing": 8, "commands": 9}
 ROS_LAYERS = {"runtime", "recording", "section node"}
 ROS_PACKAGES = {"rclpy", "rosidl_runtime_py", "rosidl_parser", "rosgraph_msgs", "fspk_msgs"}
 MODEL_MAY_IMPORT = {"base", "numerics", "contract", "data", "section model"}

@@ -25,7 +25,7 @@ def _pulse_errors(point, lin, kind, amplitude_deg, surface, variables):
     less the same flight unpulsed, which takes out the start's slow drift off the offline
     trim point (u 0.05 m/s in 10 s)."""
     from fspk_airframe.trim import InitialState
-    from fspk_core.commands.assembly import section_models
+    from fspk_core.assembly.sections import section_models
     from fspk_core.data.aircraft import load_constants
     from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
     a, b = np.array(lin["A"]), np.array(lin["B"])
@@ -35,7 +35,8 @@ def _pulse_errors(point, lin, kind, amplitude_deg, surface, variables):
                       elevator_deg=u0["elevator"] / DEG)
 
     def fly(pulse: bool):
-        loop = CoreLoop(section_models(load_constants("qstol"), iv, flags={"MASTER": 0}))
+        loop = CoreLoop(section_models(load_constants("qstol"), {
+            "airframe": {"initial": iv}, "cockpit": {"flags": {"MASTER": 0}}}))
         for _ in range(3):
             loop.frame(MODE_INIT)
         if pulse:

@@ -12,7 +12,7 @@ from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.protocol import ProtocolError
 from fspk_core.recording.recorder import RecorderNode, recorder_spec
 from fspk_core.runtime.relay import report_dataflow
-from fspk_core.runtime.topics import TOPICS
+from fspk_core.contract.topics import TOPICS
 
 pytestmark = pytest.mark.graph
 

@@ -555,7 +555,7 @@ def test_a_batch_spreads_the_turbulence_intensity_over_its_members():
     from fspk_core.commands.batch import build, fly, parse_vary
     from fspk_core.commands.scenario import load_scenario
     scn = load_scenario("config/scenarios/approach_engine_failure.yaml", duration_s=2.0)
-    loop, _, _ = build(scn, 2, parse_vary(["wind.sigma_u=0:1.9"], 2))
+    loop, _ = build(scn, 2, parse_vary(["wind.sigma_u=0:1.9"], 2))
     fly(loop, scn, record=False)
     air = loop.get("airframe/air")
     assert air["u_wind"][0] == 0.0 and air["w_wind"][0] == 0.0

@@ -85,7 +85,7 @@ def test_a_plugin_by_import_path_and_by_entry_point(tmp_path, monkeypatch):
     through the fspk.plugins entry-point group (a dist-info on the path, as pip makes it)."""
     import importlib
 
-    from fspk_core.runtime import registry
+    from fspk_core.assembly import plugins as registry
     (tmp_path / "my_laws.py").write_text(
         "from fspk_autopilot.laws import ScasModel\n\n\nclass Mine(ScasModel):\n"
         "    name = 'mine'\n")

@@ -149,7 +149,7 @@ def test_a_batch_member_flies_what_the_graph_flies(tmp_path):
                "--duration", "8", "--no-plots", "--quiet")
     assert s["seed"] == 7
     graph, _ = load_series(tmp_path)
-    loop, _, _ = build(scn, 3, vary)
+    loop, _ = build(scn, 3, vary)
     batch = fly(loop, scn)
     run_g = graph["frame"]["frame"][graph["frame"]["mode"] == 1]
     run_b = batch["frame"]["frame"][batch["frame"]["mode"] == 1]

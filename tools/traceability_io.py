@@ -14,8 +14,6 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-import yaml
-
 ROOT = Path(__file__).resolve().parents[1]
 DOC = ROOT / "docs" / "traceability.md"
 MARKER = "<!-- below: made by tools/traceability_io.py from config/table_3_1.yaml -->"
@@ -26,10 +24,11 @@ def carrier_table() -> list[tuple[str, str, str, str, str]]:
     carried by is '' where nothing says."""
     sys.path.insert(0, str(ROOT))
     from fspk_cockpit.switch import FlagSet
-    from fspk_core.data.aircraft import load_constants
-    table = yaml.safe_load(open(ROOT / "config" / "table_3_1.yaml"))
-    pool = {p["symbol"]: p["field"] for p in yaml.safe_load(open(ROOT / "config" / "pool.yaml"))[
-        "pool"]}
+    from fspk_core.data.aircraft import DataError, load_constants
+    from fspk_core.data.files import read_document
+    table = read_document(ROOT / "config" / "table_3_1.yaml", DataError)
+    pool = {p["symbol"]: p["field"]
+            for p in read_document(ROOT / "config" / "pool.yaml", DataError)["pool"]}
     constants = load_constants("qstol").values
     flags = FlagSet.load()
     carriers = table["carriers"]

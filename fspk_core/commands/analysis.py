@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from fspk_core.recording.bag import deserialize, read_messages
-from fspk_core.runtime.topics import TOPICS, full
+from fspk_core.contract.topics import TOPICS, full
 from fspk_core.numerics.units import FT, KT, RAD2DEG
 
 SERIES_TOPICS = ("frame", "airframe/state", "airframe/air", "airframe/trim", "cockpit/controls",

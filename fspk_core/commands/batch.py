@@ -16,10 +16,11 @@ from pathlib import Path
 import numpy as np
 
 from fspk_core.commands.analysis import metrics
-from fspk_core.contract.protocol import DEFAULT_WINDOW
-from fspk_core.runtime.core import MODE_INIT, MODE_RUN, CoreLoop
+from fspk_core.contract.protocol import MODE_RUN
+from fspk_core.contract.schedule import FrameScheduler, crash_end
+from fspk_core.runtime.core import CoreLoop
 from fspk_core.commands.scenario import (OVERRIDABLE, Scenario, ScenarioError,
-                                         glide_slope_x_m, plugins_of, seeds_for)
+                                         glide_slope_x_m, seeds_for)
 
 VARIABLE = {*OVERRIDABLE, "seed"}
 RECORD = {"airframe/state": ("phi", "theta", "psi", "q", "h", "x_e", "y_e", "x_e_dot",
@@ -63,12 +64,10 @@ def refly_command(scn: Scenario, vary: dict, i: int) -> str:
 
 def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None, first: int = 0):
     """The CoreLoop of n members, members first..first+n-1 of the batch `vary` spreads, and
-    their (initial values, seeds)."""
+    the members (assembly.Member: their trim requests, seeds, sigma_u)."""
     from fspk_airframe.trim import InitialState, initial_values
-    from fspk_core.runtime.registry import build_plugin, plugin_class
-
+    from fspk_core.assembly.aircraft import Member, participants
     from fspk_core.data.aircraft import load_constants
-    from fspk_core.commands.assembly import section_models
     seed_of = {i: member_seed(scn, vary or {}, first + i) for i in range(n)}
     vary = {k: v[first:first + n] for k, v in (vary or {}).items()}
     c = load_constants(scn.aircraft, scn.loading)
@@ -76,52 +75,42 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None, firs
     if isinstance(base, InitialState) and any(k.startswith("initial.") for k in vary):
         raise ScenarioError(f"{scn.path}: --vary initial.*: the scenario starts from a given "
                             f"state (initial.trim: false), not a trim request")
-    initials, seeds = [], []
+    members = []
     for i in range(n):
         iv = base
         for key, values in vary.items():
             if key.startswith("initial."):
                 iv = replace(iv, **{key.split(".", 1)[1]: float(values[i])})
-        initials.append(iv)
         seed = seed_of[i]
-        seeds.append(scn.seeds if seed is None else seeds_for(seed))
-    models = section_models(c, initials, n, seeds=np.array(seeds, dtype=np.uint64),
-                            flags=scn.flags, runway=scn.runway)
-    by = {m.name: m for m in models}
-    by["airframe"].strict = False
-    by["instruments"].s.update(scn.instruments)
-    if scn.wind:
-        by["airframe"].apply_command("wind", scn.wind)
-    if "wind.sigma_u" in vary:
-        by["airframe"].wind.settings.sigma_u = vary["wind.sigma_u"]
-    extra = [build_plugin(plugin_class(p["kind"]), p["options"], c, n)
-             for p in plugins_of(scn)]
-    loop = CoreLoop(models + extra, n=n, dt=scn.dt)
+        sigma_u = vary["wind.sigma_u"][i] if "wind.sigma_u" in vary else None
+        members.append(Member(iv, scn.seeds if seed is None else seeds_for(seed), sigma_u))
+    loop = CoreLoop([p.model(c, n) for p in participants(scn, members) if p.in_loop],
+                    n=n, dt=scn.dt)
     for ev in scn.events:
         loop.schedule(ev.run_frame(scn.dt), ev.section, ev.kind, ev.args, run=True)
-    return loop, initials, seeds
+    return loop, members
 
 
 def fly(loop: CoreLoop, scn: Scenario, record: bool = True, on_run_frame=None):
-    """The graph's frame schedule in-process; returns per-topic (frames, N[, ...]) series.
-    `on_run_frame()` is called after each RUN frame (a progress bar's count)."""
+    """The graph's frame schedule in-process (contract.schedule, as the clock's); returns
+    per-topic (frames, N[, ...]) series. `on_run_frame()` is called after each RUN frame (a
+    progress bar's count)."""
+    from fspk_core.assembly.aircraft import schedule_of
     series = {t: {f: [] for f in fields} for t, fields in RECORD.items()} if record else None
     frames, modes = [], []
-    run_left = scn.run_frames
-    mode = MODE_INIT
-    while run_left > 0:
+    schedule = FrameScheduler(schedule_of(scn))
+    while True:
         k = loop.k
-        if mode == MODE_INIT and k >= 2 and loop.history["airframe/trim"][k - 2][
-                "converged"].all():
-            mode = MODE_RUN
-        if mode == MODE_INIT and k >= scn.max_trim_frames:
-            raise ScenarioError(f"{scn.path}: trim did not converge in {scn.max_trim_frames} "
-                                f"INIT frames")
+        mode = schedule.mode_for(k)
+        if mode is None:
+            if schedule.failure:
+                raise ScenarioError(f"{scn.path}: {schedule.failure}")
+            break
         loop.frame(mode)
-        if mode == MODE_RUN:
-            run_left -= 1
-            if on_run_frame:
-                on_run_frame()
+        schedule.ticked(k, mode)
+        schedule.trim(k, loop.history["airframe/trim"][k]["converged"].all())
+        if mode == MODE_RUN and on_run_frame:
+            on_run_frame()
         if record:
             frames.append(k)
             modes.append(mode)
@@ -161,7 +150,7 @@ def member_events(loop: CoreLoop):
 def fly_members(scn: Scenario, vary: dict, first: int, n: int, on_run_frame=None):
     """Members first..first+n-1 flown in one CoreLoop: (their batch.csv rows, the frames
     flown, the wall seconds of the frames)."""
-    loop, _, seeds = build(scn, n, vary, first)
+    loop, members = build(scn, n, vary, first)
     t0 = time.perf_counter()
     with np.errstate(all="ignore"):
         series = fly(loop, scn, on_run_frame=on_run_frame)
@@ -174,12 +163,12 @@ def fly_members(scn: Scenario, vary: dict, first: int, n: int, on_run_frame=None
         crash = crashes.get(i)
         # a member's flight ends where the graph's would: its crash frame and the frames in
         # flight then, or the frame before its first non-finite output
-        end = min(crash[0] + DEFAULT_WINDOW if crash else loop.k, bad[0] - 1 if bad else loop.k)
+        end = min(crash_end(crash[0]) if crash else loop.k, bad[0] - 1 if bad else loop.k)
         with np.errstate(all="ignore"):
             m = metrics(member(series, i, end), scn.runway, scn.dt, gs_x)
         g = first + i
         row = {"member": g, **{k: float(v[g]) for k, v in vary.items()},
-               "seeds": " ".join(str(s) for s in seeds[i]), "diverged": bad is not None,
+               "seeds": " ".join(str(s) for s in members[i].seeds), "diverged": bad is not None,
                "diverged_frame": bad[0] if bad else "", "diverged_field": bad[1] if bad else "",
                "crash": crash[1] if crash else "", "crash_frame": crash[0] if crash else "",
                "limits": "; ".join(f"{what} (frame {k})" for k, what in limits.get(i, [])),

@@ -35,7 +35,7 @@ def _timed_frames(scn, frames: int, first: int, n: int, on_run_frame, wait) -> f
     """Wall seconds of `frames` RUN frames of members first..first+n-1, trimmed first."""
     from fspk_core.commands.batch import build
     from fspk_core.runtime.core import MODE_INIT, MODE_RUN
-    loop, _, _ = build(scn, n, first=first)
+    loop, _ = build(scn, n, first=first)
     with np.errstate(all="ignore"):
         for _ in range(100):
             loop.frame(MODE_INIT)

@@ -325,6 +325,13 @@ def build_parser():
     p = argparse.ArgumentParser(prog="fspk", description=(
         "fspk: the FSPK-I flight simulation program (NAL TR-702) as a ROS 2 node graph."))
     sub = p.add_subparsers(dest="command", metavar="COMMAND")
+    for add in (_run_command, _graph_commands, _batch_commands, _analysis_commands,
+                _record_commands):
+        add(sub)
+    return p
+
+
+def _run_command(sub):
     r = sub.add_parser("run", help="fly a scenario through the graph; bag, summary, plots")
     r.add_argument("scenario")
     r.add_argument("--duration", type=float, help="simulated seconds (overrides the file)")
@@ -358,6 +365,10 @@ def build_parser():
                         "fspk batch --vary spreads); repeatable")
     r.add_argument("--quiet", action="store_true", help="no status line while it flies")
     r.set_defaults(func=cmd_run)
+
+
+def _graph_commands(sub):
+    """Commands that join or rebuild a run: report, node."""
     rpt = sub.add_parser("report", help="rebuild a run's report.html from its bag")
     rpt.add_argument("dir", help="the run's folder")
     rpt.set_defaults(func=cmd_report)
@@ -369,6 +380,10 @@ def build_parser():
     nd.add_argument("--options", default="{}", help="the model's options as JSON")
     _domain_options(nd, isolated=False)
     nd.set_defaults(func=cmd_node)
+
+
+def _batch_commands(sub):
+    """Many aircraft through the models, and the speeds."""
     bt = sub.add_parser("batch", help="N aircraft at once through the models (no ROS)")
     bt.add_argument("scenario")
     bt.add_argument("--n", type=int, required=True)
@@ -383,6 +398,11 @@ def build_parser():
     bn = sub.add_parser("bench", help="speeds of fspk and of JSBSim, side by side")
     bn.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
     bn.set_defaults(func=cmd_bench)
+
+
+def _analysis_commands(sub):
+    """One aircraft offline: the atmosphere, its trim and envelope, its linear models and
+    modes, the checks of its data and of the models."""
     a = sub.add_parser("atmosphere", help="the standard atmosphere at one altitude (JSON)")
     a.add_argument("--alt-m", type=float, required=True)
     a.set_defaults(func=cmd_atmosphere)
@@ -399,6 +419,12 @@ def build_parser():
     e.add_argument("--aircraft", default="qstol", help="a name or a folder")
     e.add_argument("--h-ft", type=float, default=500.0, help="for the minimum speeds")
     e.set_defaults(func=cmd_envelope)
+    _linear_commands(sub)
+    _check_commands(sub)
+
+
+def _linear_commands(sub):
+    """The linear models at a trim point, and their modes."""
     for name, func, text in (("linearize", cmd_linearize, "A, B, C, D at a trim point (JSON)"),
                              ("modes", cmd_modes, "the modes and MIL-F-8785C levels at a trim "
                                                   "point (JSON)")):
@@ -420,6 +446,11 @@ def build_parser():
             lp.add_argument("--category", choices=("A", "B", "C"), default="C",
                             help="flight-phase category (default C: approach)")
         lp.set_defaults(func=func)
+
+
+def _check_commands(sub):
+    """Checks of an aircraft and of the models: its data, drop tests, the NASA check cases,
+    the 1942 gyro horizon."""
     c = sub.add_parser("check", help="validate an aircraft data set")
     c.add_argument("aircraft")
     c.set_defaults(func=cmd_check)
@@ -445,6 +476,10 @@ def build_parser():
     g.add_argument("--eps", type=float, help="erection constant [1/s] (default 1/12)")
     g.add_argument("--a-deg", type=float, help="full-open angle of the air port (default 3)")
     g.set_defaults(func=cmd_gyro)
+
+
+def _record_commands(sub):
+    """What is done with a recording or a running graph: replay, bag tools, parameters."""
     rp = sub.add_parser("replay", help="re-fly a recorded run, or drive live sections from it")
     rp.add_argument("bag", help="a run's folder (DIR of fspk run)")
     rp.add_argument("--inputs", action="store_true",
@@ -476,7 +511,6 @@ def build_parser():
         q.add_argument("--namespace", default="/fspk")
         _domain_options(q, isolated=False)
         q.set_defaults(func=cmd_param)
-    return p
 
 
 def _domain_options(parser, isolated: bool):
@@ -516,7 +550,7 @@ def _input_errors() -> tuple:
     from fspk_core.contract.model import CommandError
     from fspk_core.data.aircraft import DataError
     from fspk_core.recording.recovery import RecoveryError
-    from fspk_core.runtime.registry import PluginError
+    from fspk_core.assembly.plugins import PluginError
     return (InputError, RunRefused, DataError, ScenarioError, CommandError, RecordError,
             RecoveryError, PluginError, ParamError, AtmosphereError, NodeError, CaseError,
             ReferenceError)

@@ -42,12 +42,12 @@ class DropRig(SectionModel):
 def drop(constants: Constants, sink_m_s: float, pitch_deg: float = 0.0, dt: float = 0.02,
          duration_s: float = DURATION_S) -> dict:
     """One drop; the row of docs/gear.md's table."""
-    from fspk_airframe.model import AirframeModel
     from fspk_airframe.trim import InitialValues
-    from fspk_gear.model import LEGS, GearModel
+    from fspk_core.assembly.sections import build
+    from fspk_gear.model import LEGS
     c = constants
-    airframe = AirframeModel(c, InitialValues(tas_kt=0.0))
-    gear = GearModel(c)
+    airframe = build("airframe", c, {"initial": InitialValues(tas_kt=0.0)})
+    gear = build("gear", c)
     loop = CoreLoop([airframe, gear, DropRig(c["MASS"] * G0)], dt=dt)
     theta = pitch_deg * DEG
     lowest = gear.lz * np.cos(theta) - gear.lx * np.sin(theta)       # wheel depth below CG

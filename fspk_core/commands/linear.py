@@ -87,7 +87,7 @@ def _loop(aircraft: str, point: dict, members: list[dict], scas: bool) -> CoreLo
     """The section models of the batch, one member per state start; with the shipped SCAS
     engaged if asked (its washout seen at its high-frequency gain)."""
     from fspk_airframe.trim import InitialState
-    from fspk_core.commands.assembly import section_models
+    from fspk_core.assembly.sections import build, section_models
     from fspk_core.data.aircraft import load_constants
     c = load_constants(aircraft)
     ivs = [InitialState(u_m_s=m["u"], v_m_s=m["v"], w_m_s=m["w"], p_deg_s=m["p"] / DEG,
@@ -98,12 +98,12 @@ def _loop(aircraft: str, point: dict, members: list[dict], scas: bool) -> CoreLo
                         elevator_deg=m["elevator"] / DEG,
                         stabilizer_deg=point["stabilizer"] / DEG) for m in members]
     n = len(members)
-    models = section_models(c, ivs, n, flags={"MASTER": 0, "DCS": 1, "SCAS": int(scas)})
+    models = section_models(c, {"airframe": {"initial": ivs},
+                                "cockpit": {"flags": {"MASTER": 0, "DCS": 1, "SCAS": int(scas)}}}, n)
     probe = Probe([m["aileron"] for m in members], [m["rudder"] for m in members])
     extra = [probe]
     if scas:
-        from fspk_core.runtime.registry import build_plugin, plugin_class
-        extra.append(build_plugin(plugin_class("scas"), {}, c, n))
+        extra.append(build("scas", c, {}, n))
     return CoreLoop(models + extra, n=n)
 
 
@@ -204,15 +204,15 @@ def _with_yaw_damper_washout(m: dict, states: list, inputs: list):
     """The SCAS yaw damper, delta_r += k_r (r - r_w) with r_w' = (r - r_w) / tau: in INIT
     frames its washout has settled (r_w = r: no output), so it is added here as a state of
     its own, with the rudder column of B (the shipped law's gains)."""
-    from fspk_autopilot.laws import ScasModel
-    law = ScasModel()
+    from fspk_core.assembly.sections import build
+    law = build("scas", None)
     a, b, c, d = (np.asarray(m[k]) for k in "ABCD")
     n, ir, ju = len(states), states.index("r"), inputs.index("rudder")
     aa = np.zeros((n + 1, n + 1))
     aa[:n, :n] = a
     aa[:n, ir] += b[:, ju] * law.k_r
     aa[:n, n] = -b[:, ju] * law.k_r
-    aa[n, ir], aa[n, n] = 1.0 / law.tau, -1.0 / law.tau
+    aa[n, ir], aa[n, n] = 1.0 / law.washout_s, -1.0 / law.washout_s
     bb = np.vstack([b, np.zeros((1, b.shape[1]))])
     cc = np.hstack([c, np.zeros((c.shape[0], 1))])
     cc[:, ir] += d[:, ju] * law.k_r
@@ -263,6 +263,7 @@ def _level(passes) -> int:
     return 4
 
 
+# (over 60 lines: the five modes and their MIL-F-8785C levels, one block each)
 def modes(lin: dict, aircraft_class="III", category="C") -> dict:
     """The five classical modes of a linear model (states u, w, q, theta, v, p, r, phi)."""
     idx = {s: i for i, s in enumerate(lin["states"])}

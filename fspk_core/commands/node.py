@@ -7,8 +7,8 @@ from __future__ import annotations
 
 from fspk_core.commands.scenario import ScenarioError, check_options
 from fspk_core.contract.protocol import valid_participant
-from fspk_core.runtime.registry import (PluginError, SECTION_KINDS, is_plugin, participant_spec,
-                                        plugin_class)
+from fspk_core.assembly.plugins import PluginError, plugin_class
+from fspk_core.runtime.registry import SECTION_KINDS, is_plugin, participant_spec
 
 
 class NodeError(ValueError):

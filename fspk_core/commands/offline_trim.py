@@ -12,7 +12,8 @@ import numpy as np
 
 from fspk_core.numerics.units import DEG, G0, KT
 
-from fspk_core.commands.assembly import section_models
+from fspk_core.assembly.sections import section_models
+from fspk_core.data.aircraft import load_constants
 from fspk_core.runtime.core import MODE_INIT, CoreLoop
 
 
@@ -20,13 +21,11 @@ def trim_loop(aircraft, initial):
     """The section models in one in-process loop with TRIM:SET's INIT-frame feedback off:
     the caller sets the trim point's unknowns and reads the two INIT frames' forces."""
     from fspk_airframe.trim import load_trim_gains
-    models = section_models(aircraft, initial, flags={"MASTER": 0})
-    loop = CoreLoop(models)
-    af = loop.by_name["airframe"]
-    gains = dict(load_trim_gains())
-    gains.update(K_wO=0.0, K_dT=0.0, K_cm=0.0)
-    af.trim.g = gains
-    return loop, af
+    c = load_constants(aircraft) if isinstance(aircraft, str) else aircraft
+    gains = {**load_trim_gains(), "K_wO": 0.0, "K_dT": 0.0, "K_cm": 0.0}
+    loop = CoreLoop(section_models(c, {"airframe": {"initial": initial, "trim_gains": gains},
+                                       "cockpit": {"flags": {"MASTER": 0}}}))
+    return loop, loop.by_name["airframe"]
 
 
 def _residual(loop, af, x, throttle_pct=None):
@@ -71,6 +70,27 @@ def solve_trim(aircraft: str, initial, max_iter: int = 30, tol: float = 2e-6,
     fixed = throttle_pct is not None
     x = np.array([4.0 * DEG, initial.gamma_deg * DEG if fixed else 50.0, 0.0])
     steps = np.array([0.05 * DEG, 0.05 * DEG if fixed else 0.5, 0.05 * DEG])
+    x, forces, status, iterations = _newton(loop, af, x, steps, throttle_pct, max_iter, tol)
+    alpha_max = float(loop.get("aero/coefficients")["alpha_max_deg"][0])
+    lever = "stabilizer" if c["T:MODE"] == 1.0 else "elevator"
+    gamma = x[1] if fixed else initial.gamma_deg * DEG
+    throttle = throttle_pct if fixed else x[1]
+    converged, status = _feasible(c, x, fixed, gamma, alpha_max, lever, status)
+    v = initial.tas_kt * KT
+    out.update(U0=float(v * np.cos(x[0])), W0=float(v * np.sin(x[0])),
+               theta0=float(gamma + x[0]), alpha_deg=float(x[0] / DEG),
+               gamma_deg=float(gamma / DEG), throttle=float(throttle), **{lever: float(x[2])},
+               alpha_max_deg=alpha_max,
+               residuals={"u_dot": float(forces["u_dot"][0]), "w_dot": float(forces["w_dot"][0]),
+                          "q_dot": float(forces["q_dot"][0])},
+               iterations=iterations, converged=bool(converged), status=status)
+    return out
+
+
+def _newton(loop, af, x, steps, throttle_pct, max_iter: int, tol: float):
+    """Newton's method with a finite-difference Jacobian and bounded steps; (x, the forces
+    at x, status, iterations)."""
+    fixed = throttle_pct is not None
     status = "did not converge"
     r, forces = _residual(loop, af, x, throttle_pct)
     for it in range(max_iter):
@@ -91,12 +111,14 @@ def solve_trim(aircraft: str, initial, max_iter: int = 30, tol: float = 2e-6,
         scale = min(1.0, 5.0 * DEG / max(abs(delta[0]), 1e-12), most / max(abs(delta[1]), 1e-12))
         x = x + scale * delta
         r, forces = _residual(loop, af, x, throttle_pct)
-    alpha_max = float(loop.get("aero/coefficients")["alpha_max_deg"][0])
+    return x, forces, status, it + 1
+
+
+def _feasible(c, x, fixed: bool, gamma: float, alpha_max: float, lever: str, status: str):
+    """(converged, status): a converged solution outside what the aircraft can fly is not
+    a trim — no steady path, beyond the thrust, below the stall, a lever out of travel."""
     converged = status == "converged"
-    lever = "stabilizer" if c["T:MODE"] == 1.0 else "elevator"
     lo, hi = (c["DH:MIN"], c["DH:MAX"]) if lever == "stabilizer" else (c["DE:MIN"], c["DE:MAX"])
-    gamma = x[1] if fixed else initial.gamma_deg * DEG
-    throttle = throttle_pct if fixed else x[1]
     if fixed and abs(gamma) > 30.0 * DEG:
         converged, status = False, f"no steady path: gamma {gamma / DEG:.1f} deg"
     elif not fixed and x[1] > c["DT:MAX"]:
@@ -109,12 +131,4 @@ def solve_trim(aircraft: str, initial, max_iter: int = 30, tol: float = 2e-6,
                                     f"{alpha_max:.1f} deg")
     elif not lo <= x[2] <= hi:
         converged, status = False, (f"{lever} out of travel: {x[2] / DEG:.2f} deg")
-    v = initial.tas_kt * KT
-    out.update(U0=float(v * np.cos(x[0])), W0=float(v * np.sin(x[0])),
-               theta0=float(gamma + x[0]), alpha_deg=float(x[0] / DEG),
-               gamma_deg=float(gamma / DEG), throttle=float(throttle), **{lever: float(x[2])},
-               alpha_max_deg=alpha_max,
-               residuals={"u_dot": float(forces["u_dot"][0]), "w_dot": float(forces["w_dot"][0]),
-                          "q_dot": float(forces["q_dot"][0])},
-               iterations=it + 1, converged=bool(converged), status=status)
-    return out
+    return converged, status

@@ -11,9 +11,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from fspk_core.commands.scenario import Scenario, ScenarioError, check_options, plugins_of
+from fspk_core.assembly.aircraft import plugins_of
+from fspk_core.commands.scenario import Scenario, ScenarioError, check_options
 from fspk_core.data.files import read_document
-from fspk_core.runtime.registry import SECTIONS, plugin_class
+from fspk_core.assembly.plugins import plugin_class
+from fspk_core.assembly.sections import SECTIONS
 
 
 def apply_params_file(scn: Scenario, path: str | Path, namespace: str) -> None:

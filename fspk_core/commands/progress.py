@@ -82,7 +82,7 @@ class RunStatus:
 
     def describe(self) -> tuple[str, int]:
         from fspk_core.recording.bag import deserialize
-        from fspk_core.runtime.topics import TOPICS
+        from fspk_core.contract.topics import TOPICS
         k, got = self.rec.latest
         frame = deserialize(got["frame"], TOPICS["frame"])
         mode, run_frame = int(frame.mode), int(frame.run_frame)

@@ -19,7 +19,7 @@ from fspk_core.commands.analysis import load_series, metrics
 from fspk_core.commands.scenario import FINAL_METRICS, glide_slope_x_m
 from fspk_core.recording.bag import comparable, deserialize, read_messages
 from fspk_core.runtime.cdr import frame_of
-from fspk_core.runtime.topics import TOPICS
+from fspk_core.contract.topics import TOPICS
 
 CONFIG_TOPIC = "run_config"
 NOT_COMPARED = ("done", "roster", "constants", "events", CONFIG_TOPIC)
@@ -117,7 +117,7 @@ def recorded_scenario(cfg: dict, folder: Path):
     """The scenario a run_config recorded (its file's text, seed, duration and --set
     values), its plug-ins findable where the run found them; written to folder/scenario.yaml."""
     from fspk_core.commands.scenario import load_scenario
-    from fspk_core.runtime.registry import add_import_path
+    from fspk_core.assembly.plugins import add_import_path
     for folder_ in cfg.get("import_paths", ()):
         add_import_path(folder_)
     scenario_file = Path(folder) / "scenario.yaml"

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from fspk_core.commands.record import (Recording, RecordError, compare, load_recording,
                                        recorded_scenario)
-from fspk_core.runtime.topics import TOPICS
+from fspk_core.contract.topics import TOPICS
 
 # events that are not commands to apply again: what the run observed or decided itself
 OBSERVED = ("reject", "crash", "limit")
@@ -65,8 +65,8 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     participants of the user's beside them; returns (status, summary, comparison with the
     recording)."""
     from fspk_core.commands.run import execute
-    from fspk_core.commands.scenario import plugins_of
-    from fspk_core.runtime.registry import LAUNCHED, SECTIONS
+    from fspk_core.assembly.aircraft import plugins_of
+    from fspk_core.assembly.sections import LAUNCHED, SECTIONS
     rec = load_recording(bag_dir)
     cfg = rec.config
     out.mkdir(parents=True, exist_ok=True)

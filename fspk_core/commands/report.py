@@ -212,16 +212,7 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
                 ("--params", esc("; ".join(params) or "none")),
                 ("bag", f"<code>{esc(run_dir / 'run.mcap')}</code>")]])]
     if tr:
-        body += ["<h2>Trim</h2>", table(["quantity", "value"], [
-            ["converged", esc(tr["converged"])], ["INIT frames", esc(tr["init_frames"])],
-            ["U₀, W₀ [m/s]", f"{tr['u0']:.3f}, {tr['w0']:.3f}"],
-            ["θ₀ [deg]", f"{_deg(tr['theta0']):.3f}"],
-            ["throttle [%]", f"{tr['throttle_pct']:.2f}"],
-            ["elevator, stabilizer [deg]", f"{_deg(tr['elevator']):.3f}, "
-                                           f"{_deg(tr['stabilizer']):.3f}"],
-            ["flap, spoiler [deg]", f"{_deg(tr['flap']):.1f}, {_deg(tr['spoiler']):.1f}"],
-            ["residuals u̇, ẇ, q̇", f"{tr['residual_u_dot']:.2e}, {tr['residual_w_dot']:.2e}, "
-                                   f"{tr['residual_q_dot']:.2e}"]])]
+        body += ["<h2>Trim</h2>", trim_table(tr)]
     body += ["<h2>Checks</h2>", checks_table(summary["checks"]) if summary["checks"]
              else "<p>This scenario has no checks.</p>"]
     body += ["<h2>Events</h2>"]
@@ -245,6 +236,20 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
     path = run_dir / "report.html"
     path.write_text(page(f"fspk — {summary['scenario']}", "".join(body)))
     return path
+
+
+def trim_table(tr: dict) -> str:
+    """The trim the run's INIT frames reached (summary.json's `trim`)."""
+    return table(["quantity", "value"], [
+        ["converged", esc(tr["converged"])], ["INIT frames", esc(tr["init_frames"])],
+        ["U₀, W₀ [m/s]", f"{tr['u0']:.3f}, {tr['w0']:.3f}"],
+        ["θ₀ [deg]", f"{_deg(tr['theta0']):.3f}"],
+        ["throttle [%]", f"{tr['throttle_pct']:.2f}"],
+        ["elevator, stabilizer [deg]", f"{_deg(tr['elevator']):.3f}, "
+                                       f"{_deg(tr['stabilizer']):.3f}"],
+        ["flap, spoiler [deg]", f"{_deg(tr['flap']):.1f}, {_deg(tr['spoiler']):.1f}"],
+        ["residuals u̇, ẇ, q̇", f"{tr['residual_u_dot']:.2e}, {tr['residual_w_dot']:.2e}, "
+                               f"{tr['residual_q_dot']:.2e}"]])
 
 
 def plot_sheets(run_dir: Path) -> list[Path]:

@@ -11,32 +11,35 @@ from fspk_core.data.aircraft import DataError, load_constants
 from fspk_core.commands.analysis import load_series
 from fspk_core.runtime import ros
 from fspk_core.runtime.clock import ClockConfig
-from fspk_core.runtime.topics import DEFAULT_NAMESPACE
+from fspk_core.contract.topics import DEFAULT_NAMESPACE
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.presence import RunRefused
 from fspk_core.contract.model import CommandError
 from fspk_core.recording.bag import BAG_NAME
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
 from fspk_core.commands.record import json_default, summarize
-from fspk_core.runtime.registry import (LAUNCHED, SECTIONS, PluginError, available,
-                                        build_plugin, import_paths, plugin_class)
-from fspk_core.commands.scenario import Scenario, ScenarioError, plugins_of
+from fspk_core.assembly.aircraft import participants, plugins_of, schedule_of
+from fspk_core.assembly.plugins import PluginError, import_paths
+from fspk_core.assembly.sections import LAUNCHED, SECTIONS
+from fspk_core.runtime.registry import available
+from fspk_core.commands.scenario import Scenario, ScenarioError
 
 
 def validate(scn: Scenario):
-    """Everything a run needs, checked before any node starts (DataError, ScenarioError)."""
-    from fspk_airframe.trim import initial_values
-
-    from fspk_core.commands.assembly import section_models
+    """Everything a run needs, checked before any node starts (DataError, ScenarioError):
+    the aircraft, every participant's model built as its node will build it, the events'
+    and the wind's commands."""
     try:
         c = load_constants(scn.aircraft, scn.loading)
     except DataError as e:
         raise ScenarioError(f"{scn.path}: {e}") from None
-    try:
-        models = {m.name: m for m in section_models(c, initial_values(scn.initial),
-                                                    flags=scn.flags)}
-    except CommandError as e:
-        raise ScenarioError(f"{scn.path}: {e}") from None
+    models = {}
+    for p in participants(scn):
+        where = p.name if p.kind in LAUNCHED else f"plugins {p.name}"
+        try:
+            models[p.name] = p.model(c)
+        except (CommandError, PluginError) as e:
+            raise ScenarioError(f"{scn.path}: {where}: {e}") from None
     for ev in scn.events:
         try:
             models[ev.section].check_command(ev.kind, ev.args)
@@ -47,52 +50,29 @@ def validate(scn: Scenario):
             models["airframe"].check_command("wind", scn.wind)
         except CommandError as e:
             raise ScenarioError(f"{scn.path}: wind: {e}") from None
-    for p in plugins_of(scn):
-        try:
-            build_plugin(plugin_class(p["kind"]), p["options"], c)
-        except PluginError as e:
-            raise ScenarioError(f"{scn.path}: plugins {p['name']}: {e}") from None
     return c
 
 
-
 def plan(scn: Scenario, replaying=None) -> list[NodeSpec]:
-    """The nodes of the run: constants, the built sections, the scenario's plug-ins. With a
-    replay plan (`replaying`), the sections it plays are left out and the commands it
-    replays replace the scenario's events."""
-    events: dict[str, list] = {}
+    """The nodes of the run: constants, and the scenario's participants (assembly) whose
+    nodes are built. With a replay plan (`replaying`), the participants it plays are left
+    out and the commands it replays replace the scenario's events."""
     frame_events: dict[str, list] = {}
     played = set(replaying.played) if replaying else set()
-    if replaying is None:
-        for ev in scn.events:
-            events.setdefault(ev.section, []).append([ev.run_frame(scn.dt), ev.kind, ev.args])
-    else:
-        for ev in replaying.events:
-            frame_events.setdefault(ev["source"], []).append([ev["frame"], ev["kind"],
-                                                              ev["args"]])
-    options = {
-        "airframe": {"initial": scn.initial, "seeds": list(scn.seeds), "wind": scn.wind},
-        "cockpit": {"flags": scn.flags},
-        "gear": {"runway": scn.runway},
-        "instruments": dict(scn.instruments),
-        "ros": {"site": scn.site, "instruments": dict(scn.instruments)},
-    }
+    for ev in (replaying.events if replaying else ()):
+        frame_events.setdefault(ev["source"], []).append([ev["frame"], ev["kind"],
+                                                          ev["args"]])
     nodes = [NodeSpec("constants", "constants", {"aircraft": scn.aircraft,
                                                  "loading": scn.loading}, on_roster=False)]
-    for s in LAUNCHED:
-        if available(s) and s not in played:
-            opts = dict(options.get(s, {}))
-            if s in events:
-                opts["events"] = events[s]
-            if s in frame_events:
-                opts["frame_events"] = frame_events[s]
-            nodes.append(NodeSpec(s, s, opts))
-    for p in plugins_of(scn):
-        if p["name"] not in played:
-            opts = dict(p["options"])
-            if p["name"] in frame_events:
-                opts["frame_events"] = frame_events[p["name"]]
-            nodes.append(NodeSpec(p["kind"], p["name"], opts))
+    for p in participants(scn):
+        if p.name in played or not available(p.kind):
+            continue
+        opts = dict(p.options)
+        if p.events and replaying is None:
+            opts["events"] = [list(ev) for ev in p.events]
+        if p.name in frame_events:
+            opts["frame_events"] = frame_events[p.name]
+        nodes.append(NodeSpec(p.kind, p.name, opts))
     return nodes
 
 
@@ -145,9 +125,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
 
     launcher.in_process.append(InProcess("recorder", recorder_spec(gated), _recorder_factory(
         box, scn, config, bag_dir, specs, progress)))
-    launcher.clock_cfg = ClockConfig(dt=scn.dt, trim_gate=True, init_frames=2,
-                                     max_init_frames=scn.max_trim_frames,
-                                     run_frames=scn.run_frames, rate=rate,
+    launcher.clock_cfg = ClockConfig(dt=scn.dt, **asdict(schedule_of(scn)), rate=rate,
                                      fixed_point=fixed_point, policy=policy,
                                      deadline_s=deadline_s, expected=expected,
                                      join_timeout_s=join_timeout_s, allow_join=allow_join)

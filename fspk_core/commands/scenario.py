@@ -138,13 +138,6 @@ class Scenario:
         return int(round(self.duration_s / self.dt))
 
 
-def plugins_of(scn: Scenario) -> list[dict]:
-    """The scenario's plug-ins, its scripted pilot first (a plug-in of kind pilot)."""
-    pilot = [] if scn.pilot is None else [{"kind": "pilot", "name": "pilot",
-                                           "options": dict(scn.pilot)}]
-    return pilot + list(scn.plugins)
-
-
 def seeds_for(seed: int) -> tuple[int, int, int, int]:
     """The report's starting values 7, 5, 3, 1 for seed 0; other seeds move all four."""
     return tuple(int((s + 7919 * seed) % (2 ** 31)) for s in (7, 5, 3, 1))
@@ -159,68 +152,26 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     path = Path(path)
     folder = Path(folder) if folder is not None else path.resolve().parent
     where = str(path)
-    doc = read_document(path, ScenarioError, "no such scenario file")
-    if not isinstance(doc, dict):
-        raise ScenarioError(f"{where}: must be a mapping")
-    for key, value in (overrides or {}).items():
-        if key not in OVERRIDABLE:
-            raise ScenarioError(f"{where}: cannot set {key} (one of {', '.join(OVERRIDABLE)})")
-        part, _, leaf = key.partition(".")
-        if doc.get(part) is not None and not isinstance(doc[part], dict):
-            raise ScenarioError(f"{where}: {part}: a mapping, got {doc[part]!r}")
-        doc[part] = {**(doc.get(part) or {}), leaf: value}
-    unknown = sorted(set(doc) - KNOWN)
-    if unknown:
-        raise ScenarioError(f"{where}: {unknown_keys(unknown, KNOWN)} "
-                            f"(known: {', '.join(sorted(KNOWN))})")
+    doc = _document(path, where, overrides or {})
 
     def need(key, kind, default=None, check=None):
-        v = doc.get(key, default)
-        if v is None:
-            raise ScenarioError(f"{where}: {key}: required")
-        if kind is float and isinstance(v, int) and not isinstance(v, bool):
-            v = float(v)
-        if not isinstance(v, kind) or isinstance(v, bool) and kind is not bool:
-            raise ScenarioError(f"{where}: {key}: expected {kind.__name__}, got {v!r}")
-        if check and not check(v):
-            raise ScenarioError(f"{where}: {key}: {v!r} out of range")
-        return v
+        return _need(doc, where, key, kind, default, check)
     name = need("name", str, path.stem)
-    aircraft = need("aircraft", str)
-    if "/" in aircraft or aircraft.startswith("."):     # a folder of one's own, not a name
-        own = Path(aircraft) if Path(aircraft).is_absolute() else folder / aircraft
-        if not own.is_dir():
-            raise ScenarioError(f"{where}: aircraft: no folder {own}")
-        aircraft = str(own.resolve())
-    _not_a_rigid_body(where, aircraft)
+    aircraft = _aircraft(where, folder, need("aircraft", str))
     dt = need("dt", float, 0.02, lambda v: 0.001 <= v <= 0.1)
     file_duration = need("duration_s", float, None, lambda v: 0 < v <= 3600)
     duration = file_duration if duration_s is None else duration_s
     if not (isinstance(duration, (int, float)) and 0 < duration <= 3600):
         raise ScenarioError(f"{where}: duration {duration!r}: must be in (0, 3600] s")
     s = seed if seed is not None else need("seed", int, 0, lambda v: v >= 0)
-    seeds = doc.get("seeds") if seed is None else None     # a seed given here wins
-    if seeds is not None:
-        if (not isinstance(seeds, list) or len(seeds) != 4
-                or not all(isinstance(x, int) and 0 < x < 2 ** 31 for x in seeds)):
-            raise ScenarioError(f"{where}: seeds: four integers 1..2^31-1 (u, v, w, p)")
-        seeds = tuple(seeds)
-    else:
-        seeds = seeds_for(s)
+    seeds = _seeds(where, doc.get("seeds") if seed is None else None, s)  # a seed given wins
     initial = need("initial", dict)
     from fspk_airframe.trim import initial_values
     try:
         initial_values(initial, where=f"{where}: initial")
     except CommandError as e:
         raise ScenarioError(str(e)) from None
-    flags = doc.get("flags", {}) or {}
-    if not isinstance(flags, dict):
-        raise ScenarioError(f"{where}: flags: a mapping of flag: value")
-    from fspk_cockpit.switch import FlagSet
-    try:
-        FlagSet.load().check(list(flags), list(flags.values()))
-    except CommandError as e:
-        raise ScenarioError(f"{where}: flags: {e}") from None
+    flags = _flags(where, doc.get("flags", {}) or {})
     wind = doc.get("wind")
     if wind is not None:
         wind = _command(where, "wind", wind)
@@ -228,48 +179,15 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
     if pilot is not None:
         if not isinstance(pilot, dict):
             raise ScenarioError(f"{where}: pilot: a mapping of the scripted pilot's options")
-        from fspk_core.runtime.registry import plugin_class
+        from fspk_core.assembly.plugins import plugin_class
         check_options(f"{where}: pilot", pilot, plugin_class("pilot"))
     plugins = _plugins(where, folder, doc.get("plugins", []) or [])
     external = _external(where, doc.get("external", []) or [],
                          {p["name"] for p in plugins})
-    events = []
-    for i, e in enumerate(_list(where, doc, "events")):
-        loc = f"{where}: events[{i}]"
-        if not isinstance(e, dict) or "t" not in e:
-            raise ScenarioError(f"{loc}: needs t (s from the first RUN frame) and one command")
-        t = e["t"]
-        if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 <= t <= file_duration:
-            raise ScenarioError(f"{loc}: t = {t!r} must be within [0, duration_s]")
-        cmds = [k for k in e if k != "t"]
-        if len(cmds) != 1 or cmds[0] not in EVENT_KINDS:
-            raise ScenarioError(f"{loc}: one command of {', '.join(EVENT_KINDS)}, got {cmds}")
-        section, kind = EVENT_KINDS[cmds[0]]
-        args = _command(loc, cmds[0], e[cmds[0]])
-        events.append(Event(float(t), section, kind, args))
-    checks = []
-    for i, c in enumerate(_list(where, doc, "checks")):
-        loc = f"{where}: checks[{i}]"
-        if not isinstance(c, dict) or c.get("metric") not in METRICS:
-            raise ScenarioError(f"{loc}: metric must be one of {', '.join(METRICS)}")
-        unknown = set(c) - {"name", "metric", "min", "max", "equals"}
-        if unknown:
-            raise ScenarioError(f"{loc}: "
-                                f"{unknown_keys(unknown, ('name', 'metric', 'min', 'max', 'equals'))}")
-        if all(c.get(b) is None for b in ("min", "max", "equals")):
-            raise ScenarioError(f"{loc}: needs min, max or equals (a check that cannot fail "
-                                f"checks nothing)")
-        for b in ("min", "max"):
-            if c.get(b) is not None and not _finite(c[b]):
-                raise ScenarioError(f"{loc}: {b}: expected a finite number, got {c[b]!r}")
-        if c.get("min") is not None and c.get("max") is not None and c["min"] > c["max"]:
-            raise ScenarioError(f"{loc}: min {c['min']} is above max {c['max']}")
-        if c.get("equals") is not None and not (isinstance(c["equals"], bool)
-                                                or _finite(c["equals"])):
-            raise ScenarioError(f"{loc}: equals: expected true, false or a finite number, "
-                                f"got {c['equals']!r}")
-        checks.append(Check(c.get("name", c["metric"]), c["metric"], c.get("min"),
-                            c.get("max"), c.get("equals")))
+    events = [_event(f"{where}: events[{i}]", e, file_duration)
+              for i, e in enumerate(_list(where, doc, "events"))]
+    checks = [_check(f"{where}: checks[{i}]", c)
+              for i, c in enumerate(_list(where, doc, "checks"))]
     runway = _runway(where, doc.get("runway", {"length_m": 1500.0, "half_width_m": 22.5}))
     instruments = _instruments(where, doc.get("instruments", {}) or {})
     return Scenario(str(path), name, str(doc.get("description", "")), aircraft, dt,
@@ -280,6 +198,109 @@ def load_scenario(path: str | Path, *, seed: int | None = None,
                     int(doc.get("max_trim_frames", 3000)), external,
                     _site(where, doc.get("site", {}) or {}), dict(overrides or {}),
                     _loading(where, doc.get("loading", {}) or {}))
+
+
+def _document(path: Path, where: str, overrides: dict) -> dict:
+    """The file's mapping with the overrides put in, its keys checked."""
+    doc = read_document(path, ScenarioError, "no such scenario file")
+    if not isinstance(doc, dict):
+        raise ScenarioError(f"{where}: must be a mapping")
+    for key, value in overrides.items():
+        if key not in OVERRIDABLE:
+            raise ScenarioError(f"{where}: cannot set {key} (one of {', '.join(OVERRIDABLE)})")
+        part, _, leaf = key.partition(".")
+        if doc.get(part) is not None and not isinstance(doc[part], dict):
+            raise ScenarioError(f"{where}: {part}: a mapping, got {doc[part]!r}")
+        doc[part] = {**(doc.get(part) or {}), leaf: value}
+    unknown = sorted(set(doc) - KNOWN)
+    if unknown:
+        raise ScenarioError(f"{where}: {unknown_keys(unknown, KNOWN)} "
+                            f"(known: {', '.join(sorted(KNOWN))})")
+    return doc
+
+
+def _need(doc: dict, where: str, key: str, kind, default=None, check=None):
+    """doc[key] (or its default) of the type `kind` (an int is a float too), in range."""
+    v = doc.get(key, default)
+    if v is None:
+        raise ScenarioError(f"{where}: {key}: required")
+    if kind is float and isinstance(v, int) and not isinstance(v, bool):
+        v = float(v)
+    if not isinstance(v, kind) or isinstance(v, bool) and kind is not bool:
+        raise ScenarioError(f"{where}: {key}: expected {kind.__name__}, got {v!r}")
+    if check and not check(v):
+        raise ScenarioError(f"{where}: {key}: {v!r} out of range")
+    return v
+
+
+def _aircraft(where: str, folder: Path, aircraft: str) -> str:
+    """A shipped aircraft's name, or a folder of one's own (relative to the scenario's)."""
+    if "/" in aircraft or aircraft.startswith("."):     # a folder of one's own, not a name
+        own = Path(aircraft) if Path(aircraft).is_absolute() else folder / aircraft
+        if not own.is_dir():
+            raise ScenarioError(f"{where}: aircraft: no folder {own}")
+        aircraft = str(own.resolve())
+    _not_a_rigid_body(where, aircraft)
+    return aircraft
+
+
+def _seeds(where: str, seeds, seed: int) -> tuple:
+    """TASK WIND's four starting values: the file's `seeds:`, or those of the seed."""
+    if seeds is None:
+        return seeds_for(seed)
+    if (not isinstance(seeds, list) or len(seeds) != 4
+            or not all(isinstance(x, int) and 0 < x < 2 ** 31 for x in seeds)):
+        raise ScenarioError(f"{where}: seeds: four integers 1..2^31-1 (u, v, w, p)")
+    return tuple(seeds)
+
+
+def _flags(where: str, flags) -> dict:
+    if not isinstance(flags, dict):
+        raise ScenarioError(f"{where}: flags: a mapping of flag: value")
+    from fspk_cockpit.switch import FlagSet
+    try:
+        FlagSet.load().check(list(flags), list(flags.values()))
+    except CommandError as e:
+        raise ScenarioError(f"{where}: flags: {e}") from None
+    return flags
+
+
+def _event(loc: str, e, duration_s: float) -> Event:
+    """One of `events:`: its time from the first RUN frame and its one command."""
+    if not isinstance(e, dict) or "t" not in e:
+        raise ScenarioError(f"{loc}: needs t (s from the first RUN frame) and one command")
+    t = e["t"]
+    if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 <= t <= duration_s:
+        raise ScenarioError(f"{loc}: t = {t!r} must be within [0, duration_s]")
+    cmds = [k for k in e if k != "t"]
+    if len(cmds) != 1 or cmds[0] not in EVENT_KINDS:
+        raise ScenarioError(f"{loc}: one command of {', '.join(EVENT_KINDS)}, got {cmds}")
+    section, kind = EVENT_KINDS[cmds[0]]
+    return Event(float(t), section, kind, _command(loc, cmds[0], e[cmds[0]]))
+
+
+def _check(loc: str, c) -> Check:
+    """One of `checks:`: a metric and the bounds it must keep."""
+    if not isinstance(c, dict) or c.get("metric") not in METRICS:
+        raise ScenarioError(f"{loc}: metric must be one of {', '.join(METRICS)}")
+    unknown = set(c) - {"name", "metric", "min", "max", "equals"}
+    if unknown:
+        raise ScenarioError(f"{loc}: "
+                            f"{unknown_keys(unknown, ('name', 'metric', 'min', 'max', 'equals'))}")
+    if all(c.get(b) is None for b in ("min", "max", "equals")):
+        raise ScenarioError(f"{loc}: needs min, max or equals (a check that cannot fail "
+                            f"checks nothing)")
+    for b in ("min", "max"):
+        if c.get(b) is not None and not _finite(c[b]):
+            raise ScenarioError(f"{loc}: {b}: expected a finite number, got {c[b]!r}")
+    if c.get("min") is not None and c.get("max") is not None and c["min"] > c["max"]:
+        raise ScenarioError(f"{loc}: min {c['min']} is above max {c['max']}")
+    if c.get("equals") is not None and not (isinstance(c["equals"], bool)
+                                            or _finite(c["equals"])):
+        raise ScenarioError(f"{loc}: equals: expected true, false or a finite number, "
+                            f"got {c['equals']!r}")
+    return Check(c.get("name", c["metric"]), c["metric"], c.get("min"), c.get("max"),
+                 c.get("equals"))
 
 
 def _not_a_rigid_body(where, aircraft: str):
@@ -382,7 +403,7 @@ def _participant_name(loc: str, name, taken: set) -> str:
 def _plugins(where: str, folder: Path, entries) -> list[dict]:
     """plugins: [{kind, name, options}]: kind a shipped plug-in, an entry point of
     fspk.plugins or module:Class (looked up beside the scenario file too)."""
-    from fspk_core.runtime.registry import PluginError, add_import_path, plugin_class
+    from fspk_core.assembly.plugins import PluginError, add_import_path, plugin_class
     if not isinstance(entries, list):
         raise ScenarioError(f"{where}: plugins: a list of {{kind, name, options}}")
     add_import_path(folder)
@@ -410,7 +431,7 @@ def _plugins(where: str, folder: Path, entries) -> list[dict]:
 
 def _external(where: str, entries, taken: set) -> list[dict]:
     """external: [{name, provides}]: participants the run waits for (docs/plug-in-contract.md)."""
-    from fspk_core.runtime.topics import TOPICS
+    from fspk_core.contract.topics import TOPICS
     if not isinstance(entries, list):
         raise ScenarioError(f"{where}: external: a list of {{name, provides}}")
     out = []
@@ -436,7 +457,7 @@ NONE_DEFAULT_KINDS = {"inputs": dict, "rotate": dict, "brakes_after_touchdown_s"
 def check_options(loc, options: dict, cls):
     """Each option declared by the plug-in, of its default's type, finite (numbers >= 0 where
     the name says seconds); the model's own constructor checks the structured ones."""
-    from fspk_core.runtime.registry import plugin_options
+    from fspk_core.assembly.plugins import plugin_options
     declared = plugin_options(cls)
     for key, v in options.items():
         if key not in declared:

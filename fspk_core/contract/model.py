@@ -93,8 +93,15 @@ class SectionModel(abc.ABC):
     /diagnostics and on `events`. A model that detects a crash or a limit of the airframe
     appends (kind, args) to `self.events`, kind one of EVENT_KINDS, args a JSON-able dict with
     at least "what" and "member" (the batch index); the node publishes it on `events` and a
-    crash ends the flight (docs/frame-protocol.md). Every output must be finite: a non-finite
-    value is an error of the section, named with its field and frame.
+    crash ends the flight (docs/frame-protocol.md). Both lists exist on every model from
+    its construction (`__new__`). Every output must be finite: a non-finite value is an error
+    of the section, named with its field and frame.
+
+    Its state is declared: `state_attrs` names the attributes a later frame depends on
+    (integrators, filters, delay lines, latched commands, and the options a run may change),
+    and `snapshot` keeps exactly those — a cache or a table added later never becomes state
+    by accident. A model that declares none (a plug-in written before the declaration) keeps
+    every attribute but `static_attrs` (docs/plug-in-contract.md).
     """
     name = "section"
     inputs: tuple[InputSpec, ...] = ()
@@ -102,9 +109,18 @@ class SectionModel(abc.ABC):
     lagged_outputs: tuple[str, ...] = ()
     commands: tuple[str, ...] = ()
     services: tuple[ServiceSpec, ...] = ()
-    # Attributes built from the aircraft data that no frame changes: left out of `snapshot()`,
-    # since a restarted participant rebuilds them from the same constants.
+    # The attributes `snapshot()` keeps; None: every attribute but `static_attrs` (and the
+    # warnings and events lists, which a frame empties).
+    state_attrs: tuple[str, ...] | None = None
+    # Undeclared state only: attributes built from the aircraft data that no frame changes,
+    # left out of `snapshot()` (a restarted participant rebuilds them from the same data).
     static_attrs: tuple[str, ...] = ("c", "t")
+
+    def __new__(cls, *args, **kwargs):
+        self = super().__new__(cls)
+        self.warnings = []          # (topic, field, value, reason): drained by the runtime
+        self.events = []            # (kind, args), kind in EVENT_KINDS: drained likewise
+        return self
 
     def spec(self) -> ParticipantSpec:
         return ParticipantSpec(self.name, tuple(self.inputs), tuple(self.outputs),
@@ -130,12 +146,19 @@ class SectionModel(abc.ABC):
     def set_option(self, name: str, value) -> None:
         setattr(self, name, value)
 
+    def state_names(self) -> tuple[str, ...]:
+        """The attributes that are its state (`state_attrs`, or today's rule without it)."""
+        if self.state_attrs is not None:
+            return tuple(self.state_attrs)
+        return tuple(k for k in vars(self)
+                     if k not in self.static_attrs and k not in ("warnings", "events"))
+
     def snapshot(self) -> bytes:
-        """Everything a later frame depends on (integrators, filters, delay lines, latched
-        commands), pickled: with `restore` it makes a model built afresh from the same
-        data continue bit for bit (policy hold's restart, docs/reliability.md)."""
-        return pickle.dumps({k: v for k, v in vars(self).items()
-                             if k not in self.static_attrs}, protocol=pickle.HIGHEST_PROTOCOL)
+        """Its state (`state_names`) pickled: with `restore` it makes a model built afresh
+        from the same data continue bit for bit (policy hold's restart,
+        docs/reliability.md)."""
+        return pickle.dumps({k: getattr(self, k) for k in self.state_names()},
+                            protocol=pickle.HIGHEST_PROTOCOL)
 
     def restore(self, snapshot: bytes) -> None:
         vars(self).update(pickle.loads(snapshot))
@@ -149,9 +172,8 @@ __all__ = ["FrameInfo", "SectionModel", "CommandError", "InputSpec", "ServiceSpe
 EVENT_KINDS = ("crash", "limit")
 
 
-def drain(model, attr: str) -> list:
+def drain(items: list) -> list:
     """What a model appended to its `warnings` or `events` list since the last call."""
-    items = getattr(model, attr, None)
     if not items:
         return []
     out = list(items)

@@ -9,7 +9,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from fspk_core.runtime.msgdefs import all_msg_names, msg_text
-from fspk_core.runtime.topics import (GLOBAL_TOPICS, PROFILES, TOPICS, clock_topic, full,
+from fspk_core.contract.topics import (GLOBAL_TOPICS, PROFILES, TOPICS, clock_topic, full,
                                       profile_of)
 
 BAG_VERSION = 9

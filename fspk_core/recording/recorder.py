@@ -20,7 +20,7 @@ from fspk_core.recording.bag import BagWriter, topic_types
 from fspk_core.runtime.cdr import Ticks, codec, done, frame_of
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
-from fspk_core.runtime.topics import (TOPICS, clock_topic, full, reader_profile_of, scoped,
+from fspk_core.contract.topics import (TOPICS, clock_topic, full, reader_profile_of, scoped,
                                       topic_frame, topic_type)
 
 UNGATED = ("events", "done", "roster", "constants", "/diagnostics")   # and the graph's clock

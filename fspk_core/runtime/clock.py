@@ -1,12 +1,13 @@
-"""The lockstep clock node (DESIGN §2): owns simulated time, ticks frames, collects Done.
+"""The lockstep clock node (DESIGN §2): owns simulated time, ticks frames, collects Done —
+the rclpy adapter around the frame protocol's pure parts: who takes part and how far each
+has got (contract.roster) and which mode each frame has and when the run ends
+(contract.schedule, the same scheduler `fspk batch` drives).
 
 Frame k is published once every roster participant has reported Done for k - window
 (window 1 = strict lockstep; 2 lets the next frame's head overlap this frame's tail —
 each node still computes from exactly the stamped inputs, so results do not change).
-The mode of each frame is INIT (trim; the report's DRIVE = 0), RUN or HOLD. With
-`trim_gate`, INIT ends at the first frame k whose airframe trim stamped k - MODE_LOOKBACK
-has converged — a rule that reads stamped data only, so it is the same in every layout.
-The runner drives `poll()`; whoever spins the executor calls it between spins.
+Pacing, deadlines, the heartbeat, joins and interrupts are this node's; the runner drives
+`poll()`; whoever spins the executor calls it between spins.
 """
 from __future__ import annotations
 
@@ -22,9 +23,11 @@ from rosgraph_msgs.msg import Clock
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
 from fspk_core.runtime.presence import RunFilter
-from fspk_core.contract.protocol import (DEFAULT_DEADLINE_S, DEFAULT_WINDOW, MAX_WINDOW, MODE_HOLD, MODE_INIT, MODE_LOOKBACK, MODE_NAMES, MODE_RUN,
-                       READY, ProtocolError, valid_participant)
-from fspk_core.runtime.topics import clock_topic, full, scoped, topic_frame
+from fspk_core.contract.protocol import (DEFAULT_DEADLINE_S, DEFAULT_WINDOW, MAX_WINDOW,
+                                         MODE_HOLD, MODE_NAMES, READY, ProtocolError)
+from fspk_core.contract.roster import Roster
+from fspk_core.contract.schedule import FrameScheduler, Schedule
+from fspk_core.contract.topics import clock_topic, full, scoped, topic_frame
 
 
 @dataclass
@@ -98,8 +101,6 @@ class ClockNode(Node):
         config.check()
         super().__init__("clock", context=context, **ros.node_options(namespace))
         ros.clock_from_frames(self)      # the node's clock: the time it publishes
-        from fspk_msgs.msg import Checkpoint, Done, Event, Frame, Roster, TrimValues
-        from fspk_msgs.srv import ClockControl, JoinRoster
         self.cfg = config
         self.ns = namespace
         self.run_id = config.run_id
@@ -109,35 +110,25 @@ class ClockNode(Node):
         self.may_start = lambda: True     # whether frame 0 may go (the launcher's claim)
         self._interrupt_wall = 0.0
         self.dt_ns = int(round(config.dt * 1e9))
-        self.roster = {name: list(p) for name, p in config.roster.items()}
-        self.joined_at = {name: 0 for name in self.roster}
-        self.done_upto = {name: -1 for name in self.roster}
-        self._done_sets: dict[str, set[int]] = {name: set() for name in self.roster}
-        # policy hold: each participant's latest states, to restart it from (by frame)
-        self.checkpoints: dict[str, dict[int, bytes]] = {name: {} for name in self.roster}
-        self.ready: set[str] = set()
+        # who takes part and how far each has got (contract.roster)
+        self.roster = Roster(config.roster, config.expected, config.allow_join)
         self.next_k = 0
-        self.mode = MODE_INIT
-        self.run_frame = 0
-        self._final_k: int | None = None     # the frame of the last RUN frame to fly
+        # the frames' modes and the run's end (contract.schedule: the batch's too)
+        self.sched = FrameScheduler(Schedule(
+            init_frames=config.init_frames, trim_gate=config.trim_gate,
+            max_init_frames=config.max_init_frames, run_frames=config.run_frames,
+            window=config.window))
         self._next_t_ns = 0                  # simulated time: it stands still in HOLD
         self._last_t_ns = 0
-        self.hold = False
-        self.step_left: int | None = None
-        self.force_run = False
-        self.stop_requested = False
-        self.end_frame: int | None = None      # a participant ended the flight (a crash)
         self._end_culprit = ""
         self.published_at: dict[int, float] = {}
         self._t_ns_of: dict[int, int] = {}     # simulated time of the frames in flight
         self.result = RunResult()
         self.finished = False
-        self.trim: dict[int, bool] = {}
         self._wall0 = None
         self._pace0 = None          # (frame, wall time) pacing is measured from
         self._last_late_report = 0.0
         self._t_start = time.monotonic()
-        self._roster_cls = Roster
         self._world = topic_frame(namespace, "frame")
         self.roster_version = 0
         self._waiting_report = 0.0
@@ -146,10 +137,25 @@ class ClockNode(Node):
         self._next_beat = self._beat_every - 1
         self._beat_wall = time.monotonic()
         self._compute: dict[str, list[float]] = {}
+        self._wire()
+        from rclpy.task import Future
+        self.finished_future = Future()
+        self._timer = None
+        self._set_timer()
+        self._publish_roster(0)
+
+    def _wire(self):
+        """Frames, /clock, the roster, events and diagnostics out; Done, checkpoints (policy
+        hold) and the trim (the trim gate) in; the control and join services."""
+        from fspk_msgs.msg import Checkpoint, Done, Event, Frame, TrimValues
+        from fspk_msgs.msg import Roster as RosterMsg
+        from fspk_msgs.srv import ClockControl, JoinRoster
+        namespace, config = self.ns, self.cfg
+        self._roster_cls = RosterMsg
         self._event_cls = Event
         self.event_pub = self.create_publisher(Event, full(namespace, "events"), ros.EVENT_QOS)
         self.frame_pub = self.create_publisher(Frame, full(namespace, "frame"), ros.PROTOCOL_QOS)
-        self.roster_pub = self.create_publisher(Roster, full(namespace, "roster"),
+        self.roster_pub = self.create_publisher(RosterMsg, full(namespace, "roster"),
                                                 ros.LATCHED_QOS)
         self.clock_pub = self.create_publisher(Clock, clock_topic(namespace), ros.VOLATILE_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, "/diagnostics", ros.VOLATILE_QOS)
@@ -165,11 +171,6 @@ class ClockNode(Node):
                                      self._on_trim, ros.DATA_QOS)
         self.create_service(ClockControl, full(namespace, "clock/control"), self._on_control)
         self.create_service(JoinRoster, full(namespace, "clock/join"), self._on_join)
-        from rclpy.task import Future
-        self.finished_future = Future()
-        self._timer = None
-        self._set_timer()
-        self._publish_roster(0)
 
     def _set_timer(self):
         """Pacing needs a fine tick; free-running only deadline checks."""
@@ -183,34 +184,23 @@ class ClockNode(Node):
             return
         msg = self._done_codec.values(raw)
         name = msg["participant"]
-        if name not in self.roster:
+        roster = self.roster
+        if name not in roster:
             return
         if msg["error"]:
             self._finish(False, msg["error"], name)
             return
         k = msg["frame"]
-        if msg["end"] and self.end_frame is None:
-            # The flight ends with frame k. Frames up to k + window may be in flight already
-            # (none later), so the run always completes exactly those: the same frames in
-            # every layout and on every machine.
-            self.end_frame = k + self.cfg.window
+        if msg["end"] and self.sched.end_flight(k):
             self.result.crash, self._end_culprit = msg["end"], name
         # Only the slowest participant's Done can complete a frame: the others' need no poll
         # (the clock's timer polls for deadlines anyway).
-        slowest = self.done_upto[name] == min(self.done_upto.values())
-        if k == READY:
-            self.ready.add(name)
-        elif k > self.done_upto[name]:          # (a restarted participant redoes frames)
-            done = self._done_sets[name]
-            done.add(k)
-            while self.done_upto[name] + 1 in done:
-                done.discard(self.done_upto[name] + 1)
-                self.done_upto[name] += 1
+        slowest = roster.slowest(name)
+        if roster.done(name, k):
             self._compute.setdefault(name, []).append(msg["compute_s"])
             if msg["overflows"]:
                 self.result.overflows[name] = (self.result.overflows.get(name, 0)
                                                + msg["overflows"])
-            self._prune_checkpoints(name)
         if slowest or k == READY or msg["end"]:
             self.poll()
 
@@ -218,20 +208,7 @@ class ClockNode(Node):
         name = msg.participant
         if not self.runs.mine(msg.run, full(self.ns, "checkpoint"), name):
             return
-        if name in self.checkpoints:
-            self.checkpoints[name][int(msg.frame)] = bytes(msg.state)
-            self._prune_checkpoints(name)
-
-    def _base_checkpoint(self, name: str):
-        """The frame of the newest checkpoint of a completed frame of `name`, or None."""
-        upto = self.done_upto[name]
-        return max((f for f in self.checkpoints[name] if f <= upto), default=None)
-
-    def _prune_checkpoints(self, name: str):
-        base = self._base_checkpoint(name)
-        if base is not None:
-            for f in [f for f in self.checkpoints[name] if f < base]:
-                del self.checkpoints[name][f]
+        self.roster.checkpoint(name, int(msg.frame), bytes(msg.state))
 
 
     @property
@@ -257,23 +234,22 @@ class ClockNode(Node):
     def _on_trim(self, msg):
         if not self.runs.mine(msg.run, full(self.ns, "airframe/trim")):
             return
-        self.trim[int(msg.frame)] = bool(msg.converged)
+        self.sched.trim(int(msg.frame), msg.converged)
         self.poll()
 
     def _on_control(self, req, resp):
         c = type(req)
         resp.ok, resp.message, resp.frame = True, "", self.next_k
         if req.command == c.START:
-            self.force_run, self.hold = True, False
+            self.sched.start()
         elif req.command == c.HOLD:
-            self.hold = True
+            self.sched.pause()
         elif req.command == c.RESUME:
-            self.hold, self.step_left = False, None
+            self.sched.resume()
         elif req.command == c.STEP:
-            self.hold, self.step_left = False, int(req.steps)
+            self.sched.step(req.steps)
         elif req.command == c.RESET:
-            self.mode, self.force_run, self.hold = MODE_INIT, False, False
-            self._init_from = self.next_k
+            self.sched.reset(self.next_k)
         elif req.command == c.PACING:
             if req.rate < 0:
                 resp.ok, resp.message = False, f"rate must be >= 0, got {req.rate}"
@@ -282,7 +258,7 @@ class ClockNode(Node):
                 self._pace0 = None
                 self._set_timer()
         elif req.command == c.STOP:
-            self.stop_requested = True
+            self.sched.stop()
         else:
             resp.ok, resp.message = False, f"unknown command {req.command}"
         resp.message = resp.message or f"ok at frame {self.next_k}"
@@ -299,18 +275,13 @@ class ClockNode(Node):
         if req.rejoin:
             self._rejoin(name, resp)
         elif req.join:
-            refused = self._join_refusal(name, list(req.provides))
+            refused = self.roster.join_refusal(name, list(req.provides), self.finished)
             if refused:
                 resp.ok, resp.message = False, refused
                 self._announce_join("join_refused", name, refused, DiagnosticStatus.ERROR)
                 return resp
             first = self.next_k
-            self.roster[name] = list(req.provides)
-            self.joined_at[name] = first
-            self.done_upto[name] = first - 1
-            self._done_sets[name] = set()
-            self.checkpoints[name] = {}
-            self.ready.add(name)
+            self.roster.join(name, list(req.provides), first)
             self._publish_roster(first)
             resp.ok, resp.message, resp.frame = True, f"{name} joins at frame {first}", first
             late = "" if name in self.cfg.expected else " (not expected: late joins allowed)"
@@ -320,39 +291,13 @@ class ClockNode(Node):
             if name not in self.roster:
                 resp.ok, resp.message = False, f"{name!r} is not on the roster"
                 return resp
-            for table in (self.roster, self.joined_at, self.done_upto, self._done_sets,
-                          self.checkpoints):
-                table.pop(name, None)
-            self.ready.discard(name)
+            self.roster.leave(name)
             self._publish_roster(self.next_k)
             resp.ok, resp.message, resp.frame = True, f"{name} left at frame {self.next_k}", \
                 self.next_k
             self._announce_join("leave", name, resp.message, DiagnosticStatus.OK)
         self.poll()
         return resp
-
-    def _join_refusal(self, name: str, provides: list[str]) -> str:
-        """Why a join is refused ("" if it is not): names participant and topic."""
-        if not valid_participant(name):
-            return f"participant name {name!r}: letters, digits and _ only"
-        if name in self.roster:
-            return f"{name!r} is already on the roster (participant names are unique)"
-        if self.finished:
-            return "the run has ended"
-        if name not in self.cfg.expected and not self.cfg.allow_join:
-            return (f"{name!r} is not expected by this run (fspk run --expect {name}, a "
-                    f"scenario's external:, or --allow-late-join)")
-        for topic in provides:
-            if not topic or topic.startswith("/") or " " in topic:
-                return f"{name!r} provides {topic!r}: a topic name relative to the namespace"
-            owner = next((n for n, p in self.roster.items() if topic in p), None)
-            if owner is not None:
-                return f"{name!r} provides {topic!r}, which {owner!r} already provides"
-        declared = self.cfg.expected.get(name)
-        if declared is not None and sorted(declared) != sorted(provides):
-            return (f"{name!r} provides {sorted(provides)}, but the run expects it to provide "
-                    f"{sorted(declared)}")
-        return ""
 
     def _announce_join(self, kind: str, name: str, text: str, level, **detail):
         """A join, a refused join or a leave: on `events` (so the bag has it) and
@@ -376,18 +321,16 @@ class ClockNode(Node):
         completed frame (redoing, identically, any frame after it), or at its first frame."""
         if self.cfg.policy != "hold":
             resp.ok, resp.message = False, "rejoin needs policy hold"
-        elif name not in self.roster:
-            resp.ok, resp.message = False, f"{name!r} is not on the roster"
         else:
-            base = self._base_checkpoint(name)
-            if base is None and self.done_upto[name] >= self.joined_at[name]:
-                resp.ok, resp.message = False, f"no checkpoint of {name!r} to resume from"
+            try:
+                first, state = self.roster.rejoin(name)
+            except ValueError as e:
+                resp.ok, resp.message = False, str(e)
             else:
-                first = self.joined_at[name] if base is None else base + 1
                 resp.ok, resp.frame = True, first
                 resp.message = f"{name} rejoins at frame {first}"
-                if base is not None:
-                    resp.checkpoint = array.array("B", self.checkpoints[name][base])
+                if state is not None:
+                    resp.checkpoint = array.array("B", state)
                 self._diagnose(DiagnosticStatus.OK, resp.message, [name])
         if not resp.ok:
             self.get_logger().error(f"rejoin of {name!r} refused: {resp.message}")
@@ -404,22 +347,22 @@ class ClockNode(Node):
                 break
             if self.next_k == 0 and not (self.may_start() and self._expected_joined()):
                 break
-            if self.ready != set(self.roster):
+            if not self.roster.all_ready():
                 if time.monotonic() - self._t_start > self.cfg.start_timeout_s:
-                    missing = sorted(set(self.roster) - self.ready)
+                    missing = self.roster.not_ready()
                     self._finish(False, f"not ready after {self.cfg.start_timeout_s:.0f} s: "
                                         f"{', '.join(missing)}", missing[0])
                 break
             if self._wall0 is None:
                 self._wall0 = time.monotonic()
-            completed = min(self.done_upto.values())
+            completed = self.roster.completed()
             self.result.frames = completed + 1
             if completed >= self._next_beat:
                 self._heartbeat(completed)
-            if self.end_frame is not None and completed >= self.end_frame:
+            if self.sched.crashed(completed):
                 self._finish(False, self.result.crash, self._end_culprit)
                 break
-            if self._end_reached(completed):
+            if self.sched.complete(completed, self.next_k):
                 self._finish(True, "completed")
                 break
             if self.next_k - completed > self.cfg.window:
@@ -429,8 +372,11 @@ class ClockNode(Node):
             if due is not None and now < due:
                 wait = due - now
                 break
-            mode = self._mode_for(self.next_k)
+            mode = self.sched.mode_for(self.next_k)
+            self.result.first_run_frame = self.sched.first_run_frame
             if mode is None:
+                if self.sched.failure:
+                    self._finish(False, self.sched.failure, "airframe")
                 break
             if due is not None:
                 late = now - due
@@ -444,10 +390,10 @@ class ClockNode(Node):
 
     def _end_interrupted(self):
         """After a signal: finish once every frame ticked is done, or 1 s after the signal."""
-        completed = min(self.done_upto.values()) if self.done_upto else -1
+        completed = self.roster.completed()
         self.result.frames = completed + 1
         waited = time.monotonic() - self._interrupt_wall
-        if completed >= self.next_k - 1 or waited > 1.0 or self.ready != set(self.roster):
+        if completed >= self.next_k - 1 or waited > 1.0 or not self.roster.all_ready():
             name = {2: "SIGINT", 15: "SIGTERM"}.get(self.interrupted, f"signal {self.interrupted}")
             # the boundary it stopped at: frame k = completed + 1 (frames 0..k-1 flown) and its
             # time t_k, the one that frame would have had
@@ -459,7 +405,7 @@ class ClockNode(Node):
     def _expected_joined(self) -> bool:
         """Before frame 0: have all expected participants joined? Says whom it waits for
         every few seconds, and ends the run naming who never came."""
-        missing = sorted(set(self.cfg.expected) - set(self.roster))
+        missing = self.roster.missing_expected()
         if not missing:
             return True
         waited = time.monotonic() - self._t_start
@@ -475,13 +421,8 @@ class ClockNode(Node):
             self._diagnose(DiagnosticStatus.WARN, text, missing)
         return False
 
-    def _end_reached(self, completed: int) -> bool:
-        if self.stop_requested and completed == self.next_k - 1:
-            return True
-        return self._final_k is not None and completed >= self._final_k
-
     def _due(self, k: int):
-        rate = self.cfg.rate if not self.hold else max(self.cfg.rate, 1.0)
+        rate = self.cfg.rate if not self.sched.hold else max(self.cfg.rate, 1.0)
         if rate <= 0:
             self._pace0 = None
             return None
@@ -489,47 +430,6 @@ class ClockNode(Node):
             self._pace0 = (k, time.monotonic())
         k0, w0 = self._pace0
         return w0 + (k - k0) * self.cfg.dt / rate
-
-    def _mode_for(self, k: int):
-        """The mode of frame k, or None if it cannot be decided yet."""
-        cfg = self.cfg
-        if self._final_k is not None:      # run_frames RUN frames ticked (HOLD ones not counted)
-            return None
-        if self.stop_requested or (self.end_frame is not None and k > self.end_frame):
-            return None
-        if self.mode == MODE_INIT:
-            start = getattr(self, "_init_from", 0)
-            if self.force_run:
-                self.mode = MODE_RUN
-            elif k - start < cfg.init_frames:
-                return MODE_INIT
-            elif not cfg.trim_gate:
-                self.mode = MODE_RUN
-            else:
-                j = k - MODE_LOOKBACK
-                if j not in self.trim:
-                    return None
-                if self.trim[j]:
-                    self.mode = MODE_RUN
-                elif k - start >= cfg.max_init_frames:
-                    self._finish(False, f"trim did not converge in {cfg.max_init_frames} "
-                                        f"INIT frames", "airframe")
-                    return None
-                else:
-                    return MODE_INIT
-            if self.mode == MODE_RUN and self.result.first_run_frame is None:
-                self.result.first_run_frame = k
-                if cfg.run_frames == 0:        # INIT only (a component test of the trim)
-                    self._final_k = k - 1
-                    return None
-        if self.hold:
-            return MODE_HOLD
-        if self.step_left is not None:
-            if self.step_left <= 0:
-                self.hold, self.step_left = True, None
-                return MODE_HOLD
-            self.step_left -= 1
-        return MODE_RUN
 
     def _publish_frame(self, k: int, mode: int):
         # Simulated time advances by dt with every frame but a HOLD one: paused, the graph
@@ -539,17 +439,14 @@ class ClockNode(Node):
         else:
             t_ns, self._next_t_ns = self._next_t_ns, self._next_t_ns + self.dt_ns
         self._last_t_ns = t_ns
+        run_frame = self.sched.ticked(k, mode)
+        self.result.run_frames = self.sched.run_frame
         c = self._frame_codec
         raw = c.encode(c.plain(k, t_ns, {"t": t_ns * 1e-9, "dt": self.cfg.dt, "mode": mode,
                                          "fixed_point": self.cfg.fixed_point,
-                                         "run_frame": self.run_frame if mode == MODE_RUN else 0,
+                                         "run_frame": run_frame,
                                          "roster_version": self.roster_version},
                                self._world, self.run_id))
-        if mode == MODE_RUN:
-            self.run_frame += 1
-            self.result.run_frames = self.run_frame
-            if self.cfg.run_frames is not None and self.run_frame >= self.cfg.run_frames:
-                self._final_k = k
         self.published_at[k] = time.monotonic()
         self.published_at.pop(k - 64, None)
         self._t_ns_of[k] = t_ns
@@ -566,22 +463,22 @@ class ClockNode(Node):
         self._stamp(msg.header)
         msg.version, msg.end, msg.reason = self.roster_version, bool(end), end
         msg.frame, msg.run = first_frame, self.run_id
-        msg.participants = list(self.roster)
-        msg.provides = [",".join(p) for p in self.roster.values()]
+        msg.participants = list(self.roster.provides)
+        msg.provides = [",".join(p) for p in self.roster.provides.values()]
         msg.checkpoint = self.cfg.policy == "hold"
         self.roster_pub.publish(msg)
 
     def _check_deadline(self):
-        if self.finished or not self.roster or self.ready != set(self.roster):
+        if self.finished or not self.roster.provides or not self.roster.all_ready():
             return
-        oldest = min(self.done_upto.values()) + 1
+        oldest = self.roster.completed() + 1
         sent = self.published_at.get(oldest)
         if sent is None:
             return
         now = time.monotonic()
         if now - sent <= self.cfg.deadline_s:
             return
-        late = sorted(n for n, d in self.done_upto.items() if d < oldest)
+        late = self.roster.late(oldest)
         # The culprits are the late ones not themselves waiting for a late producer.
         culprits = [n for n in late if not (self.cfg.depends.get(n, set()) & set(late))]
         waiting = [n for n in late if n not in culprits]
@@ -608,11 +505,11 @@ class ClockNode(Node):
         self._beat_wall, self._next_beat = now, completed + self._beat_every
         arr = DiagnosticArray()
         self._stamp(arr.header)
-        for name in self.roster:
+        for name in self.roster.provides:
             times = self._compute.pop(name, []) or [0.0]
             st = DiagnosticStatus(level=DiagnosticStatus.OK, name=scoped(self.ns, name),
                                   message="ok", hardware_id="fspk")
-            st.values = [KeyValue(key="frame", value=str(self.done_upto[name])),
+            st.values = [KeyValue(key="frame", value=str(self.roster.done_upto[name])),
                          KeyValue(key="frames_per_s", value=f"{rate:.1f}"),
                          KeyValue(key="compute_ms_mean",
                                   value=f"{1e3 * sum(times) / len(times):.3f}"),
@@ -628,7 +525,7 @@ class ClockNode(Node):
                               hardware_id="fspk")
         st.values = [KeyValue(key="late", value=",".join(names)),
                      KeyValue(key="frame", value=str(self.next_k)),
-                     KeyValue(key="mode", value=MODE_NAMES.get(self.mode, "?"))]
+                     KeyValue(key="mode", value=MODE_NAMES.get(self.sched.mode, "?"))]
         arr.status = [st]
         self.diag_pub.publish(arr)
 

@@ -12,7 +12,8 @@ import numpy as np
 from fspk_core.contract.model import FrameInfo, SectionModel, drain
 from fspk_core.runtime.msgdefs import fields
 from fspk_core.contract.protocol import MODE_HOLD, MODE_INIT, MODE_RUN, check_acyclic
-from fspk_core.runtime.topics import TOPICS
+from fspk_core.contract.schedule import CommandSchedule
+from fspk_core.contract.topics import TOPICS
 
 
 @lru_cache(maxsize=None)
@@ -87,8 +88,7 @@ class CoreLoop:
         self.last: dict[str, dict] = {}
         self.k = 0
         self.run_frame = 0
-        self.scheduled: dict[int, list[tuple[str, str, dict]]] = {}
-        self.run_scheduled: dict[int, list[tuple[str, str, dict]]] = {}
+        self.commands = CommandSchedule()      # entries (section, kind, args)
         self.events: list[tuple[int, str, str, dict]] = []   # (frame, section, kind, args)
         # member -> (frame, "section topic.field") of its first non-finite output
         self.non_finite: dict[int, tuple[int, str]] = {}
@@ -96,18 +96,14 @@ class CoreLoop:
     def schedule(self, frame: int, section: str, kind: str, args: dict, run: bool = False):
         """A command for `section` at frame `frame` (run=True: at that RUN frame)."""
         self.by_name[section].check_command(kind, args)
-        table = self.run_scheduled if run else self.scheduled
-        table.setdefault(frame, []).append((section, kind, args))
+        (self.commands.at_run_frame if run else self.commands.at)(frame, (section, kind, args))
 
     def frame(self, mode: int = MODE_RUN) -> int:
         """Compute frame k for every model; returns k."""
         k = self.k
         info = FrameInfo(k=k, t=k * self.dt, dt=self.dt, mode=mode,
                          run_frame=self.run_frame if mode == MODE_RUN else 0)
-        due = list(self.scheduled.pop(k, ()))
-        if mode == MODE_RUN:
-            due += self.run_scheduled.pop(self.run_frame, [])
-        for section, kind, args in due:
+        for section, kind, args in self.commands.due(info):
             self.by_name[section].apply_command(kind, args)
         for m in self.models:
             if mode == MODE_HOLD and m.name in self.last:
@@ -122,7 +118,7 @@ class CoreLoop:
                         inputs[inp.name] = self.history[inp.topic][stamp]
                 outputs = m.step(info, inputs)
                 self.last[m.name] = outputs
-                self.events += [(k, m.name, kind, args) for kind, args in drain(m, "events")]
+                self.events += [(k, m.name, kind, args) for kind, args in drain(m.events)]
             for topic, values in outputs.items():
                 stamp = k - 1 if topic in m.lagged_outputs else k
                 values = normalize(topic, values, self.n)

@@ -15,7 +15,8 @@ from fspk_core.runtime import node_server, ros
 from fspk_core.runtime.clock import ClockConfig, ClockNode, RunResult
 from fspk_core.runtime.presence import PresenceNode
 from fspk_core.contract.protocol import ParticipantSpec, check_acyclic, same_frame_producers
-from fspk_core.runtime.registry import child_pythonpath, factory, participant_spec
+from fspk_core.assembly.plugins import child_pythonpath
+from fspk_core.runtime.registry import factory, participant_spec
 
 
 @dataclass
@@ -180,7 +181,7 @@ class Launcher:
             code = proc.exitcode
             if code is None or self.clock.finished:
                 continue
-            done = self.clock.done_upto.get(name, -1)
+            done = self.clock.roster.done_upto.get(name, -1)
             text = (f"{name}: process exited with status {code} at frame {done + 1} (its last "
                     f"completed: {done})")
             count = self.clock.result.restarts.get(name, 0)

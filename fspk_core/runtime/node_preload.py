@@ -9,7 +9,8 @@ import rclpy.experimental  # noqa: F401
 import rclpy.node  # noqa: F401
 
 from fspk_core.runtime import node_main  # noqa: F401
-from fspk_core.runtime.registry import PLUGINS, SECTION_KINDS
+from fspk_core.assembly.plugins import PLUGINS
+from fspk_core.runtime.registry import SECTION_KINDS
 
 for _module in (*SECTION_KINDS.values(), *(p.split(":")[0] for p in PLUGINS.values())):
     importlib.import_module(_module)

@@ -9,7 +9,7 @@ from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import done, frame_of, with_run
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
-from fspk_core.runtime.topics import TOPICS, full, topic_frame
+from fspk_core.contract.topics import TOPICS, full, topic_frame
 
 
 def player_spec(participant: str, outputs, lagged_outputs=()) -> ParticipantSpec:

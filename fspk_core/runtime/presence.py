@@ -19,7 +19,7 @@ from fspk_core.contract.presence import (BEACON_PERIOD_S, CLAIMING, LISTEN_S,
                                          refusal, rival)
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import CodecError, run_of
-from fspk_core.runtime.topics import full, scoped
+from fspk_core.contract.topics import full, scoped
 
 BEACON_TOPIC = "clock/beacon"
 

@@ -17,7 +17,7 @@ import numpy as np
 from fspk_core.contract.model import SectionModel
 from fspk_core.runtime.msgdefs import fields
 from fspk_core.contract.protocol import InputSpec, ParticipantSpec
-from fspk_core.runtime.topics import TOPICS
+from fspk_core.contract.topics import TOPICS
 
 
 def _first_float(topic: str) -> str | None:

@@ -10,7 +10,7 @@ from rclpy.clock import ClockType
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy)
 from rclpy.time import Time
 
-from fspk_core.runtime.topics import PROFILES, clock_topic
+from fspk_core.contract.topics import PROFILES, clock_topic
 
 def _profile(name: str) -> QoSProfile:
     depth, durability = PROFILES[name]

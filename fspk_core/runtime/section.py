@@ -25,8 +25,9 @@ from fspk_core.runtime.presence import RunFilter
 from fspk_core.numerics.fixed_point import FieldQuantizer
 from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, drain,
                                       non_finite)
-from fspk_core.contract.protocol import MAX_WINDOW, MODE_RUN, READY, InputGate, InputSpec
-from fspk_core.runtime.topics import TOPICS, full, scoped, topic_frame
+from fspk_core.contract.protocol import MAX_WINDOW, READY, InputGate, InputSpec
+from fspk_core.contract.schedule import CommandSchedule
+from fspk_core.contract.topics import TOPICS, full, scoped, topic_frame
 
 FRAME_INPUT = InputSpec("frame", "frame", 0)
 # how far ahead a service request may schedule its command (5.5 h at 50 Hz)
@@ -35,11 +36,14 @@ MAX_FRAMES_AHEAD = 1_000_000
 
 class SectionNode(Node):
     """Runs `model` in the lockstep frame. `build(constants)` makes the model once the
-    aircraft constants have arrived (None: `model` is given and needs no constants)."""
+    aircraft constants have arrived (None: `model` is given and needs no constants).
+    `options`: declared as its ROS parameters once the model exists; with `tunable`, those
+    the model says may change (SectionModel.tunable_options) are writable."""
 
     def __init__(self, model_cls: type[SectionModel], *, namespace: str = "/fspk",
                  build=None, model: SectionModel | None = None, participant: str | None = None,
-                 context=None, run_events=(), finite_outputs: bool = True):
+                 context=None, run_events=(), finite_outputs: bool = True,
+                 options: dict | None = None, tunable: bool = False):
         self.participant = participant or model_cls.name
         # every section's outputs are checked finite; the test kit's scripted neighbours
         # publish what they are told, bad values included (they inject faults)
@@ -64,18 +68,34 @@ class SectionNode(Node):
         self.checkpointing = False
         self.rejected = 0
         self._tunable: set[str] = set()     # options a running graph may change
+        self._options = (options, tunable)
         self.error: str | None = None
-        self._scheduled: dict[int, list[tuple[str, dict]]] = {}
-        self._run_scheduled: dict[int, list[tuple[str, dict]]] = {}
-        for run_frame, kind, args in run_events:      # scenario events, by RUN frame
-            self._run_scheduled.setdefault(int(run_frame), []).append((kind, args))
+        # commands by frame (services, parameters, replay) and the scenario's by RUN frame
+        self.commands = CommandSchedule(run_events)
         self._last_outputs: dict | None = None
         self._last_valid: dict[str, dict] = {}
         # policy hold: the encoded outputs of the last frames, in the checkpoint, sent again
         # after a restart for a consumer whose producer died before it read them
         self._recent: dict[int, list[tuple[str, bytes]]] = {}
-        # Raw in and out: fspk_core.runtime.cdr reads and writes the bytes (rclpy's message objects
-        # cost more than a model at N = 1).
+        self._world = topic_frame(namespace, "events")
+        self._ticks = Ticks()
+        self._t_ns = 0                # simulated time of the frame last computed
+        self.joining = False
+        self.join_command = ""        # how this participant is started (a join tells the clock)
+        self.rejoining = False
+        self.computed: list[int] = []
+        self._wire_data()
+        self._wire_protocol()
+        self._ready_timer = ros.wall_timer(self, 0.02, self._announce)
+        self._last_progress = time.monotonic()
+        ros.wall_timer(self, 0.5, self._report_waiting)
+        if self.model is not None:
+            self._declare_options()
+
+    def _wire_data(self):
+        """The model's inputs and outputs, raw: fspk_core.runtime.cdr reads and writes the
+        bytes (rclpy's message objects cost more than a model at N = 1)."""
+        namespace, model_cls = self.ns, self.model_cls
         self._codec = {}
         for inp in self.inputs:
             self._codec[inp.topic] = codec(TOPICS[inp.topic])
@@ -86,14 +106,16 @@ class SectionNode(Node):
         self._pub, self._quant = {}, {}
         self._frame_ids = {t: topic_frame(namespace, t) for t in (*model_cls.outputs,
                                                                    *model_cls.lagged_outputs)}
-        self._world = topic_frame(namespace, "events")
-        self._ticks = Ticks()
-        self._t_ns = 0                # simulated time of the frame last computed
         for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
             cls = ros.msg_class(TOPICS[topic])
             self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
             self._codec[topic] = codec(TOPICS[topic])
             self._quant[topic] = FieldQuantizer(topic)
+
+    def _wire_protocol(self):
+        """Done, checkpoints, events and diagnostics out; the roster and the constants in;
+        the model's services; the clock's join service."""
+        namespace = self.ns
         from fspk_msgs.msg import AircraftConstants, Checkpoint, Done, Event, Roster
         self._done_pub = self.create_publisher(Done, full(namespace, "done"), ros.PROTOCOL_QOS)
         self._ckpt_pub = self.create_publisher(Checkpoint, full(namespace, "checkpoint"),
@@ -107,19 +129,12 @@ class SectionNode(Node):
         if self.model is None:
             self.create_subscription(AircraftConstants, full(namespace, "constants"),
                                      self._on_constants, ros.LATCHED_QOS)
-        for svc in getattr(model_cls, "services", ()):
+        for svc in self.model_cls.services:
             self.create_service(ros.msg_class(svc.srv_type), full(namespace, svc.name),
                                 lambda req, resp, s=svc: self._on_service(s, req, resp))
-        self.joining = False
-        self.join_command = ""        # how this participant is started (a join tells the clock)
-        self.rejoining = False
-        self.computed: list[int] = []
         from fspk_msgs.srv import JoinRoster
         self._join_client = self.create_client(JoinRoster, full(namespace, "clock/join"))
         self._join_cls = JoinRoster
-        self._ready_timer = ros.wall_timer(self, 0.02, self._announce)
-        self._last_progress = time.monotonic()
-        ros.wall_timer(self, 0.5, self._report_waiting)
 
     # ---- start-up -------------------------------------------------------------------
     def _on_constants(self, msg):
@@ -135,6 +150,14 @@ class SectionNode(Node):
             self.error = f"{self.participant}: cannot build the model: {e}"
             self.get_logger().error(self.error)
             self._send_done(READY)
+            return
+        self._declare_options()
+
+    def _declare_options(self):
+        options, tunable = self._options
+        if options is not None:
+            self.declare_options(options, self.model.tunable_options(options) if tunable
+                                 else ())
 
     def _on_roster(self, msg):
         if (msg.end and self.runs.run is None) or not self.runs.adopt(msg.run):
@@ -217,8 +240,8 @@ class SectionNode(Node):
     def _checkpoint(self, k: int):
         msg = self._ckpt_cls()
         msg.frame, msg.participant, msg.run = k, self.participant, self.runs.run
-        state = {"model": self.model.snapshot(), "scheduled": self._scheduled,
-                 "run_scheduled": self._run_scheduled, "last_outputs": self._last_outputs,
+        state = {"model": self.model.snapshot(), "commands": self.commands,
+                 "last_outputs": self._last_outputs,
                  "last_valid": self._last_valid, "recent": self._recent}
         msg.state = array.array("B", pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
         self._ckpt_pub.publish(msg)
@@ -226,7 +249,7 @@ class SectionNode(Node):
     def _restore(self, blob: bytes):
         state = pickle.loads(blob)
         self.model.restore(state["model"])
-        self._scheduled, self._run_scheduled = state["scheduled"], state["run_scheduled"]
+        self.commands = state["commands"]
         self._last_outputs, self._last_valid = state["last_outputs"], state["last_valid"]
         self._recent = state["recent"]
 
@@ -298,10 +321,7 @@ class SectionNode(Node):
         ros.set_sim_time(self, t_ns)
         overflows, encoded, end = 0, [], ""
         try:
-            due = list(self._scheduled.pop(k, ()))
-            if frame.mode == MODE_RUN:
-                due += self._run_scheduled.pop(frame.run_frame, [])
-            for kind, args in due:
+            for kind, args in self.commands.due(frame):
                 if kind == "parameter":          # a tunable option (declare_options)
                     for name, value in args.items():
                         self.model.set_option(name, value)
@@ -315,9 +335,9 @@ class SectionNode(Node):
                           for inp in self.model_cls.inputs}
                 outputs = self.model.step(frame, inputs)
                 self._last_outputs = outputs
-            for topic, field, value, reason in drain(self.model, "warnings"):
+            for topic, field, value, reason in drain(self.model.warnings):
                 self._reject(topic, field, f"{value!r}: {reason}", k)
-            for kind, args in drain(self.model, "events"):
+            for kind, args in drain(self.model.events):
                 self._event(k, kind, args)
                 if kind == "crash" and not end:
                     end = f"crash: {args['what']} (frame {k}, {self.participant})"
@@ -462,7 +482,7 @@ class SectionNode(Node):
         return resp
 
     def schedule(self, frame: int, kind: str, args: dict):
-        self._scheduled.setdefault(frame, []).append((kind, args))
+        self.commands.at(frame, (kind, args))
 
     def _event(self, k: int, kind: str, args: dict):
         ev = self._event_cls()
@@ -499,23 +519,33 @@ def _plain(v):
     return v
 
 
-def section_kind(model_cls: type[SectionModel], builder):
-    """(make_node, participant_spec) of a section whose model is built from the aircraft
-    constants: builder(constants, options) -> model."""
-    from fspk_core.data.aircraft import Constants
+def model_node(kind: str):
+    """(make_node, participant_spec) of a section or plug-in kind: its model built by the
+    assembly (fspk_core.assembly) from the aircraft constants once they arrive (at once, a
+    plug-in that takes none), its options the node's ROS parameters; a plug-in's options that
+    it keeps as attributes may change during a run."""
+    from fspk_core.assembly.sections import (IMPLEMENTATIONS, build, declared_options,
+                                             model_class, needs_constants)
     from fspk_core.contract.protocol import ParticipantSpec
+    from fspk_core.data.aircraft import Constants
+    model_cls = model_class(kind)
 
     def make_node(namespace, participant, options, context):
-        def build(msg):
-            c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
-            return builder(c, options)
-        node = SectionNode(model_cls, namespace=namespace, build=build,
-                           participant=participant, context=context,
-                           run_events=options.get("events", ()))
-        for frame, kind, args in options.get("frame_events", ()):   # replayed commands
-            node.schedule(int(frame), kind, args)
-        node.declare_options({k: v for k, v in options.items()
-                              if k not in ("events", "frame_events")})
+        options = dict(options)
+        run_events = options.pop("events", ())            # the scenario's, by RUN frame
+        replayed = options.pop("frame_events", ())        # fspk replay's, by frame
+        made = dict(model=None, build=None)
+        if needs_constants(kind):
+            made["build"] = lambda msg: build(kind, Constants.from_lists(
+                msg.aircraft, msg.source, msg.names, msg.values), options)
+        else:
+            made["model"] = build(kind, None, options)
+        node = SectionNode(model_cls, namespace=namespace, participant=participant,
+                           context=context, run_events=run_events,
+                           options=declared_options(kind, options),
+                           tunable=kind not in IMPLEMENTATIONS, **made)
+        for frame, cmd, args in replayed:
+            node.schedule(int(frame), cmd, args)
         return node
 
     def participant_spec(participant, options):

@@ -33,7 +33,7 @@ from fspk_core.contract.model import SectionModel
 from fspk_core.runtime.msgdefs import default_values
 from fspk_core.contract.protocol import InputSpec
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
-from fspk_core.runtime.topics import TOPICS, full
+from fspk_core.contract.topics import TOPICS, full
 
 
 @dataclass
