@@ -16,6 +16,7 @@ class WingLeveler(SectionModel):
     name = "wing_leveler"
     inputs = (InputSpec("state", "airframe/state", 0),)   # lag 0: the state of frame k
     outputs = ("autopilot/scas",)
+    state_attrs = ("k_phi", "k_p")    # what a restart resumes from: the gains a run may change
 
     def __init__(self, n=1, k_phi=6.0, k_p=3.0):
         self.n, self.k_phi, self.k_p = n, k_phi, k_p

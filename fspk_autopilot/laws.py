@@ -19,6 +19,27 @@ ZERO = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator"
         "rudder")
 
 
+# The DCS's fixed shapes: the authority of its outputs and integrators, the beam's fade, the
+# flare's entry, the approach's attitude terms, the roll-out's gains (docs/autopilot.md has
+# how they were chosen). Not options: they bound the loops rather than tune them.
+LIMITS = dict(
+    throttle_pct=(-60.0, 40.0),           # about the trim's throttle
+    throttle_stop_pct=39.0,               # at the stop: the speed gives way, the DLC stows
+    i_gamma_pct=40.0, i_theta_deg=10.0, i_y_m_s=200.0, i_phi_deg=60.0, i_beta_deg=20.0,
+    elevator_deg=(-25.0, 15.0),           # DE:MIN -25
+    wheel_deg=90.0, rudder_deg=25.0,
+    fade_top_m=30.0,                      # the beam fades out from here to the flare height
+    flare_entry_margin_m=2.0, flare_entry_max_m=20.0,
+    beam_correction_deg=3.0, beam_speed_floor_m_s=20.0,
+    aim_path_min_deg=4.0, aim_above_beam_deg=0.5,
+    speed_give_kt=8.0, speed_term_deg=(-2.0, 4.0), path_term_deg=(-2.0, 3.0),
+    flare_sink_term_deg=4.0,
+    bank_floor_deg=5.0, bank_height_m=(10.0, 60.0),    # bank_max * (h + 10) / 60 near the ground
+    derotation_floor_deg=-1.0,
+    rollout_k_bank=4.0, rollout_k_psi=3.0, rollout_k_y=0.2, rollout_k_y_dot=1.0)
+L = LIMITS
+
+
 def _zero(n):
     return {k: np.zeros(n) for k in ZERO}
 
@@ -132,7 +153,7 @@ class DcsModel(SectionModel):
         e_gamma = (gamma_cmd - inputs["instruments"]["gamma"]) / DEG
         asym = _thrust_asymmetry(inputs["engine"])
         throttle = self._throttle(trim, inputs["engine"], e_gamma, frame.dt)
-        saturated = throttle >= 39.0
+        saturated = throttle >= L["throttle_stop_pct"]
         elevator = self._pitch(s, air, inputs["instruments"], h_wheel, fade, gamma_cmd,
                                sink_cmd, saturated, frame.dt)
         wheel = self._roll(s, air, h_wheel, asym, frame.dt)
@@ -160,12 +181,14 @@ class DcsModel(SectionModel):
         self.touched |= on_ground
         # the flare begins at a height of flare_entry_s seconds of the sink rate (at least
         # flare_height_m), and once begun it goes on
-        entry = ~self.flaring & (h_wheel < clamp(g["flare_entry_s"] * s["z_e_dot"] + 2.0,
-                                                 g["flare_height_m"], 20.0))
+        entry = ~self.flaring & (h_wheel < clamp(
+            g["flare_entry_s"] * s["z_e_dot"] + L["flare_entry_margin_m"], g["flare_height_m"],
+            L["flare_entry_max_m"]))
         self.h_flare0 = np.where(entry, h_wheel, self.h_flare0)
         self.theta_flare0 = np.where(entry, s["theta"], self.theta_flare0)
         self.flaring |= entry
-        return clamp((h_wheel - g["flare_height_m"]) / (30.0 - g["flare_height_m"]), 0.0, 1.0)
+        return clamp((h_wheel - g["flare_height_m"]) / (L["fade_top_m"] - g["flare_height_m"]),
+                     0.0, 1.0)
 
     # ---- flight path through the throttle: the beam, then an exponential flare ----------
     def _path_command(self, s, air, ins, h_wheel, fade):
@@ -176,16 +199,17 @@ class DcsModel(SectionModel):
         # the beam error as a height (the DME range times the angle), corrected in
         # beam_tau_s: the same response at 500 ft and at 100 ft
         e_h = ins["distance_nm"] * NM * np.tan(ins["gs_error_deg"] * DEG)
-        gamma_cmd = -gs - fade * clamp(e_h / (np.maximum(v, 20.0) * g["beam_tau_s"]),
-                                       -3 * DEG, 3 * DEG)
+        most = L["beam_correction_deg"] * DEG
+        gamma_cmd = -gs - fade * clamp(
+            e_h / (np.maximum(v, L["beam_speed_floor_m_s"]) * g["beam_tau_s"]), -most, most)
         # below the beam: the wheels' path to an aim point past the antenna (where the DME
         # range (9.2.2) says the antenna is), between 4 deg and the beam's angle + 0.5 deg
         range_m = ins["distance_nm"] * NM
         antenna_x = s["x_e"] + np.sqrt(np.maximum(range_m ** 2 - s["y_e"] ** 2
                                                   - s["h"] ** 2, 0.0))
         to_aim = np.maximum(antenna_x + g["aim_past_antenna_m"] - s["x_e"], 1.0)
-        gamma_aim = -clamp(np.arctan2(np.maximum(h_wheel, 0.0), to_aim), 4 * DEG,
-                           gs + 0.5 * DEG)
+        gamma_aim = -clamp(np.arctan2(np.maximum(h_wheel, 0.0), to_aim),
+                           L["aim_path_min_deg"] * DEG, gs + L["aim_above_beam_deg"] * DEG)
         gamma_cmd = fade * gamma_cmd + (1.0 - fade) * gamma_aim
         sink_cmd = np.maximum(g["flare_sink_m_s"], np.maximum(h_wheel, 0.0) / g["flare_tau_s"])
         gamma_cmd = np.where(self.flaring, np.maximum(gamma_cmd, -np.arcsin(
@@ -201,12 +225,14 @@ class DcsModel(SectionModel):
         running = np.maximum(np.asarray(eng["running"])[:, :4].sum(axis=1), 1.0)
         ff = trim["throttle_pct"] * (n_eng / np.minimum(running, n_eng) - 1.0)
         demand = ff + g["k_gamma"] * e_gamma + self.i_gamma
-        throttle = clamp(demand, -60, 40)
+        lo, hi = L["throttle_pct"]
+        throttle = clamp(demand, lo, hi)
         # anti-windup: the integral holds while the throttle is at the stop it pushes against
         # (an engine out at full power), so it does not overshoot the path once it is back
-        pushing = ((demand >= 40) & (e_gamma > 0)) | ((demand <= -60) & (e_gamma < 0))
+        pushing = ((demand >= hi) & (e_gamma > 0)) | ((demand <= lo) & (e_gamma < 0))
+        most = L["i_gamma_pct"]
         self.i_gamma = np.where(pushing, self.i_gamma, clamp(
-            self.i_gamma + g["ki_gamma"] * e_gamma * dt, -40, 40))
+            self.i_gamma + g["ki_gamma"] * e_gamma * dt, -most, most))
         return throttle
 
     # ---- pitch: the trim attitude, the speed and the path; the flare's rotation ---------
@@ -219,21 +245,26 @@ class DcsModel(SectionModel):
         touchdown pitch at 1 m, and more while the sink is above its schedule."""
         g = self.g
         v = air["tas"]
-        v_ref = np.where(saturated, np.maximum(self.v_ref - 8 * KT, v), self.v_ref)
-        speed_term = clamp(g["k_speed"] * DEG * (v - v_ref) / KT, -2 * DEG, 4 * DEG)
-        path_term = clamp(g["k_path"] * (gamma_cmd - ins["gamma"]), -2 * DEG, 3 * DEG)
+        v_ref = np.where(saturated, np.maximum(self.v_ref - L["speed_give_kt"] * KT, v),
+                         self.v_ref)
+        lo, hi = L["speed_term_deg"]
+        speed_term = clamp(g["k_speed"] * DEG * (v - v_ref) / KT, lo * DEG, hi * DEG)
+        lo, hi = L["path_term_deg"]
+        path_term = clamp(g["k_path"] * (gamma_cmd - ins["gamma"]), lo * DEG, hi * DEG)
         theta_approach = self.theta_ref + fade * speed_term + path_term
         progress = clamp((self.h_flare0 - h_wheel) / np.maximum(self.h_flare0 - 1.0, 1.0),
                          0.0, 1.0)
         theta_td = g["touchdown_pitch_deg"] * DEG
         theta_flare = self.theta_flare0 + progress * (
             np.maximum(theta_td, self.theta_flare0) - self.theta_flare0) + clamp(
-            g["k_sink"] * DEG * (s["z_e_dot"] - sink_cmd), 0.0, 4 * DEG)
+            g["k_sink"] * DEG * (s["z_e_dot"] - sink_cmd), 0.0, L["flare_sink_term_deg"] * DEG)
         theta_cmd = np.where(self.flaring, theta_flare, theta_approach)
         e_theta = (s["theta"] - theta_cmd) / DEG
-        self.i_theta = clamp(self.i_theta + g["ki_theta"] * e_theta * dt, -10, 10)
+        most = L["i_theta_deg"]
+        self.i_theta = clamp(self.i_theta + g["ki_theta"] * e_theta * dt, -most, most)
         k_theta = np.where(self.flaring, g["k_theta_flare"], g["k_theta"])  # the flare is short
-        return clamp(k_theta * e_theta + self.i_theta, -25, 15) * DEG   # DE:MIN -25
+        lo, hi = L["elevator_deg"]
+        return clamp(k_theta * e_theta + self.i_theta, lo, hi) * DEG
 
     # ---- track and roll: bank toward the centre line ------------------------------------
     def _roll(self, s, air, h_wheel, asym, dt):
@@ -243,10 +274,13 @@ class DcsModel(SectionModel):
         thrust asymmetry fed forward."""
         g = self.g
         omega = g["track_omega"]
-        self.i_y = clamp(self.i_y + s["y_e"] * dt, -200.0, 200.0)
+        most = L["i_y_m_s"]
+        self.i_y = clamp(self.i_y + s["y_e"] * dt, -most, most)
         bank_max = g["bank_max_deg"] * DEG
+        h0, h1 = L["bank_height_m"]
         bank_max = np.where(self.flaring, g["flare_bank_max_deg"] * DEG,
-                            clamp(bank_max * (h_wheel + 10.0) / 60.0, 5 * DEG, bank_max))
+                            clamp(bank_max * (h_wheel + h0) / h1, L["bank_floor_deg"] * DEG,
+                                  bank_max))
         # in the flare, wing low into the sideslip the decrab leaves (a crosswind from the
         # left: beta < 0, bank left), or the side force drifts it downwind
         phi_cmd = clamp(-(omega ** 2 * s["y_e"] + 2 * g["track_zeta"] * omega * s["y_e_dot"]
@@ -254,9 +288,11 @@ class DcsModel(SectionModel):
                         + np.where(self.flaring, g["k_wing_low"] * air["beta_body"], 0.0),
                         -bank_max, bank_max)
         e_phi = (phi_cmd - s["phi"]) / DEG
-        self.i_phi = clamp(self.i_phi + g["ki_phi"] * e_phi * dt, -60, 60)
+        most = L["i_phi_deg"]
+        self.i_phi = clamp(self.i_phi + g["ki_phi"] * e_phi * dt, -most, most)
         # roll through the wheel channel, so that the roll spoilers join the ailerons
-        return clamp(g["k_phi"] * e_phi + self.i_phi - g["k_asym_wheel"] * asym, -90, 90)
+        most = L["wheel_deg"]
+        return clamp(g["k_phi"] * e_phi + self.i_phi - g["k_asym_wheel"] * asym, -most, most)
 
     def _yaw(self, s, air, asym, dt):
         """The rudder: sideslip to the right (beta > 0) is removed by yawing right
@@ -266,9 +302,12 @@ class DcsModel(SectionModel):
         90 -> 95/100)."""
         g = self.g
         beta = air["beta_body"] / DEG
-        self.i_beta = clamp(self.i_beta + g["ki_beta"] * beta * dt, -20, 20)
+        most = L["i_beta_deg"]
+        self.i_beta = clamp(self.i_beta + g["ki_beta"] * beta * dt, -most, most)
+        most = L["rudder_deg"]
         return clamp(-(g["k_beta"] * beta + self.i_beta) + g["k_asym_rudder"] * asym
-                     + np.where(self.flaring, g["k_psi"] * s["psi"] / DEG, 0.0), -25, 25) * DEG
+                     + np.where(self.flaring, g["k_psi"] * s["psi"] / DEG, 0.0),
+                     -most, most) * DEG
 
     # ---- after touchdown ------------------------------------------------------------------
     def _rollout(self, out, s, trim, gear, dt):
@@ -290,13 +329,16 @@ class DcsModel(SectionModel):
         # the nose lowered at derotation_deg_s from the touchdown attitude, the elevator
         # holding it there (a nose wheel dropped from 5-6 deg breaks its leg)
         lowered = np.maximum(self.theta_touch - g["derotation_deg_s"] * DEG * self.ground_s,
-                             -1.0 * DEG)
-        derotate = clamp(g["k_theta_flare"] * (s["theta"] - lowered) / DEG, -25, 15) * DEG
+                             L["derotation_floor_deg"] * DEG)
+        lo, hi = L["elevator_deg"]
+        derotate = clamp(g["k_theta_flare"] * (s["theta"] - lowered) / DEG, lo, hi) * DEG
         out["elevator"] = np.where(after, derotate, out["elevator"])
-        out["wheel_deg"] = np.where(after, -4.0 * s["phi"] / DEG, out["wheel_deg"])
-        out["rudder"] = np.where(after, clamp(3.0 * s["psi"] / DEG + 0.2 * s["y_e"]
-                                              + 1.0 * s["y_e_dot"], -25, 25) * DEG,
-                                 out["rudder"])
+        out["wheel_deg"] = np.where(after, -L["rollout_k_bank"] * s["phi"] / DEG,
+                                    out["wheel_deg"])
+        most = L["rudder_deg"]
+        out["rudder"] = np.where(after, clamp(
+            L["rollout_k_psi"] * s["psi"] / DEG + L["rollout_k_y"] * s["y_e"]
+            + L["rollout_k_y_dot"] * s["y_e_dot"], -most, most) * DEG, out["rudder"])
 
 
 def _thrust_asymmetry(eng):

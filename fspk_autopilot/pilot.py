@@ -30,8 +30,7 @@ class PilotModel(SectionModel):
               InputSpec("air", "airframe/air", 0),
               InputSpec("gear", "gear/loads", 1))
     outputs = ("cockpit/pilot",)
-    # (hold_trim and rotate: options a run may change)
-    state_attrs = ("rotating", "ground_time", "hold_trim", "rotate")
+    state_attrs = ("rotating", "ground_time", "hold_trim")   # (hold_trim: a run may change it)
 
     def __init__(self, constants: Constants, n: int = 1, hold_trim: bool = True,
                  inputs: dict | None = None, brakes_after_touchdown_s: float | None = None,

@@ -30,11 +30,13 @@ class EcosystemNode(SectionNode):
         from std_msgs.msg import String
         from tf2_msgs.msg import TFMessage
 
+        options = {k: v for k, v in options.items() if k not in ("events", "frame_events")}
+
         def build(msg):
             c = Constants.from_lists(msg.aircraft, msg.source, msg.names, msg.values)
             return assembly.build(VIEW, c, options)
         super().__init__(EcosystemModel, namespace=namespace, build=build,
-                         participant=participant, context=context)
+                         participant=participant, context=context, options=options)
         self._msgs = (TransformStamped, Odometry, JointState, NavSatFix, String, TFMessage)
         self.f = {name: frame_id(namespace, name) for name in (
             "map", "runway_ned", "odom", "base_link")}

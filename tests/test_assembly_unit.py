@@ -96,14 +96,23 @@ def test_the_graphs_nodes_and_the_batch_build_the_same_models():
     c = load_constants(scn.aircraft, scn.loading)
     loop, _ = batch_build(scn, 1)
     nodes = {spec.participant: spec for spec in plan(scn)}
-    compared = 0
+    compared = settings = 0
     for name, model in loop.by_name.items():
         options = {k: v for k, v in nodes[name].options.items() if k != "events"}
         graph = build(nodes[name].kind, c, options)
         assert graph.state_names() == model.state_names(), name
         assert pickle.dumps(graph.snapshot()) == pickle.dumps(model.snapshot()), name
+        # and every setting besides the state (the instruments' settings, the runway, ...)
+        for attr in sorted(set(vars(graph)) - {"strict", "c", "t", "at"}):
+            try:
+                mine = pickle.dumps(getattr(graph, attr))
+            except (AttributeError, TypeError, pickle.PicklingError):
+                continue          # a table's function, built from the same data
+            assert mine == pickle.dumps(getattr(model, attr)), (name, attr)
+            settings += 1
         compared += 1
     assert compared == len(loop.by_name) == 10        # 7 sections, pilot, SCAS, DCS
+    assert settings > 100
     assert loop.by_name["airframe"].strict is False
     assert build("airframe", c, {"initial": scn.initial}).strict is True
 

@@ -84,10 +84,11 @@ def build(scn: Scenario, n: int, vary: dict[str, np.ndarray] | None = None, firs
         seed = seed_of[i]
         sigma_u = vary["wind.sigma_u"][i] if "wind.sigma_u" in vary else None
         members.append(Member(iv, scn.seeds if seed is None else seeds_for(seed), sigma_u))
-    loop = CoreLoop([p.model(c, n) for p in participants(scn, members) if p.in_loop],
-                    n=n, dt=scn.dt)
-    for ev in scn.events:
-        loop.schedule(ev.run_frame(scn.dt), ev.section, ev.kind, ev.args, run=True)
+    flown = [p for p in participants(scn, members) if p.in_loop]
+    loop = CoreLoop([p.model(c, n) for p in flown], n=n, dt=scn.dt)
+    for p in flown:
+        for run_frame, kind, args in p.events:
+            loop.schedule(run_frame, p.name, kind, args, run=True)
     return loop, members
 
 
@@ -108,7 +109,8 @@ def fly(loop: CoreLoop, scn: Scenario, record: bool = True, on_run_frame=None):
             break
         loop.frame(mode)
         schedule.ticked(k, mode)
-        schedule.trim(k, loop.history["airframe/trim"][k]["converged"].all())
+        if schedule.reads_trim:
+            schedule.trim(k, loop.history["airframe/trim"][k]["converged"].all())
         if mode == MODE_RUN and on_run_frame:
             on_run_frame()
         if record:

@@ -8,7 +8,6 @@ import numpy as np
 from fspk_core.numerics.units import KT, RAD2DEG
 
 LEG_NAMES = ("nose", "left main", "right main")
-SHEETS = ("longitudinal", "lateral", "engines", "gear", "instruments")   # the PNG files' names
 
 
 def _panel(ax, t, ys, labels, ylabel):
@@ -77,6 +76,7 @@ SHEETS = [
          ["alpha", "alpha_max"], "angle of attack [deg]"),
     ], "instruments"),
 ]
+SHEET_NAMES = tuple(name for name, _, _ in SHEETS)      # the PNG files' names
 
 
 def write_plots(series, events, out_dir: Path, title: str, dt: float, first_run_frame: int):

@@ -11,7 +11,6 @@ place of the live nodes.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -32,6 +31,12 @@ class ReplayPlan:
     events: list[dict]                # recorded commands, by frame and source
     external: dict[str, list[str]] = field(default_factory=dict)   # name -> its topics
     kinds: dict[str, str] = field(default_factory=dict)   # plug-in name -> its kind
+    of: str = ""                      # the recording's folder
+
+    def comparison(self, out: Path) -> dict:
+        """The new run's recording in `out` against the one replayed (summary's `replay`)."""
+        return {"of": self.of, "played": self.played,
+                **compare(self.recording, load_recording(out))}
 
     def players(self):
         from fspk_core.runtime.launcher import InProcess
@@ -93,13 +98,11 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
         # an external participant is not in the scenario's graph: played whether named or not
         played = list(dict.fromkeys([*sections, *sorted(external)]))
         events = [e for e in commands if e["source"] not in played]
-    plan = ReplayPlan(rec, played, events, external, plugins)
+    plan = ReplayPlan(rec, played, events, external, plugins, str(bag_dir))
     status, summary = execute(scn, out, composed=cfg["composed"] if composed is None
                               else composed, fixed_point=cfg["fixed_point"],
                               policy=cfg["policy"], deadline_s=cfg["deadline_s"], replaying=plan,
                               expect=expect, join_timeout_s=join_timeout_s, log=log,
                               plots=plots, namespace=rec.namespace, isolated=isolated)
-    result = compare(rec, load_recording(out))
-    summary["replay"] = {"of": str(bag_dir), "played": played, **result}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2, default=str) + "\n")
+    result = {k: v for k, v in summary["replay"].items() if k not in ("of", "played")}
     return status, summary, result

@@ -210,6 +210,7 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
                 ("overruns, restarts", f"{summary['overruns']}, {summary['restarts'] or 0}"),
                 ("crash", esc(summary.get("crash") or "none")),
                 ("--params", esc("; ".join(params) or "none")),
+                *_replay_row(summary.get("replay")),
                 ("bag", f"<code>{esc(run_dir / 'run.mcap')}</code>")]])]
     if tr:
         body += ["<h2>Trim</h2>", trim_table(tr)]
@@ -238,6 +239,22 @@ def write_run_report(run_dir: Path, summary: dict, config: dict) -> Path:
     return path
 
 
+def _replay_row(replay: dict | None) -> list[tuple[str, str]]:
+    """A replay's comparison with the recording it replays (fspk replay)."""
+    if not replay:
+        return []
+    played = ", ".join(replay["played"]) or "nothing (the inputs and commands)"
+    if replay["identical"]:
+        verdict = f"identical: {replay['compared']} messages"
+    else:
+        first = replay.get("first_difference") or {}
+        verdict = (f"differs: first at frame {first.get('frame')} on {first.get('topic')} "
+                   f"({first.get('field')})" if first else
+                   f"differs: messages missing on {', '.join(replay['missing'])}")
+    return [("replay of", f"<code>{esc(replay['of'])}</code>, played: {esc(played)} — "
+                          f"{esc(verdict)}")]
+
+
 def trim_table(tr: dict) -> str:
     """The trim the run's INIT frames reached (summary.json's `trim`)."""
     return table(["quantity", "value"], [
@@ -253,8 +270,8 @@ def trim_table(tr: dict) -> str:
 
 
 def plot_sheets(run_dir: Path) -> list[Path]:
-    from fspk_core.commands.plots import SHEETS
-    return [run_dir / "plots" / f"{name}.png" for name in SHEETS
+    from fspk_core.commands.plots import SHEET_NAMES
+    return [run_dir / "plots" / f"{name}.png" for name in SHEET_NAMES
             if (run_dir / "plots" / f"{name}.png").exists()]
 
 

@@ -35,6 +35,8 @@ def validate(scn: Scenario):
         raise ScenarioError(f"{scn.path}: {e}") from None
     models = {}
     for p in participants(scn):
+        if not available(p.kind):          # (a section not built yet: flown without it)
+            continue
         where = p.name if p.kind in LAUNCHED else f"plugins {p.name}"
         try:
             models[p.name] = p.model(c)
@@ -151,7 +153,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
             box["status"].close()
         if "rec" in box:
             box["rec"].close()
-    return write_results(scn, out, result, config, time.monotonic() - t0, plots)
+    return write_results(scn, out, result, config, time.monotonic() - t0, plots, replaying)
 
 
 def _recorder_factory(box: dict, scn: Scenario, config: dict, bag_dir: Path, specs,
@@ -195,9 +197,9 @@ def _say_where(launcher: Launcher, expected: dict, isolated: bool, log):
 
 
 def write_results(scn: Scenario, out: Path, result, config: dict, wall: float,
-                  plots: bool) -> tuple[int, dict]:
-    """The flown run's bag in place, its summary, plot sheets and report page; (exit status,
-    summary)."""
+                  plots: bool, replaying=None) -> tuple[int, dict]:
+    """The flown run's bag in place, its summary (a replay's: with its comparison with the
+    recording it replays), plot sheets and report page; (exit status, summary)."""
     _flatten_bag(out / BAG_NAME, out)
     namespace = config["namespace"]
     series, events = load_series(out, namespace)
@@ -205,6 +207,8 @@ def write_results(scn: Scenario, out: Path, result, config: dict, wall: float,
                         config["composed"])
     summary["namespace"] = namespace
     summary["run_id"] = f"{config['run_id']:08x}"
+    if replaying is not None:
+        summary["replay"] = replaying.comparison(out)
     if plots and result.first_run_frame is not None and "frame" in series:
         from fspk_core.commands.plots import write_plots
         paths = write_plots(series, events, out / "plots", scn.name, scn.dt,

@@ -140,8 +140,11 @@ class SectionModel(abc.ABC):
 
     def tunable_options(self, options: dict) -> set[str]:
         """Which of its options may change during a run (ROS parameters, `set_parameters`,
-        applied at the next frame): by default those it keeps as attributes of that name."""
-        return {name for name in options if name in vars(self)}
+        applied at the next frame): by default the numbers and switches it keeps as
+        attributes of that name (a structured option is a JSON text as a parameter, and is
+        fixed for the run)."""
+        return {name for name, value in options.items() if name in vars(self)
+                and isinstance(value, (bool, int, float))}
 
     def set_option(self, name: str, value) -> None:
         setattr(self, name, value)

@@ -81,6 +81,11 @@ class FrameScheduler:
         self.end_frame = crash_end(k, self.s.window)
         return True
 
+    @property
+    def reads_trim(self) -> bool:
+        """Whether the airframe's trim values still matter (INIT behind a trim gate)."""
+        return self.mode == MODE_INIT and self.s.trim_gate
+
     # ---- what it decides ----------------------------------------------------------------
     def mode_for(self, k: int) -> int | None:
         """The mode of frame k, or None: no frame k (the run's frames are over, or the trim
