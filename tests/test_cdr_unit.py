@@ -122,14 +122,18 @@ def test_readers_of_the_same_bytes_share_one_decoding():
 
 
 def _output_checker(finite_outputs=True):
-    """A section node's output check without a node (unit test): what `_plain_output` uses."""
-    from types import SimpleNamespace
-    from fspk_core.runtime.section import SectionNode
+    """A section node's output check without a node (unit test): its participant's."""
+    from fspk_core.contract.model import SectionModel
+    from fspk_core.runtime.participant import Participant
     topic = "engine/outputs"
-    node = SimpleNamespace(_codec={topic: Codec("fspk_msgs/msg/EngineOutputs")},
-                           _frame_ids={topic: "fspk/body"}, finite_outputs=finite_outputs,
-                           runs=SimpleNamespace(run=7))
-    return lambda values: SectionNode._plain_output(node, topic, 5, 100_000_000, values)
+
+    class Engine(SectionModel):
+        outputs = (topic,)
+
+        def step(self, frame, inputs):
+            return {}
+    core = Participant(Engine, "engine", {topic: "fspk/body"}, finite_outputs=finite_outputs)
+    return lambda values: core._plain_output(topic, 5, 100_000_000, values, 7)
 
 
 def test_a_non_finite_output_is_named_and_a_huge_finite_one_published():

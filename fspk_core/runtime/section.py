@@ -1,10 +1,11 @@
 """The section runtime: a thin rclpy node around a SectionModel (DESIGN §1, §2).
 
 It subscribes to the frame tick and the model's inputs, fires for frame k only when it holds
-every input at its required stamp (`InputGate`), publishes the outputs stamped k (quantized
-when the frame asks for fixed point), then reports Done k. Services turn requests into
-commands scheduled for a frame; an applied command is published on `events` so that a run
-can be replayed. No physics here.
+every input at its required stamp (`InputGate`), has its participant's pure part compute the
+frame (runtime/participant.py: commands, inputs checked, the step, outputs checked finite,
+quantized when the frame asks for fixed point, encoded), publishes the outputs, then reports
+Done k. Services turn requests into commands scheduled for a frame; an applied command is
+published on `events` so that a run can be replayed. No physics here.
 """
 from __future__ import annotations
 
@@ -13,18 +14,16 @@ import gc
 import json
 import pickle
 import time
-import traceback
 
 import numpy as np
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from rclpy.node import Node
 
 from fspk_core.runtime import ros
-from fspk_core.runtime.cdr import CodecError, Ticks, codec, done, frame_of, run_of
+from fspk_core.runtime.cdr import CodecError, Ticks, done, frame_of, run_of
+from fspk_core.runtime.participant import Participant
 from fspk_core.runtime.presence import RunFilter
-from fspk_core.numerics.fixed_point import FieldQuantizer
-from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, drain,
-                                      non_finite)
+from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
 from fspk_core.contract.protocol import MAX_WINDOW, READY, InputGate, InputSpec
 from fspk_core.contract.schedule import CommandSchedule
 from fspk_core.contract.topics import TOPICS, full, scoped, topic_frame
@@ -45,9 +44,6 @@ class SectionNode(Node):
                  context=None, run_events=(), finite_outputs: bool = True,
                  options: dict | None = None, tunable: bool = False):
         self.participant = participant or model_cls.name
-        # every section's outputs are checked finite; the test kit's scripted neighbours
-        # publish what they are told, bad values included (they inject faults)
-        self.finite_outputs = finite_outputs
         super().__init__(self.participant.replace("/", "_"), context=context,
                          **ros.node_options(namespace))
         ros.clock_from_frames(self)      # the node's clock: its frame ticks' time
@@ -55,11 +51,15 @@ class SectionNode(Node):
         self.runs = RunFilter(self)       # the run it belongs to; others' messages ignored
         self._constants_of: dict[int, object] = {}   # constants heard before its run is known
         self.model_cls = model_cls
-        self.model = model
         self._build = build
         self.inputs = (FRAME_INPUT,) + tuple(model_cls.inputs)
         self.gate = InputGate(self.inputs)
-        self.lagged = set(model_cls.lagged_outputs)
+        # the model in the frame, without ROS (runtime/participant.py)
+        self.core = Participant(model_cls, self.participant, {
+            t: topic_frame(namespace, t) for t in (*model_cls.outputs,
+                                                   *model_cls.lagged_outputs)},
+            run_events, finite_outputs)
+        self.core.model = model
         self.next_k = 0
         self.ready_sent = False
         self.roster_seen = False      # READY waits for it: it says whether to checkpoint
@@ -70,13 +70,6 @@ class SectionNode(Node):
         self._tunable: set[str] = set()     # options a running graph may change
         self._options = (options, tunable)
         self.error: str | None = None
-        # commands by frame (services, parameters, replay) and the scenario's by RUN frame
-        self.commands = CommandSchedule(run_events)
-        self._last_outputs: dict | None = None
-        self._last_valid: dict[str, dict] = {}
-        # policy hold: the encoded outputs of the last frames, in the checkpoint, sent again
-        # after a restart for a consumer whose producer died before it read them
-        self._recent: dict[int, list[tuple[str, bytes]]] = {}
         self._world = topic_frame(namespace, "events")
         self._ticks = Ticks()
         self._t_ns = 0                # simulated time of the frame last computed
@@ -92,25 +85,27 @@ class SectionNode(Node):
         if self.model is not None:
             self._declare_options()
 
+    @property
+    def model(self) -> SectionModel | None:
+        return self.core.model
+
+    @property
+    def commands(self) -> CommandSchedule:
+        return self.core.commands
+
     def _wire_data(self):
         """The model's inputs and outputs, raw: fspk_core.runtime.cdr reads and writes the
         bytes (rclpy's message objects cost more than a model at N = 1)."""
         namespace, model_cls = self.ns, self.model_cls
-        self._codec = {}
         for inp in self.inputs:
-            self._codec[inp.topic] = codec(TOPICS[inp.topic])
             self.create_subscription(ros.msg_class(TOPICS[inp.topic]), full(namespace, inp.topic),
                                      lambda raw, t=inp.topic: self._on_input(t, raw),
                                      ros.DATA_QOS if inp.topic != "frame" else ros.PROTOCOL_QOS,
                                      raw=True)
-        self._pub, self._quant = {}, {}
-        self._frame_ids = {t: topic_frame(namespace, t) for t in (*model_cls.outputs,
-                                                                   *model_cls.lagged_outputs)}
+        self._pub = {}
         for topic in (*model_cls.outputs, *model_cls.lagged_outputs):
             cls = ros.msg_class(TOPICS[topic])
             self._pub[topic] = self.create_publisher(cls, full(namespace, topic), ros.DATA_QOS)
-            self._codec[topic] = codec(TOPICS[topic])
-            self._quant[topic] = FieldQuantizer(topic)
 
     def _wire_protocol(self):
         """Done, checkpoints, events and diagnostics out; the roster and the constants in;
@@ -145,7 +140,7 @@ class SectionNode(Node):
                 self._constants_of[int(msg.run)] = msg
             return
         try:
-            self.model = self._build(msg)
+            self.core.model = self._build(msg)
         except Exception as e:  # a bad data set: say so on Done, the clock ends the run
             self.error = f"{self.participant}: cannot build the model: {e}"
             self.get_logger().error(self.error)
@@ -217,8 +212,8 @@ class SectionNode(Node):
             # producers' transient-local history holds them), so first_frame stays 0.
             if len(resp.checkpoint):
                 self._restore(bytes(resp.checkpoint))
-                for k in sorted(self._recent):
-                    for topic, raw in self._recent[k]:
+                for k in sorted(self.core.recent):
+                    for topic, raw in self.core.recent[k]:
                         self._pub[topic].publish(raw)
             self.get_logger().info(f"{self.participant}: rejoined at frame {self.next_k}")
         else:
@@ -240,18 +235,12 @@ class SectionNode(Node):
     def _checkpoint(self, k: int):
         msg = self._ckpt_cls()
         msg.frame, msg.participant, msg.run = k, self.participant, self.runs.run
-        state = {"model": self.model.snapshot(), "commands": self.commands,
-                 "last_outputs": self._last_outputs,
-                 "last_valid": self._last_valid, "recent": self._recent}
-        msg.state = array.array("B", pickle.dumps(state, protocol=pickle.HIGHEST_PROTOCOL))
+        msg.state = array.array("B", pickle.dumps(self.core.state(),
+                                                  protocol=pickle.HIGHEST_PROTOCOL))
         self._ckpt_pub.publish(msg)
 
     def _restore(self, blob: bytes):
-        state = pickle.loads(blob)
-        self.model.restore(state["model"])
-        self.commands = state["commands"]
-        self._last_outputs, self._last_valid = state["last_outputs"], state["last_valid"]
-        self._recent = state["recent"]
+        self.core.restore(pickle.loads(blob))
 
     def leave(self):
         """Leave the roster (a participant that joined at run time)."""
@@ -313,93 +302,33 @@ class SectionNode(Node):
         start = time.perf_counter()
         got = self.gate.take(k)
         f = self._ticks.values(k, got.pop("frame"))
-        dt_ns = int(round(f["dt"] * 1e9))
         frame = FrameInfo(k=k, t=f["t"], dt=f["dt"], mode=f["mode"],
                           fixed_point=f["fixed_point"], run_frame=f["run_frame"])
         t_ns = f["header.stamp.sec"] * 1_000_000_000 + f["header.stamp.nanosec"]
         self._t_ns = t_ns
         ros.set_sim_time(self, t_ns)
-        overflows, encoded, end = 0, [], ""
-        try:
-            for kind, args in self.commands.due(frame):
-                if kind == "parameter":          # a tunable option (declare_options)
-                    for name, value in args.items():
-                        self.model.set_option(name, value)
-                else:
-                    self.model.apply_command(kind, args)
-                self._event(k, kind, args)
-            if frame.hold and self._last_outputs is not None:
-                outputs = self._last_outputs
+        out = self.core.compute(frame, got, t_ns, int(round(f["dt"] * 1e9)), self.runs.run)
+        for what, *detail in out.happened:
+            if what == "event":
+                self._event(k, *detail)
             else:
-                inputs = {inp.name: self._input_values(inp, got[inp.name], k)
-                          for inp in self.model_cls.inputs}
-                outputs = self.model.step(frame, inputs)
-                self._last_outputs = outputs
-            for topic, field, value, reason in drain(self.model.warnings):
-                self._reject(topic, field, f"{value!r}: {reason}", k)
-            for kind, args in drain(self.model.events):
-                self._event(k, kind, args)
-                if kind == "crash" and not end:
-                    end = f"crash: {args['what']} (frame {k}, {self.participant})"
-            for topic, values in outputs.items():
-                stamp = k - 1 if topic in self.lagged else k
-                plain = self._plain_output(topic, stamp, t_ns - (k - stamp) * dt_ns, values)
-                if frame.fixed_point:
-                    overflows += self._quant[topic].apply(plain)
-                encoded.append((topic, self._codec[topic].encode(plain)))
-        except Exception as e:
-            self.error = f"{self.participant} at frame {k}: {type(e).__name__}: {e}"
-            self.get_logger().error(self.error + "\n" + traceback.format_exc())
+                self._reject(*detail, k)
+        if out.error:
+            self.error = out.error
+            self.get_logger().error(out.error + "\n" + out.trace)
             self._send_done(k)
             return
-        for topic, raw in encoded:
+        for topic, raw in out.encoded:
             self._pub[topic].publish(raw)
         self.after_frame(frame, t_ns)
         if self.checkpointing:
-            self._recent[k] = encoded
-            self._recent.pop(k - MAX_WINDOW - 1, None)
+            self.core.keep_recent(k, out.encoded)
             self._checkpoint(k)
-        self._send_done(k, time.perf_counter() - start, overflows, end)
-
-    def _plain_output(self, topic: str, stamp: int, t_ns: int, values: dict) -> dict:
-        """An output's plain values, checked finite (a non-finite one is named and never
-        published): one sum over the message's floats, field by field only when it fails."""
-        out = self._codec[topic]
-        try:
-            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic], self.runs.run)
-        except (ValueError, OverflowError):          # int(NaN), int(inf): named below
-            plain = None
-        if self.finite_outputs and (plain is None or not out.finite(plain)):
-            bad = non_finite({f: v for f, v in values.items() if f in out.kinds})
-            if bad:
-                raise ValueError(f"output {topic} field {bad[0]} is {bad[1]}")
-        if plain is None:                            # not a non-finite value: its own error
-            plain = out.plain(stamp, t_ns, values, self._frame_ids[topic], self.runs.run)
-        return plain
+        self._send_done(k, time.perf_counter() - start, out.overflows, out.end)
 
     def after_frame(self, frame: FrameInfo, t_ns: int):
         """Called once a frame's outputs are out, before its Done: a node that publishes
         more than its model's topics (fspk_ros: standard messages) does it here."""
-
-    def _input_values(self, inp: InputSpec, raw, k: int):
-        if raw is None:
-            return None
-        try:
-            values = self._codec[inp.topic].fields(raw)
-        except CodecError as e:
-            if not inp.untrusted:
-                raise
-            self._reject(inp.topic, "", str(e), k)
-            return self._last_valid.get(inp.topic)
-        if inp.untrusted:
-            bad = non_finite(values)
-            if bad:
-                field, value = bad
-                self._reject(inp.topic, field, f"non-finite value {value}", k)
-                values = self._last_valid.get(inp.topic)
-            else:
-                self._last_valid[inp.topic] = values
-        return values
 
     def _send_done(self, k: int, compute_s: float = 0.0, overflows: int = 0, end: str = ""):
         self._done_pub.publish(done(k, self.participant, compute_s, overflows,
