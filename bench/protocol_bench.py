@@ -21,6 +21,7 @@ from fspk_core.commands.run import plan
 from fspk_core.commands.scenario import load_scenario
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
 from fspk_core.runtime.clock import ClockConfig
+from fspk_core.contract.schedule import Schedule
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.runtime.relay import report_dataflow
 from fspk_core.contract.topics import topic_type
@@ -45,7 +46,7 @@ def scenario_dataflow() -> dict[str, dict]:
 def measure(flow: dict[str, dict], composed: bool, frames: int, window: int,
             record: bool) -> float:
     nodes = [NodeSpec("relay", n, o) for n, o in flow.items()]
-    launcher = Launcher(nodes, ClockConfig(dt=0.02, run_frames=frames, window=window),
+    launcher = Launcher(nodes, ClockConfig(dt=0.02, schedule=Schedule(run_frames=frames, window=window)),
                         composed=composed, isolated=True)
     with tempfile.TemporaryDirectory() as tmp:
         if record:

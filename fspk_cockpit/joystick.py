@@ -44,6 +44,7 @@ class JoystickModel(SectionModel):
     name = "joystick"
     inputs = ()
     outputs = ("cockpit/pilot",)
+    state_attrs = ("latest",)
 
     def __init__(self, mapping: dict | None = None):
         self.map = mapping or load_map()

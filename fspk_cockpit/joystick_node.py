@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from sensor_msgs.msg import Joy
 
+from fspk_core.assembly.sections import build
 from fspk_core.contract.protocol import ParticipantSpec
 from fspk_core.runtime import ros
 from fspk_core.runtime.section import SectionNode
@@ -12,7 +13,7 @@ from .joystick import JoystickModel
 
 
 def make_node(namespace, participant, options, context):
-    model = JoystickModel()
+    model = build("joystick", None, options)
     node = SectionNode(JoystickModel, namespace=namespace, model=model,
                        participant=participant, context=context)
 

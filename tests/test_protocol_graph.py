@@ -8,6 +8,7 @@ from rclpy.node import Node
 from fspk_core.runtime import ros
 from fspk_core.recording.bag import comparable
 from fspk_core.runtime.clock import ClockConfig
+from fspk_core.contract.schedule import Schedule
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.protocol import ProtocolError
 from fspk_core.recording.recorder import RecorderNode, recorder_spec
@@ -30,7 +31,7 @@ def run_relays(composed, frames=40, delay_s=0.0, edit=None, clock=None, watchers
     def make(ns, ctx):
         box["rec"] = RecorderNode(gated, namespace=ns, context=ctx)
         return box["rec"]
-    cfg = clock or ClockConfig(dt=0.02, run_frames=frames)
+    cfg = clock or ClockConfig(dt=0.02, schedule=Schedule(run_frames=frames))
     # (a private domain of its own, as the test kit's runs: the protocol, not the claim)
     launcher = Launcher(nodes, cfg, composed=composed, watchers=watchers, isolated=True,
                         in_process=[InProcess("recorder", recorder_spec(gated), make)])
@@ -77,7 +78,7 @@ def test_stalled_participant_is_named_and_abort_ends_the_run():
         box["l"] = DiagnosticsListener(ns, ctx)
         return box["l"]
     # (4 s: on two busy test workers a process can be starved of a second or two)
-    cfg = ClockConfig(dt=0.02, run_frames=200, deadline_s=4.0, policy="abort")
+    cfg = ClockConfig(dt=0.02, schedule=Schedule(run_frames=200), deadline_s=4.0, policy="abort")
     t0 = time.monotonic()
     result, frames = run_relays(False, edit=stall_gear(10, 3600.0), clock=cfg,
                                 watchers=[listener])
@@ -96,7 +97,7 @@ def test_hold_policy_waits_for_the_late_participant():
     def listener(ns, ctx):
         box["l"] = DiagnosticsListener(ns, ctx)
         return box["l"]
-    cfg = ClockConfig(dt=0.02, run_frames=30, deadline_s=0.3, policy="hold")
+    cfg = ClockConfig(dt=0.02, schedule=Schedule(run_frames=30), deadline_s=0.3, policy="hold")
     # Multi-process: in one process a stalled node stalls the clock's thread with it.
     result, frames = run_relays(False, edit=stall_gear(5, 1.5), clock=cfg, watchers=[listener])
     assert result.ok, result.reason
@@ -123,7 +124,7 @@ def test_a_participant_joins_at_run_time():
                                   context=ctx)
         box["node"].join()
         return box["node"]
-    cfg = ClockConfig(dt=0.02, run_frames=400, deadline_s=5.0, allow_join=True)
+    cfg = ClockConfig(dt=0.02, schedule=Schedule(run_frames=400), deadline_s=5.0, allow_join=True)
     result, frames = run_relays(True, clock=cfg, watchers=[joiner])
     assert result.ok, result.reason
     done = box["node"].computed

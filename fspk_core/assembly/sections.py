@@ -90,6 +90,11 @@ def _plain(cls, c, n):
     return cls(c, n)
 
 
+def _joystick(cls, c, n, *, mapping=None):
+    """mapping: the axes and buttons of the device (config/joystick.yaml)."""
+    return cls(mapping)
+
+
 @dataclass(frozen=True)
 class Implementation:
     model: str                  # module:Class of its SectionModel
@@ -116,7 +121,10 @@ IMPLEMENTATIONS: dict[str, Implementation] = {
     "instruments": Implementation("fspk_instruments.model:InstrumentsModel", _instruments),
     "visual": Implementation("fspk_visual.model:VisualModel", _plain),
     VIEW: Implementation("fspk_ros.model:EcosystemModel", _view),
+    # the cockpit's input device in the graph (sensor_msgs/Joy in): no aircraft data
+    "joystick": Implementation("fspk_cockpit.joystick:JoystickModel", _joystick),
 }
+NO_CONSTANTS = {"joystick"}
 
 
 def model_class(kind: str) -> type[SectionModel]:
@@ -151,7 +159,9 @@ def section_models(constants: Constants, options: dict[str, dict] | None = None,
 
 def needs_constants(kind: str) -> bool:
     """Built from the aircraft constants (every section; a plug-in that asks for them)."""
-    return kind in IMPLEMENTATIONS or plugins.needs_constants(plugin_class(kind))
+    if kind in IMPLEMENTATIONS:
+        return kind not in NO_CONSTANTS
+    return plugins.needs_constants(plugin_class(kind))
 
 
 def declared_options(kind: str, options: dict) -> dict:

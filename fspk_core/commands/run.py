@@ -127,7 +127,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
 
     launcher.in_process.append(InProcess("recorder", recorder_spec(gated), _recorder_factory(
         box, scn, config, bag_dir, specs, progress)))
-    launcher.clock_cfg = ClockConfig(dt=scn.dt, **asdict(schedule_of(scn)), rate=rate,
+    launcher.clock_cfg = ClockConfig(dt=scn.dt, schedule=schedule_of(scn), rate=rate,
                                      fixed_point=fixed_point, policy=policy,
                                      deadline_s=deadline_s, expected=expected,
                                      join_timeout_s=join_timeout_s, allow_join=allow_join)

@@ -23,7 +23,7 @@ from rosgraph_msgs.msg import Clock
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import codec
 from fspk_core.runtime.presence import RunFilter
-from fspk_core.contract.protocol import (DEFAULT_DEADLINE_S, DEFAULT_WINDOW, MAX_WINDOW,
+from fspk_core.contract.protocol import (DEFAULT_DEADLINE_S, MAX_WINDOW,
                                          MODE_HOLD, MODE_NAMES, READY, ProtocolError)
 from fspk_core.contract.roster import Roster
 from fspk_core.contract.schedule import FrameScheduler, Schedule
@@ -35,11 +35,8 @@ class ClockConfig:
     dt: float = 0.02
     roster: dict[str, list[str]] = field(default_factory=dict)  # participant -> provides
     depends: dict[str, set[str]] = field(default_factory=dict)  # same-frame producers
-    init_frames: int = 1          # INIT frames at least
-    trim_gate: bool = False       # stay in INIT until the airframe's trim has converged
-    max_init_frames: int = 3000   # with trim_gate: give up (the run fails) after these
-    run_frames: int | None = None  # RUN frames to fly, None = until STOP
-    window: int = DEFAULT_WINDOW
+    # the frames' modes and the end (contract.schedule), and the frames in flight (window)
+    schedule: Schedule = field(default_factory=Schedule)
     rate: float = 0.0             # 0 as fast as possible, 1 real time, F a factor
     deadline_s: float = DEFAULT_DEADLINE_S   # wall-clock time a frame may take before it is late
     policy: str = "abort"         # "abort" ends the run when a participant is late; "hold"
@@ -57,8 +54,9 @@ class ClockConfig:
     def check(self):
         if not (self.dt > 0 and self.dt <= 1.0):
             raise ProtocolError(f"clock: dt must be in (0, 1] s, got {self.dt}")
-        if not 1 <= self.window <= MAX_WINDOW:
-            raise ProtocolError(f"clock: window must be 1..{MAX_WINDOW}, got {self.window}")
+        if not 1 <= self.schedule.window <= MAX_WINDOW:
+            raise ProtocolError(f"clock: window must be 1..{MAX_WINDOW}, "
+                                f"got {self.schedule.window}")
         if self.policy not in ("abort", "hold"):
             raise ProtocolError(f"clock: policy must be 'abort' or 'hold', got {self.policy!r}")
         if self.rate < 0:
@@ -69,8 +67,9 @@ class ClockConfig:
         if clash:
             raise ProtocolError(f"clock: expected participant(s) {', '.join(clash)} are "
                                 f"already on the roster (names must be unique)")
-        if self.run_frames is not None and self.run_frames < 0:
-            raise ProtocolError(f"clock: run_frames must be >= 0, got {self.run_frames}")
+        if self.schedule.run_frames is not None and self.schedule.run_frames < 0:
+            raise ProtocolError(f"clock: run_frames must be >= 0, got "
+                                f"{self.schedule.run_frames}")
         if not 0 < self.run_id < 2**32:
             raise ProtocolError(f"clock: run_id must be a non-zero uint32, got {self.run_id}")
         if not self.join_timeout_s > 0:
@@ -114,10 +113,7 @@ class ClockNode(Node):
         self.roster = Roster(config.roster, config.expected, config.allow_join)
         self.next_k = 0
         # the frames' modes and the run's end (contract.schedule: the batch's too)
-        self.sched = FrameScheduler(Schedule(
-            init_frames=config.init_frames, trim_gate=config.trim_gate,
-            max_init_frames=config.max_init_frames, run_frames=config.run_frames,
-            window=config.window))
+        self.sched = FrameScheduler(config.schedule)
         self._next_t_ns = 0                  # simulated time: it stands still in HOLD
         self._last_t_ns = 0
         self._end_culprit = ""
@@ -166,7 +162,7 @@ class ClockNode(Node):
         if config.policy == "hold":
             self.create_subscription(Checkpoint, full(namespace, "checkpoint"),
                                      self._on_checkpoint, ros.PROTOCOL_QOS)
-        if config.trim_gate:
+        if config.schedule.trim_gate:
             self.create_subscription(TrimValues, full(namespace, "airframe/trim"),
                                      self._on_trim, ros.DATA_QOS)
         self.create_service(ClockControl, full(namespace, "clock/control"), self._on_control)
@@ -365,7 +361,7 @@ class ClockNode(Node):
             if self.sched.complete(completed, self.next_k):
                 self._finish(True, "completed")
                 break
-            if self.next_k - completed > self.cfg.window:
+            if self.next_k - completed > self.cfg.schedule.window:
                 break
             due = self._due(self.next_k)
             now = time.monotonic()

@@ -21,7 +21,7 @@ producer would.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -116,8 +116,8 @@ class Harness:
             nodes.insert(0, NodeSpec("constants", "constants", {"aircraft": self.constants},
                                      on_roster=False))
         cfg = self.clock or ClockConfig(dt=self.dt)
-        cfg.run_frames = frames - init_frames
-        cfg.init_frames = init_frames
+        cfg.schedule = replace(cfg.schedule, run_frames=frames - init_frames,
+                               init_frames=init_frames)
         launcher = Launcher(nodes, cfg, namespace=self.ns, composed=self.composed,
                             in_process=in_process, watchers=self.watchers, isolated=True)
         self._models = models
