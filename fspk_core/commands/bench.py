@@ -3,8 +3,11 @@
 core_fps: one aircraft through every section model in-process (no ROS); batch_aircraft_fps:
 N aircraft at once, on the processes `fspk batch` would fly them on (commands/workers);
 composed_fps / graph_fps: the full graph (the approach scenario) in one process / as
-separate processes, also with fixed-point emulation; jsbsim_steps_per_s:
-JSBSim's 737 trimmed in level flight at its 120 Hz (installed into the venv on first use).
+separate processes, also with fixed-point emulation; composed_floor_fps / graph_floor_fps:
+the same graph with participants that compute nothing (commands/floors.py), measured in the
+same run, and each graph figure's ratio to its floor (composed_over_floor,
+graph_over_floor); jsbsim_steps_per_s: JSBSim's 737 trimmed in level flight at its 120 Hz
+(tools/requirements-bench.txt, which `make bench` installs).
 """
 from __future__ import annotations
 
@@ -15,9 +18,8 @@ from pathlib import Path
 
 import numpy as np
 
-from fspk_core.paths import CONFIG
+from fspk_core.commands.floors import SCENARIO, measure, scenario_dataflow
 
-SCENARIO = CONFIG / "scenarios" / "approach_engine_failure.yaml"
 DT = 0.02
 
 
@@ -84,7 +86,7 @@ def run_bench(quick: bool = False, log=print, progress: bool = False) -> dict:
     frames = 100 if quick else 400
     sizes = (1, 100) if quick else (1, 100, 1000, 10000)
     seconds = 4.0 if quick else 20.0
-    shown = bar(2 + len(sizes) + 4, "stage", "bench", enabled=progress)
+    shown = bar(2 + len(sizes) + 6, "stage", "bench", enabled=progress)
     if not shown.disable:
         log = shown.write          # the figures above the bar, not through it
     out = {"dt_s": DT}
@@ -103,6 +105,13 @@ def run_bench(quick: bool = False, log=print, progress: bool = False) -> dict:
             out[key + suffix] = _graph(composed, fp, seconds)
             log(f"{key + suffix:30s} {out[key + suffix]:10.0f}")
             shown.update(1)
+    flow = scenario_dataflow()
+    for key, composed in (("composed", True), ("graph", False)):
+        floor = out[f"{key}_floor_fps"] = measure(flow, composed, 200 if quick else 1000)
+        out[f"{key}_over_floor"] = out[f"{key}_fps"] / floor
+        log(f"{key + '_floor_fps':30s} {floor:10.0f}   ({key}_fps is "
+            f"{out[f'{key}_over_floor']:.2f} of it)")
+        shown.update(1)
     out["jsbsim_steps_per_s"] = _jsbsim(20000 if quick else 100000)
     log(f"jsbsim_steps_per_s             {out['jsbsim_steps_per_s']:10.0f}"
         if out["jsbsim_steps_per_s"] else
@@ -110,7 +119,7 @@ def run_bench(quick: bool = False, log=print, progress: bool = False) -> dict:
         "tools/requirements-bench.txt); the JSBSim figures are left out")
     shown.close()
     rtf = {k: v * DT for k, v in out.items()
-           if k.endswith("_fps") and k != "batch_aircraft_fps"}
+           if k.endswith("_fps") and k != "batch_aircraft_fps" and "floor" not in k}
     rtf.update({f"batch_N{n}": v * DT for n, v in out["batch_aircraft_fps"].items()})
     out["real_time_factors"] = rtf
     top = out["batch_aircraft_fps"][max(out["batch_aircraft_fps"], key=int)]
