@@ -133,7 +133,7 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
     from mcap.reader import make_reader
     out = tmp_path / "int"
     p = start_run(out, extra=layout, plots=bool(layout))     # (the sheets: composed only)
-    wait_for_bytes(out / "run" / "run.mcap", 2_000_000)
+    wait_for_bytes(out / "run" / "run.mcap", 550_000)
     nodes = descendants(p)
     assert layout or len(nodes) >= 8, nodes
     os.killpg(p.pid, signal.SIGINT)
@@ -163,7 +163,7 @@ def test_ctrl_c_ends_the_run_at_a_frame_boundary(tmp_path, start_run, layout):
 def test_a_second_ctrl_c_ends_at_once_and_bag_recover_mends_the_bag(tmp_path, start_run):
     out = tmp_path / "twice"
     p = start_run(out)
-    wait_for_bytes(out / "run" / "run.mcap", 2_000_000)
+    wait_for_bytes(out / "run" / "run.mcap", 550_000)
     nodes = descendants(p)
     os.killpg(p.pid, signal.SIGINT)
     time.sleep(0.05)             # (wall time here only spaces the two presses of Ctrl-C)
@@ -181,7 +181,7 @@ def test_a_second_ctrl_c_ends_at_once_and_bag_recover_mends_the_bag(tmp_path, st
 
 def test_sigkill_then_bag_recover(tmp_path, start_run):
     p = start_run(tmp_path / "kill")
-    wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 3_000_000)
+    wait_for_bytes(tmp_path / "kill" / "run" / "run.mcap", 800_000)
     nodes = descendants(p)
     assert len(nodes) >= 8, nodes               # the node server and the sections' processes
     p.kill()
@@ -235,7 +235,7 @@ def node_pid(run: subprocess.Popen, participant: str, timeout=60.0) -> int:
 
 def test_a_died_section_ends_the_run_naming_it_with_policy_abort(tmp_path, start_run):
     p = start_run(tmp_path / "abort")
-    wait_for_bytes(tmp_path / "abort" / "run" / "run.mcap", 2_000_000)
+    wait_for_bytes(tmp_path / "abort" / "run" / "run.mcap", 550_000)
     os.kill(node_pid(p, "gear"), signal.SIGKILL)
     out, err = p.communicate(timeout=120)
     assert p.returncode == 1 and "gear: process exited with status -9 at frame " in err
@@ -256,7 +256,7 @@ def test_died_sections_come_back_with_policy_hold_and_the_run_is_unchanged(runs,
     holds the most state; the cockpit reads a plug-in's (untrusted) topic."""
     out = tmp_path / "hold"
     p = start_run(out, duration="13", extra=["--policy", "hold"])
-    wait_for_bytes(out / "run" / "run.mcap", 1_500_000)
+    wait_for_bytes(out / "run" / "run.mcap", 400_000)
     # The cockpit dies just after the airframe is back: before the airframe has read the
     # cockpit's last outputs, which the restarted cockpit then sends again.
     for victim in ("airframe", "cockpit"):

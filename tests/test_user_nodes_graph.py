@@ -5,6 +5,7 @@ folder outside the repository. Real processes over Fast DDS, each test on its ow
 """
 import json
 import os
+import signal
 import re
 import subprocess
 import sys
@@ -41,8 +42,9 @@ def workdir(tmp_path):
 
 def shell(cmd: str, cwd: Path) -> subprocess.Popen:
     env = dict(os.environ, PATH=f"{BIN}{os.pathsep}{os.environ['PATH']}")
+    # its own session: a command that hangs is ended with everything it started (finish)
     return subprocess.Popen(["bash", "-c", cmd], cwd=cwd, env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True)
 
 
 def wait_for_line(proc: subprocess.Popen, needle: str) -> list[str]:
@@ -56,7 +58,14 @@ def wait_for_line(proc: subprocess.Popen, needle: str) -> list[str]:
 
 
 def finish(proc: subprocess.Popen, seen=()) -> tuple[int, str]:
-    out, _ = proc.communicate(timeout=300)
+    try:
+        out, _ = proc.communicate(timeout=300)
+    except subprocess.TimeoutExpired:
+        # not left behind: an orphan that spins would slow every test after this one
+        os.killpg(proc.pid, signal.SIGKILL)
+        out, _ = proc.communicate()
+        raise AssertionError(f"{proc.args[-1]!r} did not end within 300 s:\n"
+                             + "".join(seen) + out) from None
     return proc.returncode, "".join(seen) + out
 
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 from fspk_core.contract.presence import RunRefused
 from fspk_core.contract.protocol import DEFAULT_DEADLINE_S
+from fspk_core.recording.bag import COMPRESSIONS, DEFAULT_COMPRESSION
 
 
 class InputError(Exception):
@@ -163,7 +164,8 @@ def cmd_run(args):
                               join_timeout_s=args.join_timeout,
                               allow_join=args.allow_late_join, isolated=args.isolated,
                               log=lambda m: print(m, flush=True), plots=not args.no_plots,
-                              namespace=args.namespace, progress=not args.quiet)
+                              namespace=args.namespace, progress=not args.quiet,
+                              bag_compression=args.bag_compression)
     tr = summary.get("trim", {})
     if tr:
         print(f"  trim: converged={tr['converged']} after {tr['init_frames']} INIT frames, "
@@ -360,6 +362,8 @@ def _run_command(sub):
                    help="plug-in options in ROS 2's parameters-file format")
     r.add_argument("--no-plots", action="store_true",
                    help="skip the plot sheets (bag and summary only)")
+    r.add_argument("--bag-compression", choices=COMPRESSIONS, default=DEFAULT_COMPRESSION,
+                   help=f"the bag's MCAP chunk compression (default {DEFAULT_COMPRESSION})")
     r.add_argument("--set", action="append", metavar="KEY=VALUE",
                    help="set a scenario value (initial.tas_kt, wind.sigma_u, ...: the keys "
                         "fspk batch --vary spreads); repeatable")

@@ -102,6 +102,9 @@ def replay(bag_dir: Path, out: Path, *, inputs: bool = False, sections=(), compo
     status, summary = execute(scn, out, composed=cfg["composed"] if composed is None
                               else composed, fixed_point=cfg["fixed_point"],
                               policy=cfg["policy"], deadline_s=cfg["deadline_s"], replaying=plan,
+                              # (compressed as the recording; a recording before the choice
+                              # existed was not)
+                              bag_compression=cfg.get("bag_compression", "none"),
                               expect=expect, join_timeout_s=join_timeout_s, log=log,
                               plots=plots, namespace=rec.namespace, isolated=isolated)
     result = {k: v for k, v in summary["replay"].items() if k not in ("of", "played")}

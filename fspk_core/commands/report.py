@@ -16,6 +16,7 @@ import textwrap
 from pathlib import Path
 
 from fspk_core.contract.protocol import DEFAULT_DEADLINE_S
+from fspk_core.recording.bag import DEFAULT_COMPRESSION
 
 STYLE = """
 body{font:14px/1.45 system-ui,sans-serif;margin:2em auto;max-width:70em;color:#222;padding:0 1em}
@@ -118,6 +119,8 @@ def reproduce_commands(config: dict, run_dir: Path) -> list[str]:
         cmd += ["--namespace", config["namespace"]]
     if config.get("isolated"):
         cmd.append("--isolated")
+    if config.get("bag_compression", DEFAULT_COMPRESSION) != DEFAULT_COMPRESSION:
+        cmd += ["--bag-compression", config["bag_compression"]]
     for name in config.get("expect", ()):
         cmd += ["--expect", name]
     return [shlex.join(cmd), shlex.join(["fspk", "replay", str(run_dir), "--inputs"])]

@@ -15,7 +15,7 @@ from fspk_core.contract.topics import DEFAULT_NAMESPACE
 from fspk_core.runtime.launcher import InProcess, Launcher, NodeSpec
 from fspk_core.contract.presence import RunRefused
 from fspk_core.contract.model import CommandError
-from fspk_core.recording.bag import BAG_NAME
+from fspk_core.recording.bag import BAG_NAME, DEFAULT_COMPRESSION
 from fspk_core.recording.recorder import RecorderNode, recorded_topics, recorder_spec
 from fspk_core.commands.record import json_default, summarize
 from fspk_core.assembly.aircraft import participants, plugins_of, schedule_of
@@ -98,9 +98,11 @@ def expected_participants(scn: Scenario, expect=(), replaying=None) -> dict:
 def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=False,
             policy="abort", deadline_s=ClockConfig.deadline_s, log=print, replaying=None,
             expect=(), join_timeout_s=60.0, allow_join=False, isolated=False,
-            plots=True, namespace=DEFAULT_NAMESPACE, progress=False) -> tuple[int, dict]:
+            plots=True, namespace=DEFAULT_NAMESPACE, progress=False,
+            bag_compression=DEFAULT_COMPRESSION) -> tuple[int, dict]:
     """Fly the scenario (or replay a recording of it: `replaying` is a ReplayPlan); returns
-    (exit status, summary). `progress`: a status line while it flies (commands/progress)."""
+    (exit status, summary). `progress`: a status line while it flies (commands/progress);
+    `bag_compression`: the bag's chunks' (recording.bag.COMPRESSIONS)."""
     validate(scn)
     expected = expected_participants(scn, expect, replaying)
     nodes = plan(scn, replaying)
@@ -123,7 +125,8 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
 
     config = run_config(scn, launcher.run_id, composed=composed, fixed_point=fixed_point,
                         rate=rate, policy=policy, deadline_s=deadline_s,
-                        expect=sorted(expected), namespace=namespace, isolated=isolated)
+                        expect=sorted(expected), namespace=namespace, isolated=isolated,
+                        bag_compression=bag_compression)
 
     launcher.in_process.append(InProcess("recorder", recorder_spec(gated), _recorder_factory(
         box, scn, config, bag_dir, specs, progress)))
@@ -136,14 +139,21 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
         log(f"fspk: sections not built yet, flying without them: {', '.join(missing)}")
     launcher.on_start = lambda launcher_: _say_where(launcher_, expected, isolated, log)
     t0 = time.monotonic()
+    result = _fly(launcher, box, out if made_out else None)
+    return write_results(scn, out, result, config, time.monotonic() - t0, plots, replaying)
+
+
+def _fly(launcher: Launcher, box: dict, made_out: Path | None):
+    """The launched run, its result recorded as run_result and the bag closed; a refused run
+    leaves nothing behind (`made_out`: the folder it made, removed then)."""
     try:
         try:
             result = launcher.run()
         except RunRefused:          # nothing of the run flew: leave nothing behind
             if "rec" in box:
                 box.pop("rec").close()
-            if made_out:
-                shutil.rmtree(out, ignore_errors=True)
+            if made_out is not None:
+                shutil.rmtree(made_out, ignore_errors=True)
             raise
         if "rec" in box and box["rec"].bag:
             box["rec"].bag.write_string(f"{launcher.ns}/run_result", box["rec"].last_t_ns,
@@ -153,7 +163,7 @@ def execute(scn: Scenario, out: Path, *, composed=False, rate=0.0, fixed_point=F
             box["status"].close()
         if "rec" in box:
             box["rec"].close()
-    return write_results(scn, out, result, config, time.monotonic() - t0, plots, replaying)
+    return result
 
 
 def _recorder_factory(box: dict, scn: Scenario, config: dict, bag_dir: Path, specs,
@@ -167,7 +177,8 @@ def _recorder_factory(box: dict, scn: Scenario, config: dict, bag_dir: Path, spe
         box["rec"] = RecorderNode(gated, namespace=ns, bag_path=bag_dir, context=ctx,
                                   flush_every=max(1, int(round(1.0 / scn.dt))),
                                   extra=tuple(foreign),
-                                  launched={s.name for s in specs} | {"recorder"})
+                                  launched={s.name for s in specs} | {"recorder"},
+                                  compression=config["bag_compression"])
         box["rec"].bag.write_string(f"{ns}/run_config", 0, json.dumps(config))
         if progress:
             from fspk_core.commands.progress import REFRESH_S, RunStatus

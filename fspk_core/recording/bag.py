@@ -14,6 +14,14 @@ from fspk_core.contract.topics import (GLOBAL_TOPICS, PROFILES, TOPICS, clock_to
 
 BAG_VERSION = 9
 BAG_NAME = "run"  # a run folder holds run.mcap (and run/ while it records)
+# MCAP chunk compression (every MCAP reader decompresses chunks: rosbags, the mcap library,
+# Foxglove). The default approach's 1 s chunks (411 kB, 50 frames): zstd 3.8x smaller for
+# 21 us a frame, lz4 3.0x for 9 us (docs/performance.md, "Bags").
+COMPRESSIONS = ("none", "lz4", "zstd")
+DEFAULT_COMPRESSION = "zstd"
+# where a bag says its chunks' compression: rosbag2's metadata compression fields mean file
+# or message compression, so they stay empty for chunk compression (rosbags' STORAGE mode)
+COMPRESSION_KEY = "fspk.chunk_compression"
 
 
 @lru_cache(maxsize=1)
@@ -52,13 +60,24 @@ def topic_types(namespace: str) -> dict[str, str]:
 
 class BagWriter:
     """A rosbag2 MCAP writer that flushes a complete chunk on request (bounding what a
-    SIGKILL can lose to the messages since the last flush)."""
+    SIGKILL can lose to the messages since the last flush), its chunks compressed
+    (`compression`: one of COMPRESSIONS)."""
 
-    def __init__(self, path: Path, namespace: str):
-        from rosbags.rosbag2 import StoragePlugin, Writer
+    def __init__(self, path: Path, namespace: str, compression: str = DEFAULT_COMPRESSION):
+        from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
+        if compression not in COMPRESSIONS:
+            raise ValueError(f"bag compression {compression!r}: one of {', '.join(COMPRESSIONS)}")
         self.path = Path(path)
         self.writer = Writer(self.path, version=BAG_VERSION, storage_plugin=StoragePlugin.MCAP)
+        if compression != "none":
+            # rosbags' STORAGE mode: MCAP chunk compression (zstd), metadata fields empty
+            self.writer.set_compression(CompressionMode.STORAGE, CompressionFormat.ZSTD)
+        self.writer.set_custom_data(COMPRESSION_KEY, compression)
         self.writer.open()
+        if compression == "lz4":      # the same chunks, the MCAP format's other compressor
+            import lz4.frame
+            self.writer.storage.compression = "lz4"
+            self.writer.storage.compressor = lz4.frame.compress
         self.ns = namespace
         self.types = topic_types(namespace)
         self.qos = {}              # topic -> offered QoS where not the graph's own profile

@@ -16,7 +16,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from fspk_core.runtime import ros
-from fspk_core.recording.bag import BagWriter, topic_types
+from fspk_core.recording.bag import DEFAULT_COMPRESSION, BagWriter, topic_types
 from fspk_core.runtime.cdr import Ticks, codec, done, frame_of
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.protocol import READY, InputGate, InputSpec, ParticipantSpec
@@ -47,7 +47,7 @@ def recorder_spec(gated: list[tuple[str, int]]) -> ParticipantSpec:
 class RecorderNode(Node):
     def __init__(self, gated: list[tuple[str, int]], *, namespace: str = "/fspk",
                  bag_path=None, flush_every: int = 50, context=None, extra: tuple = (),
-                 launched=None):
+                 launched=None, compression: str = DEFAULT_COMPRESSION):
         super().__init__("recorder", context=context, **ros.node_options(namespace))
         ros.clock_from_frames(self)      # the node's clock: its frame ticks' time
         from fspk_msgs.msg import Done, Roster
@@ -60,7 +60,7 @@ class RecorderNode(Node):
         self._constants_topic = full(namespace, "constants")
         self._constants_codec = codec(TOPICS["constants"])
         self.order = [i.topic for i in self.spec.inputs]
-        self.bag = BagWriter(bag_path, namespace) if bag_path else None
+        self.bag = BagWriter(bag_path, namespace, compression) if bag_path else None
         self.frames: dict[tuple[str, int], bytes] = {}
         self.ungated: list[tuple[str, int, bytes]] = []
         self.flush_every = flush_every
