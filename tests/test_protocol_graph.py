@@ -127,5 +127,6 @@ def test_a_participant_joins_at_run_time():
     cfg = ClockConfig(dt=0.02, schedule=Schedule(run_frames=400), deadline_s=5.0, allow_join=True)
     result, frames = run_relays(True, clock=cfg, watchers=[joiner])
     assert result.ok, result.reason
-    done = box["node"].computed
-    assert done and done == list(range(done[0], result.frames))   # every frame from its first
+    node = box["node"]                                  # every frame from its first, in order
+    assert node.first_computed is not None
+    assert node.frames_computed == result.frames - node.first_computed > 0

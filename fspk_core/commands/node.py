@@ -56,7 +56,7 @@ def run_node(kind: str, participant: str, namespace: str, options: dict, log=pri
     node, stopped = serve(kind, participant, namespace, options, join=True, command=command,
                           on_joined=lambda n:
                           log(f"fspk node: {participant} joined at frame {n.gate.first_frame}"))
-    frames = len(node.computed)
+    frames = node.frames_computed
     if node.error:
         log(f"fspk node: {node.error}")
         return 1

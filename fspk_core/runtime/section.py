@@ -76,7 +76,10 @@ class SectionNode(Node):
         self.joining = False
         self.join_command = ""        # how this participant is started (a join tells the clock)
         self.rejoining = False
-        self.computed: list[int] = []
+        # the frames it computed: from the first, in order (a count, not a list: a list of
+        # every frame grew a run's memory by ~0.4 kB a frame over its nodes, #38)
+        self.first_computed: int | None = None
+        self.frames_computed = 0
         self._wire_data()
         self._wire_protocol()
         self._ready_timer = ros.wall_timer(self, 0.02, self._announce)
@@ -288,7 +291,9 @@ class SectionNode(Node):
         while (self.ready_sent and self.error is None and self.model is not None
                and self.gate.ready(self.next_k) and self._roster_current(self.next_k)):
             self._compute(self.next_k)
-            self.computed.append(self.next_k)
+            if self.first_computed is None:
+                self.first_computed = self.next_k
+            self.frames_computed += 1
             self.next_k += 1
             self._last_progress = time.monotonic()
 
