@@ -124,7 +124,7 @@ def test_readers_of_the_same_bytes_share_one_decoding():
 def _output_checker(finite_outputs=True):
     """A section node's output check without a node (unit test): its participant's."""
     from fspk_core.contract.model import SectionModel
-    from fspk_core.runtime.participant import Participant
+    from fspk_core.runtime.participant import ParticipantCore
     topic = "engine/outputs"
 
     class Engine(SectionModel):
@@ -132,7 +132,7 @@ def _output_checker(finite_outputs=True):
 
         def step(self, frame, inputs):
             return {}
-    core = Participant(Engine, "engine", {topic: "fspk/body"}, finite_outputs=finite_outputs)
+    core = ParticipantCore(Engine, "engine", {topic: "fspk/body"}, finite_outputs=finite_outputs)
     return lambda values: core._plain_output(topic, 5, 100_000_000, values, 7)
 
 

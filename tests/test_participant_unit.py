@@ -42,8 +42,8 @@ class Law(SectionModel):
 
 
 def participant():
-    from fspk_core.runtime.participant import Participant
-    core = Participant(Law, "law", {OUT: "fspk/base_link"})
+    from fspk_core.runtime.participant import ParticipantCore
+    core = ParticipantCore(Law, "law", {OUT: "fspk/base_link"})
     core.model = Law()
     return core
 

@@ -11,13 +11,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from fspk_core.assembly.sections import LAUNCHED, VIEW, build
+from fspk_core.contract.protocol import MODE_LOOKBACK
 from fspk_core.contract.schedule import Schedule
 from fspk_core.data.aircraft import Constants
 
-# the INIT frames every run begins with before the trim gate is looked at (MODE_LOOKBACK:
-# the first trim the gate reads is the one stamped frame 0)
-INIT_FRAMES = 2
+# the INIT frames every run begins with before the trim gate is looked at: the first trim
+# the gate reads is then the one stamped frame 0
+INIT_FRAMES = MODE_LOOKBACK
 
 
 @dataclass(frozen=True)
@@ -60,7 +63,8 @@ def section_options(scn, members: list[Member] | None = None) -> dict[str, dict]
                     "seeds": [list(m.seeds) for m in members], "wind": scn.wind,
                     "strict": False}
         if any(m.sigma_u is not None for m in members):
-            airframe["wind"] = {**(scn.wind or {}), "sigma_u": [m.sigma_u for m in members]}
+            airframe["wind"] = {**(scn.wind or {}),
+                                "sigma_u": np.array([m.sigma_u for m in members], dtype=float)}
     return {"airframe": airframe,
             "cockpit": {"flags": scn.flags},
             "gear": {"runway": scn.runway},

@@ -40,7 +40,7 @@ def _initial(value):
 
 def _airframe(cls, c, n, *, initial, seeds=None, wind=None, strict=True, trim_gains=None):
     """initial: the trim request (per member: a list); seeds: TASK WIND's four starting
-    values (per member: rows); wind: the `wind:` command (its sigma_u per member: a list);
+    values (per member: rows); wind: the `wind:` command (its sigma_u per member: an array);
     strict: a bad value is an error (False in a batch: that member's own, tasks.airflow);
     trim_gains: TRIM:SET's gains (the offline trim switches the feedback off)."""
     from fspk_airframe.wind import SEEDS, wind_settings
@@ -50,8 +50,6 @@ def _airframe(cls, c, n, *, initial, seeds=None, wind=None, strict=True, trim_ga
         seeds = np.asarray(seeds, dtype=np.uint64)
     else:
         seeds = tuple(seeds)
-    if wind and isinstance(wind.get("sigma_u"), (list, np.ndarray)):
-        wind = {**wind, "sigma_u": np.asarray(wind["sigma_u"], dtype=float)}
     return cls(c, _initial(initial), n, seeds=seeds,
                wind=wind_settings(wind) if wind else None, gains=trim_gains, strict=strict)
 

@@ -30,7 +30,7 @@ class Outcome:
     trace: str = ""                                   # the error's traceback, for the log
 
 
-class Participant:
+class ParticipantCore:
     def __init__(self, model_cls: type[SectionModel], name: str, frame_ids: dict[str, str],
                  run_events=(), finite_outputs: bool = True):
         self.model_cls = model_cls

@@ -21,7 +21,7 @@ from rclpy.node import Node
 
 from fspk_core.runtime import ros
 from fspk_core.runtime.cdr import CodecError, Ticks, done, frame_of, run_of
-from fspk_core.runtime.participant import Participant
+from fspk_core.runtime.participant import ParticipantCore
 from fspk_core.runtime.presence import RunFilter
 from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec
 from fspk_core.contract.protocol import MAX_WINDOW, READY, InputGate, InputSpec
@@ -55,7 +55,7 @@ class SectionNode(Node):
         self.inputs = (FRAME_INPUT,) + tuple(model_cls.inputs)
         self.gate = InputGate(self.inputs)
         # the model in the frame, without ROS (runtime/participant.py)
-        self.core = Participant(model_cls, self.participant, {
+        self.core = ParticipantCore(model_cls, self.participant, {
             t: topic_frame(namespace, t) for t in (*model_cls.outputs,
                                                    *model_cls.lagged_outputs)},
             run_events, finite_outputs)
