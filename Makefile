@@ -12,7 +12,12 @@ MSG_SRC := fspk_msgs/CMakeLists.txt fspk_msgs/package.xml $(wildcard fspk_msgs/m
 TF2_SRC := $(wildcard tools/interfaces/tf2_msgs/* tools/interfaces/tf2_msgs/msg/*.msg)
 
 .PHONY: setup run test bench clean-venv
-setup: $(STAMPS)/project
+# the sources of the compiled kernels (fspk_core/numerics/compiled.py: KERNEL_SOURCES)
+KERNEL_SRC := $(wildcard fspk_core/numerics/*.py fspk_aero/*.py fspk_airframe/*.py \
+	fspk_autopilot/*.py fspk_cockpit/*.py fspk_engine/*.py fspk_gear/*.py \
+	fspk_instruments/*.py fspk_visual/*.py)
+
+setup: $(STAMPS)/kernels
 
 $(PY):
 	tools/make_venv.sh $(VENV)
@@ -32,6 +37,11 @@ $(STAMPS)/msgs: $(STAMPS)/tf2 $(MSG_SRC) tools/build_msgs.sh
 
 $(STAMPS)/project: $(STAMPS)/msgs pyproject.toml $(wildcard fspk_*/__init__.py)
 	$(PY) -m pip install -q --no-deps --no-build-isolation -e .
+	@touch $@
+
+# every kernel compiled into its cache once, here, so that no run compiles one
+$(STAMPS)/kernels: $(STAMPS)/project $(KERNEL_SRC)
+	$(VENV)/bin/fspk compile
 	@touch $@
 
 run: setup

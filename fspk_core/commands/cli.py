@@ -318,6 +318,11 @@ def cmd_batch(args):
     return 0
 
 
+def cmd_compile(args):
+    from fspk_core.commands.compile import compile_kernels
+    return compile_kernels()
+
+
 def cmd_bench(args):
     from fspk_core.commands.bench import main as bench_main
     return bench_main(quick=args.quick)
@@ -402,6 +407,8 @@ def _batch_commands(sub):
     bn = sub.add_parser("bench", help="speeds of fspk and of JSBSim, side by side")
     bn.add_argument("--quick", action="store_true", help="short runs (a smoke test)")
     bn.set_defaults(func=cmd_bench)
+    cp = sub.add_parser("compile", help="compile the models' kernels (make setup runs it)")
+    cp.set_defaults(func=cmd_compile)
 
 
 def _analysis_commands(sub):

@@ -1,0 +1,83 @@
+"""Compiled kernels: a section's arithmetic for one frame as one numba call (#35).
+
+`kernel` compiles a function with numba's `njit` and its on-disk cache, never `fastmath` (the
+bits must be IEEE's, the same as the numpy code they replace where the order is the same),
+numpy's error model (a division by zero gives inf or NaN, which the runtime's finiteness check
+names, instead of raising inside the kernel) and without the GIL. A kernel loops over the
+members itself, so one aircraft in the graph and a batch member run the same compiled code:
+the same bits by construction.
+
+The cache lives in a directory keyed by a hash of every kernel's source and what it calls
+(`KERNEL_SOURCES`, numba's and Python's versions), so it can never be stale: numba's own index
+notices a change of the decorated function's file only, not of a function it calls from
+another file. A missing cache costs only time: the kernel compiles at its first call.
+A kernel is compiled for its declared argument types when its module is imported, so
+importing the sections compiles or loads every kernel: `make setup` does it (`fspk compile`),
+and the node server imports the sections before it forks the nodes, so no node compiles or
+loads one on its own.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import sys
+from functools import lru_cache
+from pathlib import Path
+
+import numba
+
+from fspk_core.paths import ROOT
+
+# The packages whose Python files make up the kernels (a kernel module and everything it
+# calls): any change in one of them is a new cache directory.
+KERNEL_SOURCES = ("fspk_core/numerics", "fspk_aero", "fspk_airframe", "fspk_autopilot",
+                  "fspk_cockpit", "fspk_engine", "fspk_gear", "fspk_instruments", "fspk_visual")
+CACHE_ENV = "FSPK_KERNEL_CACHE"
+
+
+@lru_cache(maxsize=None)
+def source_key() -> str:
+    """The hash that names the cache: the kernels' sources, numba's and Python's versions."""
+    h = hashlib.sha256(f"numba {numba.__version__} python {sys.version}".encode())
+    for folder in KERNEL_SOURCES:
+        for path in sorted((ROOT / folder).rglob("*.py")):
+            h.update(str(path.relative_to(ROOT)).encode())
+            h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def cache_root() -> Path:
+    """Where the caches are: $FSPK_KERNEL_CACHE, else beside the environment's packages
+    (a venv made afresh compiles afresh)."""
+    return Path(os.environ.get(CACHE_ENV) or Path(sys.prefix) / "var" / "fspk-kernels")
+
+
+def cache_dir() -> Path:
+    return cache_root() / source_key()
+
+
+numba.config.CACHE_DIR = str(cache_dir())
+
+_OPTIONS = dict(cache=True, error_model="numpy", nogil=True, fastmath=False)
+
+# argument types of kernels (C-contiguous arrays: a section's arrays are made so)
+FLOAT, INT, BOOL = numba.float64, numba.int64, numba.boolean
+F1, F2, F3 = numba.float64[::1], numba.float64[:, ::1], numba.float64[:, :, ::1]
+B1, B2 = numba.boolean[::1], numba.boolean[:, ::1]
+
+
+def fields(n: int):
+    """The type of n float fields of a message, one value a member each (a tuple)."""
+    return numba.types.UniTuple(F1, n)
+
+
+def kernel(*argtypes):
+    """A kernel called from Python, compiled for these argument types when its module is
+    imported (loaded from the cache when it is there): no call ever compiles, and a call
+    with other types is a TypeError naming them."""
+    return numba.njit([tuple(argtypes)], **_OPTIONS)
+
+
+def compiled(fn):
+    """A function kernels call, compiled into them for the types they call it with."""
+    return numba.njit(**_OPTIONS)(fn)
