@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from fspk_core.numerics.compiled import (B1, B2, BOOL, F1, F2, F3, FLOAT, INT, compiled, fields,
-                                         kernel)
+from fspk_core.numerics.compiled import (B1, B2, BOOL, F1, F2, F3, FLOAT, INT, clamp, compiled,
+                                         fields, kernel, maximum, minimum)
 from fspk_core.numerics.packed_tables import TABLES, lookup
 
 # rows of `legs`
@@ -30,24 +30,6 @@ EVENT_COLUMNS = 9
 
 
 @compiled
-def np_max(a, b):
-    """np.maximum's value (NaN from either; of two zeros the second)."""
-    return a if (a > b or a != a) else b
-
-
-@compiled
-def np_min(a, b):
-    """np.minimum's value."""
-    return a if (a < b or a != a) else b
-
-
-@compiled
-def clamp(x, lo, hi):
-    """fspk_core.numerics.limits.clamp's value."""
-    return np_min(np_max(x, lo), hi)
-
-
-@compiled
 def _table(tables, k, j, x):
     """Table k (nose) or k + 1 (main) for leg j at x."""
     index, bp, values, scales = tables
@@ -60,7 +42,7 @@ def tire_force(legs, tables, j, y):
     stop's damping is added where the deflection rate is known)."""
     yc = clamp(y, 0.0, legs[TIRE_MAX, j])
     f = _table(tables, TIRE, j, yc)
-    f = f + legs[K_PAST_MAX, j] * np_max(y - legs[TIRE_MAX, j], 0.0)
+    f = f + legs[K_PAST_MAX, j] * maximum(y - legs[TIRE_MAX, j], 0.0)
     return f if y > 0.0 else 0.0
 
 
@@ -84,7 +66,7 @@ def oleo_rate(legs, tables, j, e, linear, x):
     seal and bearing friction F_f holds it while |e| <= F_f; extending, the recoil's laminar
     damping adds to the linear term."""
     comp = e >= 0.0
-    e = np_max(abs(e) - legs[FRICTION, j], 0.0)
+    e = maximum(abs(e) - legs[FRICTION, j], 0.0)
     linear = linear if comp else linear + legs[C_RECOIL, j]
     mu1 = _table(tables, MU1, j, x)                                     # (5.2.10)-(5.2.12)
     mu2 = _table(tables, MU2, j, x)                                     # (5.2.13)-(5.2.15)
@@ -104,10 +86,10 @@ def oleo_step(legs, tables, j, x, dx, dx_rate, h, dt):
     fv = tire_force(legs, tables, j, y)
     fs = oleo_force(tables, j, x)
     k_tire = (fv - tire_force(legs, tables, j, y - d)) / d
-    k_oleo = np_max((oleo_force(tables, j, x + d) - fs) / d, 0.0)
+    k_oleo = maximum((oleo_force(tables, j, x + d) - fs) / d, 0.0)
     c = damping(legs, j, y, dt)
     v = oleo_rate(legs, tables, j, fv - fs + c * dx_rate,
-                  np_max(k_tire + k_oleo, 0.0) * h + c, x)
+                  maximum(k_tire + k_oleo, 0.0) * h + c, x)
     if y > 0.0 and fv + c * (dx_rate - v) < 0.0:
         v = oleo_rate(legs, tables, j, -fs, k_oleo * h, x)
     x_new = clamp(x + v * h, 0.0, legs[OLEO_MAX, j])      # O:NOSE / O:MAX: a rigid stop
@@ -119,7 +101,7 @@ def settle(legs, tables, j, dx):
     """INIT (DRIVE = 0): the oleo at its static stroke for the leg's deflection
     (F_V(dx - x) = F_S(x)), found by bisection, so a ground start begins at rest."""
     lo = 0.0
-    hi = np_min(dx, legs[OLEO_MAX, j])
+    hi = minimum(dx, legs[OLEO_MAX, j])
     for _ in range(40):
         mid = 0.5 * (lo + hi)
         e = tire_force(legs, tables, j, dx - mid) - oleo_force(tables, j, mid)
@@ -188,9 +170,9 @@ def oleotire(legs, tables, i, init, drive, dt, substeps, x, xdot, dx, dx_rate, o
         y = dx[i, j] - x[i, j]                                          # (5.2.1)-(5.2.3)
         fv = tire_force(legs, tables, j, y)                             # (5.2.4)-(5.2.6)
         if drive:                                   # with the damper in series (above)
-            fv = np_max(fv + damping(legs, j, y, dt) * (dx_rate[i, j] - xdot[i, j]), 0.0)
+            fv = maximum(fv + damping(legs, j, y, dt) * (dx_rate[i, j] - xdot[i, j]), 0.0)
         loaded = fv > 0.0
-        out_tire[i, j] = np_max(y, 0.0)
+        out_tire[i, j] = maximum(y, 0.0)
         out_fv[i, j] = fv
         out_loaded[i, j] = loaded
         out_fs[i, j] = oleo_force(tables, j, x[i, j]) if loaded or x[i, j] > 0 else 0.0
@@ -248,7 +230,7 @@ def gear(legs, scalars, tables, i, s, brake_left, brake_right, ug, vg, phi_c, fv
         # it blends into the grip with the weight |U_G| / V_C, which also bounds the
         # report's law: its slip damping MU_SIDE'(0) R_z / |U_G| grows without limit as the
         # wheel stops and turns the side friction on/off at 50 Hz (docs/gear.md)
-        w = np_min(abs(ug[i, j]) / scalars[CORNERING_SPEED], 1.0)
+        w = minimum(abs(ug[i, j]) / scalars[CORNERING_SPEED], 1.0)
         index, bp, values, scales = tables
         mu_side = lookup(index, bp, values, scales, MU_SIDE, phi_c[i, j], 0.0, 0.0,
                          0.0)                                           # (5.3.10)-(5.3.12)

@@ -16,6 +16,7 @@ import numpy as np
 from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.compiled import field_tuple, floats
 from fspk_core.numerics.packed_tables import pack
 from fspk_core.numerics.units import G0
 
@@ -137,11 +138,11 @@ class GearModel(SectionModel):
         sums = np.empty((6, n))
         loaded = np.empty((n, 3), dtype=bool)
         flags = np.zeros((n, len(self.point_names) + kernel.EVENT_COLUMNS), dtype=bool)
-        fields = tuple(_floats(s[k]) for k in kernel.STATE_FIELDS)
+        fields = field_tuple(s, kernel.STATE_FIELDS)
         count = kernel.step(self._legs, self._scalars, self._tables, self.runway is not None,
                             self.points, frame.init, frame.drive, frame.dt, SUBSTEPS, fields,
-                            _floats(ck["steering"]), _floats(ck["brake_left"]),
-                            _floats(ck["brake_right"]), self.x, self.xdot, self.grip,
+                            floats(ck["steering"]), floats(ck["brake_left"]),
+                            floats(ck["brake_right"]), self.x, self.xdot, self.grip,
                             self.struck, self.over_load, self.collapsed, self.touched,
                             self.off_runway, hg, dx, phi_c, tire, fv, fs, loaded, r, sums,
                             flags)
@@ -179,7 +180,3 @@ class GearModel(SectionModel):
                limit_m_s=np.full(self.n, self.limit_sink))
         report("limit", "nose wheel down before both mains", flags[:, p + kernel.NOSE_FIRST])
 
-
-def _floats(values) -> np.ndarray:
-    """A field as the kernel takes it: float64, contiguous, one value a member."""
-    return np.ascontiguousarray(values, dtype=float)

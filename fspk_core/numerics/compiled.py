@@ -26,6 +26,8 @@ from pathlib import Path
 
 import numba
 
+import numpy as np
+
 from fspk_core.paths import ROOT
 
 # The packages whose Python files make up the kernels (a kernel module and everything it
@@ -81,3 +83,33 @@ def kernel(*argtypes):
 def compiled(fn):
     """A function kernels call, compiled into them for the types they call it with."""
     return numba.njit(**_OPTIONS)(fn)
+
+
+def floats(values) -> np.ndarray:
+    """A field as a kernel takes it: float64, C-contiguous (the same array when it is)."""
+    return np.ascontiguousarray(values, dtype=float)
+
+
+def field_tuple(message: dict, names: tuple[str, ...]) -> tuple:
+    """A message's fields `names` as a kernel's tuple argument (`fields(len(names))`)."""
+    return tuple(np.ascontiguousarray(message[k], dtype=float) for k in names)
+
+
+# numpy's element-wise functions where a kernel's scalar arithmetic must give their bits
+@compiled
+def maximum(a, b):
+    """np.maximum's value: NaN from either; of two equal values (zeros of either sign) the
+    second."""
+    return a if (a > b or a != a) else b
+
+
+@compiled
+def minimum(a, b):
+    """np.minimum's value."""
+    return a if (a < b or a != a) else b
+
+
+@compiled
+def clamp(x, lo, hi):
+    """fspk_core.numerics.limits.clamp's value: np.minimum(np.maximum(x, lo), hi)."""
+    return minimum(maximum(x, lo), hi)
