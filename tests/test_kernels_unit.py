@@ -1,0 +1,115 @@
+"""The compiled kernels' machinery (fspk_core/numerics/compiled.py): a cache that cannot be
+stale, kernels that never compile at a call, numpy's values in the shared arithmetic, and the
+packed tables' lookup giving the tables' own bits."""
+import shutil
+
+import numpy as np
+import pytest
+
+from fspk_core.numerics import compiled
+from fspk_core.numerics.packed_tables import TablePack, lookup, pack
+from fspk_core.numerics.tables import Table
+from fspk_core.data.aircraft import UnitTable, load_tables
+
+from .helpers import QSTOL
+
+pytestmark = pytest.mark.unit
+
+
+def _tree(tmp_path):
+    """A copy of the kernels' sources, as a checkout elsewhere would have them."""
+    for folder in compiled.KERNEL_SOURCES:
+        shutil.copytree(compiled.ROOT / folder, tmp_path / folder,
+                        ignore=shutil.ignore_patterns("__pycache__"))
+    return tmp_path
+
+
+def test_the_cache_key_changes_with_any_kernel_source_and_only_with_them(tmp_path, monkeypatch):
+    root = _tree(tmp_path)
+    monkeypatch.setattr(compiled, "ROOT", root)
+
+    def key():
+        compiled.source_key.cache_clear()
+        return compiled.source_key()
+    first = key()
+    assert key() == first                               # the same sources, the same cache
+    # a function a kernel calls, in another file than the kernel: numba's own index would
+    # not notice it, the key does
+    helper = root / "fspk_core" / "numerics" / "packed_tables.py"
+    helper.write_text(helper.read_text() + "\n# changed\n")
+    changed = key()
+    assert changed != first
+    (root / "fspk_core" / "numerics" / "notes.txt").write_text("not a source")
+    assert key() == changed
+    compiled.source_key.cache_clear()
+
+
+def test_the_cache_directory_is_the_environments_or_the_variables(monkeypatch, tmp_path):
+    monkeypatch.delenv(compiled.CACHE_ENV, raising=False)
+    assert compiled.cache_dir().parent.name == "fspk-kernels"
+    monkeypatch.setenv(compiled.CACHE_ENV, str(tmp_path))
+    assert compiled.cache_dir() == tmp_path / compiled.source_key()
+
+
+def test_fspk_compile_keeps_the_current_cache_and_removes_stale_ones(monkeypatch, tmp_path):
+    from fspk_core.commands.compile import compile_kernels
+    current, stale = tmp_path / compiled.source_key(), tmp_path / "0123456789abcdef"
+    current.mkdir()
+    stale.mkdir()
+    (stale / "old.nbi").write_text("x")
+    monkeypatch.setattr(compiled, "cache_root", lambda: tmp_path)
+    monkeypatch.setattr(compiled, "cache_dir", lambda: current)
+    lines = []
+    assert compile_kernels(log=lines.append) == 0
+    assert current.exists() and not stale.exists()
+    assert "1 stale cache(s) removed" in lines[0]
+
+
+def test_a_kernel_never_compiles_at_a_call_other_types_are_refused():
+    from fspk_gear import kernel
+    assert len(kernel.step.signatures) == 1
+    with pytest.raises(TypeError, match="No matching definition"):
+        kernel.step(*([np.zeros(3, dtype=np.float32)] * 31))
+    assert len(kernel.step.signatures) == 1
+
+
+@pytest.mark.parametrize("a, b", [(-0.0, 0.0), (0.0, -0.0), (np.nan, 1.0), (1.0, np.nan),
+                                  (2.0, 1.0), (1.0, 2.0), (-np.inf, 3.0)])
+def test_maximum_minimum_clamp_give_numpys_bits(a, b):
+    def bits(x):
+        return np.float64(x).tobytes()
+    assert bits(compiled.maximum(a, b)) == bits(np.maximum(np.array([a]), b)[0])
+    assert bits(compiled.minimum(a, b)) == bits(np.minimum(np.array([a]), b)[0])
+    from fspk_core.numerics.limits import clamp
+    assert bits(compiled.clamp(a, 0.0, b)) == bits(clamp(np.array([a]), 0.0, b)[0])
+
+
+def _lookup(p: TablePack, t, *x):
+    x = list(x) + [0.0] * (4 - len(x))
+    return lookup(p.index, p.breakpoints, p.values, p.scales, t, *x)
+
+
+def test_packed_tables_give_each_tables_own_bits_in_and_out_of_range():
+    aero = load_tables(QSTOL.directory, "aero.json")
+    names = ["CL_WB", "CY_WB", "D_CL_M", "CLT", "CL_SP", "CD_AIL"]      # 3, 4, 1, 2, 4, 3 axes
+    tables = [aero[k] for k in names]
+    p = pack(tables)
+    rng = np.random.default_rng(7)
+    for t, table in enumerate(tables):
+        axes = table.table.axes
+        for _ in range(200):
+            # inside, on and past the breakpoints (clamped), in SI
+            x = [rng.choice([rng.uniform(a[0] - 1, a[-1] + 1), rng.choice(a)]) * s
+                 for a, s in zip(axes, table.in_scale)]
+            want = table(*[np.array([v]) for v in x])[0]
+            assert np.float64(_lookup(p, t, *x)).tobytes() == np.float64(want).tobytes(), \
+                (names[t], x)
+
+
+def test_a_packed_table_with_one_breakpoint_and_a_nan_argument():
+    one = UnitTable(Table("ONE", (np.array([0.0, 1.0]), np.array([5.0])),
+                          np.array([[2.0], [4.0]])), ["-", "-"], "-")
+    p = pack([one])
+    assert _lookup(p, 0, 0.25, 123.0) == 2.5
+    assert np.isnan(_lookup(p, 0, np.nan, 0.0)) == np.isnan(one(np.array([np.nan]),
+                                                                 np.array([0.0]))[0])
