@@ -14,7 +14,7 @@ import numpy as np
 
 from fspk_core.numerics.compiled import (B1, B2, BOOL, F1, F2, F3, FLOAT, INT, clamp, compiled,
                                          fields, kernel, maximum, minimum)
-from fspk_core.numerics.packed_tables import TABLES, lookup
+from fspk_core.numerics.packed_tables import TABLES, lookup1
 
 # rows of `legs`
 (LX, LY, LZ, OLEO_MAX, TIRE_MAX, K_PAST_MAX, C_TIRE, LEG_MASS, K_GRIP, C_GRIP, FRICTION,
@@ -33,7 +33,7 @@ EVENT_COLUMNS = 9
 def _table(tables, k, j, x):
     """Table k (nose) or k + 1 (main) for leg j at x."""
     index, bp, values, scales = tables
-    return lookup(index, bp, values, scales, k if j == 0 else k + 1, x, 0.0, 0.0, 0.0)
+    return lookup1(index, bp, values, scales, k if j == 0 else k + 1, x)
 
 
 @compiled
@@ -232,8 +232,7 @@ def gear(legs, scalars, tables, i, s, brake_left, brake_right, ug, vg, phi_c, fv
         # wheel stops and turns the side friction on/off at 50 Hz (docs/gear.md)
         w = minimum(abs(ug[i, j]) / scalars[CORNERING_SPEED], 1.0)
         index, bp, values, scales = tables
-        mu_side = lookup(index, bp, values, scales, MU_SIDE, phi_c[i, j], 0.0, 0.0,
-                         0.0)                                           # (5.3.10)-(5.3.12)
+        mu_side = lookup1(index, bp, values, scales, MU_SIDE, phi_c[i, j])  # (5.3.10)-(5.3.12)
         rx = -f * leg_x + fx                                # (5.3.1), (5.3.4), (5.3.7)
         ry = -f * leg_y + w * mu_side * rz + (1.0 - w) * fy  # (5.3.2), (5.3.5), (5.3.8)
         xg = rx * ct - rz * st                              # (5.3.13), (5.3.16), (5.3.19)

@@ -4,7 +4,8 @@ fspk_core.numerics.tables, the same bits, inside a kernel.
 A pack holds some tables of an aircraft: their breakpoints and values concatenated, and per
 table its number of axes, where its values and each axis's breakpoints start, each axis's
 stride and unit factor. `lookup(pack, t, x0, x1, x2, x3)` is table t's value at a point in SI
-(unused coordinates ignored). The arithmetic is the point path's of tables._Grid: the
+(unused coordinates ignored); `lookup1`..`lookup4` are the same for a table of that many axes,
+the fast way a kernel that knows them takes. The arithmetic is the point path's of tables._Grid: the
 coordinate divided by its unit's factor, clamped to the breakpoints (Python's max/min, so a
 zero keeps its sign as there), the cell by bisection, the fraction (x - lo) / (hi - lo), the
 corners collapsed one axis at a time as v0 (1 - t) + v1 t, the result times the output unit's
@@ -92,9 +93,10 @@ def _axis(index, bp, scales, t, d, x):
     the upper neighbour); one breakpoint: (0, 0.0, 0), both corners the same value."""
     col = AXIS0 + PER_AXIS * d
     count = index[t, col + 1]
+    scale = scales[t, d]
     if count == 1:
         return 0, 0.0, 0
-    i, f = _locate(bp, index[t, col], count, x / scales[t, d])
+    i, f = _locate(bp, index[t, col], count, x / scale)
     stride = index[t, col + 2]
     return i * stride, f, stride
 
@@ -106,30 +108,47 @@ def _pair(v, b, step, f):
 
 
 @compiled
-def lookup(index, bp, values, scales, t, x0, x1, x2, x3):
-    """Table t of a pack at (x0, x1, x2, x3) in SI (as many as it has axes). The corners
-    are collapsed axis by axis as tables._collapse_1.._collapse_4 do (corner c has bit d
-    set for the upper neighbour on axis d)."""
-    n = index[t, AXES]
-    v = values
+def lookup1(index, bp, values, scales, t, x0):
+    """A one-axis table t of a pack at x0 (SI)."""
+    out_scale = scales[t, MAX_AXES]
     o, f0, s0 = _axis(index, bp, scales, t, 0, x0)
-    b = index[t, VALUES] + o
-    if n == 1:
-        return _pair(v, b, s0, f0) * scales[t, MAX_AXES]
-    o, f1, s1 = _axis(index, bp, scales, t, 1, x1)
-    b += o
-    if n == 2:
-        a0, a1 = _pair(v, b, s0, f0), _pair(v, b + s1, s0, f0)
-        return (a0 * (1.0 - f1) + a1 * f1) * scales[t, MAX_AXES]
-    o, f2, s2 = _axis(index, bp, scales, t, 2, x2)
-    b += o
-    if n == 3:
-        a0, a1 = _pair(v, b, s0, f0), _pair(v, b + s1, s0, f0)
-        a2, a3 = _pair(v, b + s2, s0, f0), _pair(v, b + s2 + s1, s0, f0)
-        c0, c1 = a0 * (1.0 - f1) + a1 * f1, a2 * (1.0 - f1) + a3 * f1
-        return (c0 * (1.0 - f2) + c1 * f2) * scales[t, MAX_AXES]
-    o, f3, s3 = _axis(index, bp, scales, t, 3, x3)
-    b += o
+    return _pair(values, index[t, VALUES] + o, s0, f0) * out_scale
+
+
+@compiled
+def lookup2(index, bp, values, scales, t, x0, x1):
+    """A two-axis table t at (x0, x1): tables._collapse_2's order."""
+    out_scale = scales[t, MAX_AXES]
+    o0, f0, s0 = _axis(index, bp, scales, t, 0, x0)
+    o1, f1, s1 = _axis(index, bp, scales, t, 1, x1)
+    v, b = values, index[t, VALUES] + o0 + o1
+    a0, a1 = _pair(v, b, s0, f0), _pair(v, b + s1, s0, f0)
+    return (a0 * (1.0 - f1) + a1 * f1) * out_scale
+
+
+@compiled
+def lookup3(index, bp, values, scales, t, x0, x1, x2):
+    """A three-axis table t at (x0, x1, x2): tables._collapse_3's order."""
+    out_scale = scales[t, MAX_AXES]
+    o0, f0, s0 = _axis(index, bp, scales, t, 0, x0)
+    o1, f1, s1 = _axis(index, bp, scales, t, 1, x1)
+    o2, f2, s2 = _axis(index, bp, scales, t, 2, x2)
+    v, b = values, index[t, VALUES] + o0 + o1 + o2
+    a0, a1 = _pair(v, b, s0, f0), _pair(v, b + s1, s0, f0)
+    a2, a3 = _pair(v, b + s2, s0, f0), _pair(v, b + s2 + s1, s0, f0)
+    c0, c1 = a0 * (1.0 - f1) + a1 * f1, a2 * (1.0 - f1) + a3 * f1
+    return (c0 * (1.0 - f2) + c1 * f2) * out_scale
+
+
+@compiled
+def lookup4(index, bp, values, scales, t, x0, x1, x2, x3):
+    """A four-axis table t at (x0, x1, x2, x3): tables._collapse_4's order."""
+    out_scale = scales[t, MAX_AXES]
+    o0, f0, s0 = _axis(index, bp, scales, t, 0, x0)
+    o1, f1, s1 = _axis(index, bp, scales, t, 1, x1)
+    o2, f2, s2 = _axis(index, bp, scales, t, 2, x2)
+    o3, f3, s3 = _axis(index, bp, scales, t, 3, x3)
+    v, b = values, index[t, VALUES] + o0 + o1 + o2 + o3
     a0, a1 = _pair(v, b, s0, f0), _pair(v, b + s1, s0, f0)
     a2, a3 = _pair(v, b + s2, s0, f0), _pair(v, b + s2 + s1, s0, f0)
     a4, a5 = _pair(v, b + s3, s0, f0), _pair(v, b + s3 + s1, s0, f0)
@@ -137,4 +156,20 @@ def lookup(index, bp, values, scales, t, x0, x1, x2, x3):
     c0, c1 = a0 * (1.0 - f1) + a1 * f1, a2 * (1.0 - f1) + a3 * f1
     c2, c3 = a4 * (1.0 - f1) + a5 * f1, a6 * (1.0 - f1) + a7 * f1
     d0, d1 = c0 * (1.0 - f2) + c1 * f2, c2 * (1.0 - f2) + c3 * f2
-    return (d0 * (1.0 - f3) + d1 * f3) * scales[t, MAX_AXES]
+    return (d0 * (1.0 - f3) + d1 * f3) * out_scale
+
+
+@compiled
+def lookup(index, bp, values, scales, t, x0, x1, x2, x3):
+    """Table t of a pack at (x0, x1, x2, x3) in SI (as many as it has axes; the others
+    ignored). A kernel that knows a table's axes calls lookup1..lookup4 itself: through
+    this one a lookup took ~100 ns more than lookup1's ~4 or lookup3's ~20 (numba 0.68;
+    the calls it makes are not inlined, each paying the arrays' reference counts)."""
+    n = index[t, AXES]
+    if n == 1:
+        return lookup1(index, bp, values, scales, t, x0)
+    if n == 2:
+        return lookup2(index, bp, values, scales, t, x0, x1)
+    if n == 3:
+        return lookup3(index, bp, values, scales, t, x0, x1, x2)
+    return lookup4(index, bp, values, scales, t, x0, x1, x2, x3)
