@@ -7,7 +7,8 @@ separate processes, also with fixed-point emulation; composed_floor_fps / graph_
 the same graph with participants that compute nothing (commands/floors.py), measured in the
 same run, and each graph figure's ratio to its floor (composed_over_floor,
 graph_over_floor); jsbsim_steps_per_s: JSBSim's 737 trimmed in level flight at its 120 Hz
-(tools/requirements-bench.txt, which `make bench` installs).
+(tools/requirements-bench.txt, which `make bench` installs); batch_over_jsbsim: the largest
+batch over JSBSim, the median of three pairs measured one after the other.
 """
 from __future__ import annotations
 
@@ -122,11 +123,20 @@ def run_bench(quick: bool = False, log=print, progress: bool = False) -> dict:
            if k.endswith("_fps") and k != "batch_aircraft_fps" and "floor" not in k}
     rtf.update({f"batch_N{n}": v * DT for n, v in out["batch_aircraft_fps"].items()})
     out["real_time_factors"] = rtf
-    top = out["batch_aircraft_fps"][max(out["batch_aircraft_fps"], key=int)]
     if out["jsbsim_steps_per_s"]:
         rtf["jsbsim"] = out["jsbsim_steps_per_s"] / 120.0
-        out["batch_over_jsbsim"] = top / out["jsbsim_steps_per_s"]
+        out.update(_batch_over_jsbsim(max(sizes), frames, 20000 if quick else 100000))
+        log(f"batch_over_jsbsim (N={max(sizes)}) median {out['batch_over_jsbsim']:.2f} of "
+            f"{', '.join(f'{r:.2f}' for r in out['batch_over_jsbsim_runs'])}")
     return out
+
+
+def _batch_over_jsbsim(n: int, frames: int, steps: int, runs: int = 3) -> dict:
+    """The largest batch's aircraft-frames/s over JSBSim's steps/s, the median of `runs`
+    pairs measured one after the other (the machine's speed drifts within a run)."""
+    f = max(10, frames // max(1, n // 100))
+    ratios = [_core(n, f) / _jsbsim(steps) for _ in range(runs)]
+    return {"batch_over_jsbsim": float(np.median(ratios)), "batch_over_jsbsim_runs": ratios}
 
 
 def main(quick: bool = False) -> int:
