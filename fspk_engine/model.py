@@ -8,15 +8,15 @@ tau_down, and K_EF = delta_T_m / delta_th_m (7.1.6) carries the transition to th
 from __future__ import annotations
 
 import numpy as np
-from fspk_core.numerics.limits import clamp
 
 from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import CommandError, FrameInfo, SectionModel, ServiceSpec, switch
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.stacking import columns
+from fspk_core.numerics.compiled import floats
+from fspk_core.numerics.packed_tables import pack
 
-MAX_ENGINES = 4
-CJ_CAP_FACTOR = 2.0        # C_j is capped at this times CJBND (finite at q = 0)
+from . import kernel
+from .kernel import MAX_ENGINES
 
 
 def side_weights(n_e: int):
@@ -59,8 +59,11 @@ class EngineModel(SectionModel):
         self.running = np.zeros((n, MAX_ENGINES), dtype=bool)
         self.running[:, :self.n_e] = True
         self.failed = np.zeros(n, dtype=int)               # m (1..n_e), 0 = none
-        self.left, self.right = side_weights(self.n_e)
-        self.slots = np.arange(MAX_ENGINES) < self.n_e
+        # the data as the kernel takes it (fspk_engine.kernel: its rows and tables by name)
+        self._scalars = np.array([constants["TE:UP"], constants["TE:DN"], constants["CJBND"]],
+                                 dtype=float)
+        self._sides = np.array(side_weights(self.n_e))           # (left, right) by slot
+        self._tables = pack([self.f_max, self.idle, self.bleed])
 
     def check_command(self, kind, args):
         super().check_command(kind, args)
@@ -82,56 +85,26 @@ class EngineModel(SectionModel):
             self.failed[self.failed == e] = 0
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
-        c = self.c
-        air, cockpit = inputs["air"], inputs["cockpit"]
-        throttle = np.asarray(cockpit["throttle_engine_pct"], dtype=float).reshape(-1, 4) / 100.0
-        throttle = np.where(self.slots, clamp(throttle, 0.0, 1.0), 0.0)
-        # the lever's travel spans idle (F:TIDL) to full thrust; a failed engine has no fuel
-        idle = np.asarray(self.idle(air["mach"]), dtype=float).reshape(-1, 1)
-        throttle = np.where(self.slots, idle + (1.0 - idle) * throttle, 0.0)
-        demand = np.where(self.running, throttle, 0.0)
-        if frame.drive == 0:
-            self.level = demand.copy()                       # DRIVE = 0: initial value
-        else:                                                # (7.1.1)-(7.1.2), exact lag
-            tau = np.where(demand > self.level, c["TE:UP"], c["TE:DN"])
-            self.level = self.level + (1.0 - np.exp(-frame.dt / tau)) * (demand - self.level)
-        h = -np.asarray(inputs["state"]["z_e"])
-        k_b = self.bleed(np.asarray(cockpit["flap"], dtype=float))
-        f_gmax = (1.0 - k_b) * self.f_max(air["mach"], h)                  # (7.1.3)
-        f_gi = f_gmax[:, None] * self.level                                # (7.1.4)
-        f_g = f_gi.sum(axis=1)                                             # (7.1.5)
-        k_ef = np.ones(self.n)                                             # (7.1.6)
-        has = self.failed > 0
-        if has.any():
-            m = np.maximum(self.failed - 1, 0)
-            rows = np.arange(self.n)
-            th_m = throttle[rows, m]
-            ratio = np.where(th_m > 1e-6, self.level[rows, m] / np.maximum(th_m, 1e-6), 0.0)
-            k_ef = np.where(has, clamp(ratio, 0.0, 1.0), 1.0)
-        qs = np.asarray(air["qbar_s"], dtype=float)
-        cap = CJ_CAP_FACTOR * c["CJBND"]
-
-        def coef(force, area_share=1.0):       # C = F / (q S_share), finite at q = 0
-            return np.where(force > cap * qs * area_share, cap,
-                            force / np.maximum(qs * area_share, 1e-9))
-        cj_i = columns([coef(f_gi[:, i]) for i in range(MAX_ENGINES)])
-        cj = np.minimum(cj_i.sum(axis=1), cap)
-        f_left, f_right = f_gi @ self.left, f_gi @ self.right
-        cj_l, cj_r = coef(f_left, 0.5), coef(f_right, 0.5)        # per wing half
-        failed_right = self.right[np.maximum(self.failed - 1, 0)] > 0
-        cj_aeo = np.where(~has, cj, np.where(failed_right, cj_l, cj_r))
-        # EFORCE (7.2.1)-(7.2.2) with X_A, Z_A of the frame before
-        forces = inputs["forces"]
-        x_t = np.zeros(self.n)
-        z_t = np.zeros(self.n)
-        if forces is not None:
-            qs_min = f_g / c["CJBND"]
-            k_t = np.where(qs_min > 0, qs / np.maximum(qs_min, 1e-9), 2.0)
-            low = k_t <= 1.0
-            x_t = np.where(low, (k_t - 1.0) * (forces["x_a"] - f_g), 0.0)
-            z_t = np.where(low, (k_t - 1.0) * forces["z_a"], 0.0)
+        """ENGINE and EFORCE (report §7) in one compiled call (fspk_engine.kernel)."""
+        air, cockpit, forces = inputs["air"], inputs["cockpit"], inputs["forces"]
+        n = self.n
+        out = np.empty((kernel.OUT_ROWS, n))
+        per_engine = np.empty((2, n, MAX_ENGINES))
+        running = np.empty((n, MAX_ENGINES), dtype=bool)
+        qs = floats(air["qbar_s"])
+        has_forces = forces is not None
+        x_a, z_a = ((floats(forces["x_a"]), floats(forces["z_a"])) if has_forces
+                    else (qs, qs))                  # (no forces: not read)
+        kernel.step(self._scalars, self._sides, *self._tables, self.n_e, frame.drive, frame.dt,
+                    has_forces, floats(cockpit["throttle_engine_pct"]).reshape(-1, MAX_ENGINES),
+                    floats(air["mach"]), floats(inputs["state"]["z_e"]),
+                    floats(cockpit["flap"]), qs, x_a, z_a, self.level, self.running,
+                    self.failed, out, per_engine, running)
         return {"engine/outputs": dict(
-            n_engines=self.n_e, k_ef=k_ef, failed_engine=self.failed.copy(), c_j=cj,
-            c_j_engine=cj_i, c_j_aeo=cj_aeo, c_j_left=cj_l, c_j_right=cj_r, thrust=f_g,
-            thrust_engine=f_gi, thrust_level=self.level.copy(), f_g_max=f_gmax,
-            running=self.running & self.slots, x_t=x_t, z_t=z_t)}
+            n_engines=self.n_e, k_ef=out[kernel.K_EF], failed_engine=self.failed.copy(),
+            c_j=out[kernel.C_J], c_j_engine=per_engine[kernel.C_J_ENGINE],
+            c_j_aeo=out[kernel.C_J_AEO], c_j_left=out[kernel.C_J_LEFT],
+            c_j_right=out[kernel.C_J_RIGHT], thrust=out[kernel.THRUST],
+            thrust_engine=per_engine[kernel.THRUST_ENGINE], thrust_level=self.level.copy(),
+            f_g_max=out[kernel.F_G_MAX], running=running, x_t=out[kernel.X_T],
+            z_t=out[kernel.Z_T])}

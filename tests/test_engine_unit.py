@@ -92,3 +92,37 @@ def test_bad_engine_number_names_the_range():
     m = EngineModel(QSTOL)
     with pytest.raises(CommandError, match="1..4"):
         m.check_command("engine_failure", {"engine": 5, "fail": True})
+
+
+def test_a_batch_member_is_the_same_aircraft_alone_bit_for_bit():
+    """Three members with their own throttles, Mach numbers, heights, flaps and dynamic
+    pressures (one near rest: EFORCE's correction) through INIT, RUN, an engine failure and
+    a relight: each member's every output has the bits of the same aircraft flown alone."""
+    throttle = np.array([[20.0, 40.0, 60.0, 80.0], [100.0] * 4, [0.0, 5.0, 120.0, -3.0]])
+    mach = np.array([0.05, 0.12, 0.2])
+    z_e = np.array([-30.0, -150.0, -900.0])
+    flap = np.radians([80.0, 40.0, 0.0])
+    qs = np.array([4.0e4, 1.0e5, 80.0])
+
+    def member_inputs(rows, k):
+        wobble = 1.0 + 0.3 * np.sin(0.1 * k + rows)
+        forces = None if k == 0 else {"x_a": -1.0e4 * wobble, "z_a": -2.0e5 * wobble}
+        return {"state": {"z_e": z_e[rows]},
+                "air": {"mach": mach[rows], "qbar_s": qs[rows] * wobble},
+                "cockpit": {"throttle_engine_pct": throttle[rows] * wobble[:, None],
+                            "flap": flap[rows]},
+                "forces": forces}
+
+    batch = EngineModel(QSTOL, n=3)
+    alone = [EngineModel(QSTOL) for _ in range(3)]
+    for k in range(120):
+        if k in (40, 90):
+            for m in [batch] + alone:
+                m.apply_command("engine_failure", {"engine": 3, "fail": k == 40})
+        frame = FrameInfo(k=k, t=k * 0.02, dt=0.02, mode=0 if k < 3 else 1)
+        out = batch.step(frame, member_inputs(np.arange(3), k))["engine/outputs"]
+        for i, m in enumerate(alone):
+            one = m.step(frame, member_inputs(np.array([i]), k))["engine/outputs"]
+            for name, v in one.items():
+                if isinstance(v, np.ndarray):
+                    assert v[0].tobytes() == out[name][i].tobytes(), (k, i, name)
