@@ -242,17 +242,27 @@ def test_the_envelope_gives_minimum_speeds_that_fall_with_flap_and_power():
 
 
 def test_every_dcs_option_is_read_by_the_law_under_its_declared_name():
-    """No option renamed inside the law (a renamed one could not be tuned by its name)."""
+    """No option renamed inside the law (a renamed one could not be tuned by its name): the
+    compiled law (fspk_autopilot.kernel) and the model read each by its declared name, and
+    the record the law reads holds every option's value."""
     import ast
     import inspect
 
+    from fspk_autopilot import kernel
     from fspk_autopilot.laws import DcsModel
-    tree = ast.parse(inspect.getsource(DcsModel))
-    read = {n.slice.value for n in ast.walk(tree) if isinstance(n, ast.Subscript)
-            and isinstance(n.slice, ast.Constant) and (
-                isinstance(n.value, ast.Name) and n.value.id == "g"            # g[...]
-                or isinstance(n.value, ast.Attribute) and n.value.attr == "g")}  # self.g[...]
+    read = set()
+    for source in (inspect.getsource(kernel), inspect.getsource(DcsModel)):
+        read |= {n.slice.value for n in ast.walk(ast.parse(source))
+                 if isinstance(n, ast.Subscript) and isinstance(n.slice, ast.Constant) and (
+                     isinstance(n.value, ast.Name) and n.value.id == "g"            # g[...]
+                     or isinstance(n.value, ast.Attribute) and n.value.attr == "g")}  # self.g
     assert read == set(DcsModel.OPTIONS)
+    tuned = {name: float(i) for i, name in enumerate(DcsModel.OPTIONS)}
+    dcs = DcsModel(n=N, **dict(list(tuned.items())[:10]))
+    for name, value in list(tuned.items())[10:]:
+        dcs.set_option(name, value)
+    assert dcs._options.dtype.names == tuple(DcsModel.OPTIONS)
+    assert [float(dcs._options[name][0]) for name in DcsModel.OPTIONS] == list(tuned.values())
 
 
 def test_every_dcs_option_is_tunable_during_a_run_through_its_node():
@@ -284,3 +294,88 @@ def test_every_dcs_option_is_tunable_during_a_run_through_its_node():
         node.destroy_node()
     finally:
         rclpy.try_shutdown(context=ctx)
+
+
+def batch_inputs(k):
+    """Three members' DCS inputs at frame k, each on its own descent: down the beam (off it
+    by its own error), through the flare to the touchdown and the nose wheel's, the third
+    with an engine out; the fields of one member are rows [i]."""
+    z = np.zeros(N)
+    m = np.arange(N)
+    h = np.maximum(150.0 - k * (1.2 + 0.3 * m), 2.0 + 0.4 * m)
+    wobble = np.sin(0.07 * k + m)
+    state = {"h": h, "theta": (-2.0 + 2.0 * wobble) * DEG, "psi": (1.0 + m) * wobble * DEG,
+             "phi": 3.0 * wobble * DEG, "x_e": -1427.0 + 40.0 * k + z, "y_e": 4.0 * wobble - m,
+             "y_e_dot": 0.5 * wobble, "z_e_dot": 4.0 - 0.02 * k + m * 0.5}
+    air = {"tas": (78.0 + 3.0 * wobble) * KT, "beta_body": 2.0 * wobble * DEG}
+    trim = {"theta0": z - 2 * DEG, "throttle_pct": z + 60.0 + m, "spoiler": z + 15.0 * DEG}
+    ins = {"gamma": (-6.0 + 0.8 * wobble) * DEG,
+           "distance_nm": (1435.0 - 40.0 * k) / NM + z + 0.01 * m,
+           "gs_error_deg": 0.3 * wobble}
+    mains = h < 2.5 + 0.4 * m
+    gear = {"on_ground": np.stack([mains & (k > 110 + 5 * m), mains, mains], axis=1)}
+    up = np.ones((N, 4), dtype=bool)
+    up[2, 3] = k < 30
+    engine = {"n_engines": 4, "running": up, "thrust_engine": np.where(up, 30e3, 0.0)}
+    return dict(state=state, air=air, trim=trim, instruments=ins, gear=gear, engine=engine)
+
+
+def member(inputs, i):
+    """Member i of a batch's inputs, as its own message (a field given once stays so, a
+    lag-1 input not there yet too)."""
+    return {topic: None if fields is None else {
+        k: v[i:i + 1] if isinstance(v, np.ndarray) else v for k, v in fields.items()}
+        for topic, fields in inputs.items()}
+
+
+def test_a_dcs_batch_member_is_the_same_aircraft_alone_bit_for_bit():
+    """The compiled DCS computes each member on its own: through the beam, the flare, the
+    touchdown and the roll-out (one member with an engine out), every channel and every
+    state of a member of three has the bits of the same aircraft alone."""
+    batch = DcsModel(n=N)
+    alone = [DcsModel(n=1) for _ in range(N)]
+    for k in range(160):
+        f = frame(k, MODE_INIT if k == 0 else MODE_RUN)
+        inputs = batch_inputs(k)
+        out = batch.step(f, inputs)["autopilot/dcs"]
+        for i, one in enumerate(alone):
+            mine = one.step(f, member(inputs, i))["autopilot/dcs"]
+            for name, v in mine.items():
+                assert v.tobytes() == out[name][i:i + 1].tobytes(), (k, i, name)
+    assert batch.touched.all() and batch.flaring.all() and (batch.nose_s > 0).any()
+    for name in DcsModel.state_attrs[1:]:
+        together = getattr(batch, name)
+        assert b"".join(getattr(m, name).tobytes() for m in alone) == together.tobytes(), name
+
+
+def test_a_tuned_dcs_option_applies_at_the_next_frame_and_after_a_restart():
+    """set_option (a ROS parameter's way in) reaches the compiled law at the next frame, and
+    a model restored from a checkpoint flies on with the options tuned before it."""
+    dcs = DcsModel(n=N)
+    dcs.step(frame(0, MODE_INIT), dcs_inputs([-6.0] * N))
+    shallow = dcs_inputs([-5.8] * N)
+    before = dcs.step(frame(1), shallow)["autopilot/dcs"]["spoiler"].copy()
+    dcs.set_option("k_dlc", 10.0)
+    after = dcs.step(frame(2), shallow)["autopilot/dcs"]["spoiler"]
+    assert np.allclose(after, before / 3.0)
+    again = DcsModel(n=N)
+    again.restore(dcs.snapshot())
+    assert again.g["k_dlc"] == 10.0
+    for k in range(3, 6):
+        a = dcs.step(frame(k), shallow)["autopilot/dcs"]
+        b = again.step(frame(k), shallow)["autopilot/dcs"]
+        assert all(a[c].tobytes() == b[c].tobytes() for c in a)
+
+
+def test_a_scas_batch_member_is_the_same_aircraft_alone_bit_for_bit():
+    from fspk_autopilot.laws import ScasModel
+    batch, alone = ScasModel(n=N), [ScasModel(n=1) for _ in range(N)]
+    for k in range(50):
+        f = frame(k, MODE_INIT if k < 2 else MODE_RUN)
+        rates = np.sin(0.1 * k + np.arange(3 * N)).reshape(3, N)
+        inputs = {"state": dict(zip(("p", "q", "r"), rates))}
+        out = batch.step(f, inputs)["autopilot/scas"]
+        for i, one in enumerate(alone):
+            mine = one.step(f, member(inputs, i))["autopilot/scas"]
+            assert all(v.tobytes() == out[c][i:i + 1].tobytes() for c, v in mine.items()), k
+
