@@ -12,15 +12,16 @@ import numpy as np
 from fspk_core.data.aircraft import Constants
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.units import KT, RAD2DEG
-from fspk_core.numerics.limits import clamp
+from fspk_core.numerics.compiled import floats
+
+from . import pilot_kernel as kernel
+from .pilot_kernel import SIGNALS
 
 # the rotation's column per degree of pitch error and per deg/s of pitch rate (normalised
 # column: 1 is full aft)
 ROTATE_DEFAULTS = {"vr_kt": None, "pitch_deg": None, "gain_per_deg": 0.08,
                    "rate_gain_per_deg_s": 0.0}
-SIGNALS = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
-           "aileron_trim", "rudder_trim", "steering")
+UNUSED = np.zeros(0)      # the kernel's argument for the fields of a task that is off
 
 
 class PilotModel(SectionModel):
@@ -63,44 +64,52 @@ class PilotModel(SectionModel):
         self.ground_time = np.zeros(n)
         self.steer = steer_after_touchdown
         self.k_steer = (steer_per_deg, steer_per_m, steer_per_m_s, steer_max)
+        self._pack()
+
+    def _pack(self):
+        """The script as the kernel takes it (fspk_autopilot.pilot_kernel: its scalars by
+        name, each time history's target row and its points)."""
+        c = self.c
+        rot = self.rotate or {k: 0.0 for k in ROTATE_DEFAULTS}      # (no rotation: unused)
+        scalars = {kernel.DT_MIN: c["DT:MIN"], kernel.DT_MAX: c["DT:MAX"],
+                   kernel.USB80: c["USB80"], kernel.DS_MAX: c["DS:MAX"],
+                   kernel.VR_KT: rot["vr_kt"], kernel.PITCH_DEG: rot["pitch_deg"],
+                   kernel.GAIN_PER_DEG: rot["gain_per_deg"],
+                   kernel.RATE_GAIN_PER_DEG_S: rot["rate_gain_per_deg_s"],
+                   kernel.BRAKE_DELAY: self.brake_delay or 0.0}       # (None: unused)
+        self._scalars = np.zeros(kernel.SCALARS)
+        for k, v in scalars.items():
+            self._scalars[k] = v
+        self._scalars[kernel.STEER_PER_DEG:kernel.STEER_MAX + 1] = self.k_steer
+        names = list(self.history)
+        self._rows = np.array([kernel.BRAKES if k == "brakes" else SIGNALS.index(k)
+                               for k in names], dtype=np.int64)
+        counts = [len(self.history[k]) for k in names]
+        self._counts = np.array(counts, dtype=np.int64)
+        self._starts = np.cumsum([0] + counts, dtype=np.int64)[:-1]
+        points = np.concatenate([self.history[k] for k in names] + [np.zeros((0, 2))])
+        self._times = np.ascontiguousarray(points[:, 0])
+        self._values = np.ascontiguousarray(points[:, 1])
 
     def step(self, frame: FrameInfo, inputs):
-        c, trim = self.c, inputs["trim"]
-        t = frame.run_frame * frame.dt
-        out = {k: np.zeros(self.n) for k in SIGNALS}
-        if self.hold_trim:
-            out["throttle"] = (trim["throttle_pct"] - c["DT:MIN"]) / (c["DT:MAX"] - c["DT:MIN"])
-            out["flap_lever"] = trim["flap"] / c["USB80"]
-            out["speedbrake"] = trim["spoiler"] / c["DS:MAX"]
-        brakes = np.zeros(self.n, dtype=bool)
-        for name, pts in self.history.items():
-            v = np.interp(t, pts[:, 0], pts[:, 1]) + np.zeros(self.n)
-            if name == "brakes":
-                brakes = v > 0.5
-            else:
-                out[name] = v
-        if self.rotate and frame.drive:
-            # from V_R the pilot pulls toward the take-off attitude and holds it, easing off
-            # with the pitch rate so the attitude is reached without overshoot
-            rot, st = self.rotate, inputs["state"]
-            vr = rot["vr_kt"] * KT
-            pull = clamp(rot["gain_per_deg"] * (rot["pitch_deg"] - st["theta"] * RAD2DEG)
-                         - rot["rate_gain_per_deg_s"] * st["q"] * RAD2DEG, -1.0, 1.0)
-            self.rotating = self.rotating | (inputs["air"]["eas"] >= vr)
-            out["column"] = np.where(self.rotating, pull, out["column"])
-        gear = inputs["gear"]
-        mains = (np.zeros(self.n, dtype=bool) if gear is None
-                 else np.asarray(gear["on_ground"])[:, 1:].all(axis=1))
-        if self.brake_delay is not None:
-            self.ground_time = np.where(mains, self.ground_time + frame.dt, 0.0)
-            brakes = brakes | (self.ground_time > self.brake_delay)
-        if self.steer:
-            # the tiller (+ turns right) against heading, offset and drift: the rudder loses
-            # its grip as the aircraft slows and a crosswind weathervanes it
-            k_psi, k_y, k_ydot, most = self.k_steer
-            st = inputs["state"]
-            tiller = -(k_psi * st["psi"] * RAD2DEG + k_y * st["y_e"] + k_ydot * st["y_e_dot"])
-            out["steering"] = np.where(mains, clamp(tiller, -most, most), out["steering"])
-        out["brake_left"] = brakes
-        out["brake_right"] = brakes
-        return {"cockpit/pilot": out}
+        """The pilot's frame (fspk_autopilot.pilot_kernel) in one compiled call; a task off
+        reads none of its fields."""
+        trim, st, gear = inputs["trim"], inputs["state"], inputs["gear"]
+        n = self.n
+        out = np.zeros((len(SIGNALS), n))
+        brakes = np.empty(n, dtype=bool)
+        hold, rotate, steer = bool(self.hold_trim), self.rotate is not None, bool(self.steer)
+        levers = ([floats(trim[k]) for k in ("throttle_pct", "flap", "spoiler")] if hold
+                  else [UNUSED] * 3)
+        attitude = ([floats(st["theta"]), floats(st["q"]), floats(inputs["air"]["eas"])]
+                    if rotate else [UNUSED] * 3)
+        track = [floats(st[k]) for k in ("psi", "y_e", "y_e_dot")] if steer else [UNUSED] * 3
+        on_ground = (np.zeros((n, 3), dtype=bool) if gear is None
+                     else np.ascontiguousarray(gear["on_ground"], dtype=bool))
+        kernel.step(self._scalars, hold, rotate, self.brake_delay is not None, steer,
+                    gear is not None, frame.drive, frame.run_frame * frame.dt, frame.dt,
+                    self._rows, self._starts, self._counts, self._times, self._values,
+                    *levers, *attitude, *track, on_ground, self.rotating, self.ground_time,
+                    out, brakes)
+        return {"cockpit/pilot": {**dict(zip(SIGNALS, out)), "brake_left": brakes,
+                                  "brake_right": brakes}}

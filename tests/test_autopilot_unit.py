@@ -379,3 +379,33 @@ def test_a_scas_batch_member_is_the_same_aircraft_alone_bit_for_bit():
             mine = one.step(f, member(inputs, i))["autopilot/scas"]
             assert all(v.tobytes() == out[c][i:i + 1].tobytes() for c, v in mine.items()), k
 
+
+def test_a_pilot_batch_member_is_the_same_aircraft_alone_bit_for_bit():
+    """Time histories (a step in one), the rotation, the brakes after touchdown and the
+    tiller, each member on its own speed, attitude and gear contact."""
+    script = dict(hold_trim=True, inputs={"throttle": [[0.0, 0.0], [1.0, 1.0], [1.0, 0.5]],
+                                          "wheel": [[0.5, -0.2]],
+                                          "brakes": [[0.0, 0.0], [1.5, 1.0]]},
+                  brakes_after_touchdown_s=0.3, steer_after_touchdown=True,
+                  rotate={"vr_kt": 60, "pitch_deg": 10.5, "gain_per_deg": 0.8,
+                          "rate_gain_per_deg_s": 0.8})
+    batch = PilotModel(QSTOL, n=N, **script)
+    alone = [PilotModel(QSTOL, n=1, **script) for _ in range(N)]
+    for k in range(100):
+        f = frame(k, MODE_INIT if k < 2 else MODE_RUN)
+        m = np.arange(N)
+        wobble = np.sin(0.1 * k + m)
+        inputs = pilot_inputs(3.0 * wobble, wobble, True)
+        inputs["gear"]["on_ground"][:, 1:] = (wobble > -0.5)[:, None]
+        inputs["state"].update(theta=wobble * 0.1, q=wobble * 0.02)
+        inputs["air"]["eas"] = (55.0 + k * 0.2 + m) * KT
+        if k == 0:
+            inputs["gear"] = None
+        out = batch.step(f, inputs)["cockpit/pilot"]
+        for i, one in enumerate(alone):
+            mine = one.step(f, member(inputs, i))["cockpit/pilot"]
+            for name, v in mine.items():
+                assert v.tobytes() == out[name][i:i + 1].tobytes(), (k, i, name)
+        if k == 20:                              # past V_R from 25 - 5 i frames
+            assert batch.rotating.tolist() == [False, True, True]
+    assert out["brake_left"].all() and np.all(out["throttle"] == 0.5)
