@@ -1,27 +1,32 @@
-"""機体運動計算部 as a SectionModel: the tasks of tasks.py and wind.py in the frame schedule.
+"""機体運動計算部 as a SectionModel: the tasks of tasks.py and wind.py in the frame schedule,
+one compiled call a frame (fspk_airframe.kernel).
 
 Frame k (DESIGN §2): the aero coefficients, gear loads and engine X_T, Z_T of frame k-1 give
 the forces at state k-1 (AIRFORCE, FORCE) and its derivatives (MOTION, EULER, EARTH);
 Adams-Bashforth 2 advances to state k; DCOSINE, WIND, AIRFLOW and FLOWANGL then describe
 frame k. The forces of k-1 are published stamped k-1. INIT frames (DRIVE = 0) hold the
 aircraft at its trim point while TRIM:SET adjusts it (trim.py); HOLD is handled by the node.
+The turbulence's noise is drawn here, the trim's statuses and an altitude outside the
+atmosphere named here; the arithmetic is the kernel's.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from fspk_core.data.aircraft import Constants
-from fspk_core.numerics.integrators import AB2
 from fspk_core.contract.model import (FrameInfo, SectionModel, ServiceSpec, flag_values, number,
                                       switch)
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.stacking import rows
 
-from . import tasks
+from . import kernel, trim
+from .atmosphere import AtmosphereError, out_of_range
+from .tasks import STATE_KEYS
 from .trim import InitialValues, TrimSet, load_trim_gains
 from .wind import SEEDS, Wind, WindSettings, wind_settings
 
-STATE_KEYS = ("u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "x_e", "y_e", "z_e")
+# an input a frame does not read (no frame before, not an INIT frame): never indexed
+_UNREAD = np.zeros(1)
+_UNREAD_ROWS = np.zeros((1, 1))
 
 
 class AirframeModel(SectionModel):
@@ -38,8 +43,8 @@ class AirframeModel(SectionModel):
     commands = ("wind", "trim")
     services = (ServiceSpec("airframe/wind", "fspk_msgs/srv/Wind", "wind"),
                 ServiceSpec("airframe/trim", "fspk_msgs/srv/Trim", "trim"))
-    state_attrs = ("trim", "wind", "ab_motion", "ab_euler", "ab_earth", "ab_attitude", "state",
-                   "quat", "principal", "prev_air", "view", "prev_alpha", "prev_beta", "was_run")
+    state_attrs = ("trim", "wind", "ab", "primed", "state", "quat", "principal", "prev_air",
+                   "view", "prev_alpha", "prev_beta", "was_run")
 
     def __init__(self, constants: Constants, initial: InitialValues, n: int = 1,
                  seeds=SEEDS, wind: WindSettings | None = None, gains: dict | None = None,
@@ -50,17 +55,20 @@ class AirframeModel(SectionModel):
         self.wind = Wind(n, seeds)
         if wind is not None:
             self.wind.settings = wind
-        self.ab_motion, self.ab_euler, self.ab_earth = AB2(), AB2(), AB2()
-        self.ab_attitude = AB2()
+        # the integrators' f_{k-2} (kernel.AB_*) and whether each has one (AB2's history)
+        self.ab = np.zeros((kernel.AB_ROWS, n))
+        self.primed = np.zeros(4, dtype=bool)
         self.state = self.trim.state()
-        self.quat = tasks.quaternion_of(self.state["phi"], self.state["theta"], self.state["psi"])
-        self._quat_cosines = (None, None)   # (quaternion, its DCOSINE), computed once
+        self.quat = np.zeros((4, n))
+        self._reset_integrators()
         self.principal = False     # DCOSINE's principal values: the fixed-point frame only
         self.prev_air = None
         self.view = True
         self.prev_alpha = self.prev_beta = None
         self.was_run = False
-        self.strict = strict         # False in a batch: a member's bad value is its own (tasks.airflow)
+        self.strict = strict   # False in a batch: a member's bad value is its own (describe)
+        self._constants = np.array([constants[k] for k in kernel.CONSTANTS], dtype=float)
+        self._trim_constants = trim.constants(constants, self.trim.g)
 
     # ---- commands -------------------------------------------------------------------
     def check_command(self, kind, args):
@@ -84,8 +92,9 @@ class AirframeModel(SectionModel):
             super().apply_command(kind, args)
 
     # ---- the frame ------------------------------------------------------------------
+    # (over 60 lines: the kernel's arguments gathered from the inputs, one group a line)
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
-        aero, gear, engine = inputs["aero"], inputs["gear"], inputs["engine"]
+        aero = inputs["aero"]
         self.principal = frame.fixed_point
         flags = {}
         if inputs["flags"] is not None:      # TASK WIND's switches (Table 3.4)
@@ -95,101 +104,80 @@ class AirframeModel(SectionModel):
                                                for k in ("GUST:X", "GUST:Y", "GUST:Z"))
             self.view = flags.get("VIEW", 1) == 1       # EARTH's forward-motion start
         have_prev = aero is not None and self.prev_air is not None
-        out = {}
-        if have_prev:
-            forces, deriv = self._derivatives(aero, gear, engine)
-            out["airframe/forces"] = {**forces, **deriv}
+        n, tr, before = self.n, self.trim, self.prev_air
         if frame.init:
             if self.was_run:
-                self.trim.restart(self.trim.initials)
-            if have_prev:
-                self.trim.update(deriv, self.prev_air, aero, frame.fixed_point)
-            self._trim_configuration(inputs, flags)
-            self.trim.steady_wind = self.wind.steady()
-            self.state = self.trim.state()
-            self._reset_integrators()
+                tr.restart(tr.initials)
+            tr.steady_wind = self.wind.steady()
+        forces, air_before = (_UNREAD,) * 14, (_UNREAD,) * 3
+        if have_prev:
+            gear, engine = inputs["gear"], inputs["engine"]
+            forces = (aero["c_l"], aero["c_d"], aero["c_m"], aero["c_y"], aero["c_roll"],
+                      aero["c_n"], gear["x_g"], gear["y_g"], gear["z_g"], gear["l_g"],
+                      gear["m_g"], gear["n_g"], engine["x_t"], engine["z_t"])
+            air_before = (before["qbar_s"], before["cos_alpha"], before["sin_alpha"])
+        alpha_max, how, cockpit = self._trim_inputs(frame, inputs, flags, have_prev)
+        turb, sigma, noise, count = self.wind.inputs(frame.drive == 1)
+        (wind_x, wind_y, wind_z), (udg, wdg) = self.wind.steady(), self.wind.gusts()
+        xw, yw, zw = tr.steady_wind
+        first = frame.init or self.prev_alpha is None
+        if self.prev_alpha is None:
+            self.prev_alpha, self.prev_beta = np.zeros(n), np.zeros(n)
+        st = self.state
+        out = np.empty((kernel.ROWS, n))
+        out_flags = np.empty((2, n), dtype=bool)
+        codes = np.empty(n)
+        bad = kernel.step(
+            self._constants, self._trim_constants, frame.dt, frame.init, frame.drive == 1,
+            frame.fixed_point, have_prev, self.was_run, self.view, self.strict, first, tr.kind,
+            how, xw, yw, zw, (st["u"], st["v"], st["w"], st["p"], st["q"], st["r"], st["phi"],
+                              st["theta"], st["psi"], st["x_e"], st["y_e"], st["z_e"]),
+            self.quat, self.ab, self.primed,
+            tr.rows, _UNREAD_ROWS if tr.given is None else tr.given, codes, self.wind.filters,
+            noise, sigma, turb, wind_x, wind_y, wind_z, udg, wdg, count,
+            tr.v if before is None else before["tas"],
+            air_before, self.prev_alpha, self.prev_beta, forces, alpha_max, cockpit, out,
+            out_flags)
+        if bad >= 0:
+            raise AtmosphereError(out_of_range(out[kernel.H_ROW, bad]))
+        if frame.init:
+            if have_prev and tr.kind != trim.GIVEN:
+                tr.name(codes, alpha_max)
             self.was_run = False
         elif have_prev:
-            if not self.was_run:
-                self._reset_integrators()
-            self._integrate(deriv, frame.dt)
             self.was_run = True
-        dcm = self._cosines()
-        s = {**self.state, **dcm}
-        h = -s["z_e"]
-        # WIND runs before AIRFLOW (Table 3.2): its V_TAS is the frame before's (4.10.1)-(4.10.6)
-        tas = self.prev_air["tas"] if self.prev_air is not None else self.trim.v
-        wind = self.wind.step(frame.dt, tas, h, self.c["SPAN"],
-                              [dcm[k] for k in ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2",
-                                                "n3")], advance=frame.drive == 1)
-        air = tasks.airflow(s, wind, self.c, self.strict)
-        first = frame.init or self.prev_alpha is None
-        angles, alpha, beta = tasks.flow_angles(air, self.c, self.prev_alpha, self.prev_beta,
-                                                frame.dt, first)
-        self.prev_alpha, self.prev_beta = alpha, beta
-        air.update(angles)
-        air.update(wind)
+        air = dict(zip(kernel.AIR_OUT, out[kernel.AIR_ROW:kernel.TRIM_ROW]))
         self.prev_air = air
-        phid, thed, psid = tasks.euler_rates(s)
-        xed, yed, zed = tasks.earth_rates(s)
-        out["airframe/state"] = {
-            **{k: s[k] for k in STATE_KEYS}, **{k: dcm[k] for k in
-                                              ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2",
-                                               "n3")},
-            "phi_dot": phid, "theta_dot": thed, "psi_dot": psid,
-            "x_e_dot": xed, "y_e_dot": yed, "z_e_dot": zed,
-            "h": h, "hg": np.minimum(h, 30.0)}
-        out["airframe/air"] = air
-        out["airframe/trim"] = self.trim.values()
-        return out
+        trim_values = dict(zip(kernel.TRIM_OUT, out[kernel.TRIM_ROW:kernel.FORCES_ROW]))
+        trim_values.update(converged=out_flags[kernel.CONVERGED],
+                           on_ground=out_flags[kernel.ON_GROUND], status=tr.status[0])
+        result = {"airframe/state": dict(zip(kernel.STATE_OUT, out[:kernel.AIR_ROW])),
+                  "airframe/air": air, "airframe/trim": trim_values}
+        if have_prev:
+            result["airframe/forces"] = dict(zip(kernel.FORCES_OUT, out[kernel.FORCES_ROW:]))
+        return result
 
-    def _trim_configuration(self, inputs, flags):
-        """TRIM:SET's flap and spoiler from the cockpit or the request, less what the
-        cockpit summed in from the engaged autopilots (TrimSet.configuration)."""
+    def _trim_inputs(self, frame, inputs, flags, have_prev):
+        """TRIM:SET's inputs of an INIT frame: the aero section's alpha_max (for the
+        feedback's status), how it takes the flap and spoiler (trim.KEEP, LEVERS, REQUEST),
+        and the cockpit's fields it reads (kernel.COCKPIT): DF:CP and DS:CP when the initial
+        values come from the cockpit (`from_cockpit`, MASTER = 1), else what the cockpit
+        summed in from the engaged autopilots (none without a cockpit)."""
+        tr = self.trim
+        if not frame.init or tr.kind == trim.GIVEN:
+            return _UNREAD, trim.KEEP, (_UNREAD,) * 4
+        alpha_max = (inputs["aero"]["alpha_max_deg"] if have_prev and tr.kind == trim.AIR
+                     else _UNREAD)
         ck = inputs.get("cockpit")
+        if tr.initial.from_cockpit and flags.get("MASTER", 1) == 1 and ck is not None:
+            return alpha_max, trim.LEVERS, (_UNREAD, _UNREAD, *(
+                np.broadcast_to(np.asarray(ck[k], dtype=float), (self.n,)).copy()
+                for k in ("flap_cp_deg", "speedbrake_cp_deg")))
         z = np.zeros(self.n)
-        flap, spoiler = (z, z) if ck is None else (ck["autopilot_flap"], ck["autopilot_spoiler"])
-        self.trim.configuration(ck, flap, spoiler, flags.get("MASTER", 1) == 1)
-
-    def _derivatives(self, aero, gear, engine):
-        """Forces and derivatives at state k-1 from the inputs of frame k-1."""
-        air = self.prev_air
-        coef = (aero["c_l"], aero["c_d"], aero["c_m"], aero["c_y"], aero["c_roll"],
-                aero["c_n"])
-        fa = tasks.air_forces(coef, air["qbar_s"], air["cos_alpha"], air["sin_alpha"], self.c)
-        ft = tasks.total_forces(fa, gear, engine)
-        s = {**self.state, **self._cosines()}
-        deriv = tasks.motion_derivatives(s, ft, self.c)
-        self._rates = (s, deriv)
-        return {**fa, **ft}, deriv
-
-    def _integrate(self, deriv, dt):
-        s, _ = self._rates
-        st = self.state
-        x = rows([st[k] for k in ("u", "v", "w", "p", "q", "r")])
-        f = rows([deriv[k] for k in ("u_dot", "v_dot", "w_dot", "p_dot", "q_dot", "r_dot")])
-        e = rows([st[k] for k in ("phi", "theta", "psi")])
-        fe = rows(tasks.euler_rates(s))
-        p = rows([st[k] for k in ("x_e", "y_e", "z_e")])
-        fp = rows(tasks.earth_rates(s))
-        if not self.view:              # VIEW = 0: the forward motion (X_E, Y_E) waits
-            fp[0], fp[1] = 0.0, 0.0
-        x = self.ab_motion.step(x, f, dt)                 # MOTION, AB2J
-        if self.principal:
-            e = self.ab_euler.step(e, fe, dt)             # EULER, AB2J
-        else:                                             # the same step on the quaternion
-            fq = tasks.quaternion_rates(self.quat, s["p"], s["q"], s["r"])
-            quat = self.ab_attitude.step(self.quat, fq, dt)
-            self.quat = quat / np.sqrt((quat * quat).sum(axis=0))
-            d, (phi, theta, psi) = tasks.quaternion_cosines(self.quat)
-            self._quat_cosines = (self.quat, d)           # DCOSINE of this frame, once
-            # heading stays continuous (unlimited, as EULER's): the turn since the last frame
-            psi = e[2] + tasks.turn_between(e[2], psi)
-            e = rows([phi, theta, psi])
-        p = self.ab_earth.step(p, fp, dt)                 # EARTH, AB2K
-        self.state = {**dict(zip(("u", "v", "w", "p", "q", "r"), x)),
-                      **dict(zip(("phi", "theta", "psi"), e)),
-                      **dict(zip(("x_e", "y_e", "z_e"), p))}
+        if ck is None:
+            return alpha_max, trim.REQUEST, (z, z, _UNREAD, _UNREAD)
+        return alpha_max, trim.REQUEST, (ck["autopilot_flap"], ck["autopilot_spoiler"],
+                                         _UNREAD, _UNREAD)
 
     def prime_alpha_rate(self, rate, dt: float):
         """The next RUN frame's FLOWANGL (4.6.8) sees alpha changing at `rate` [rad/s] per
@@ -203,19 +191,6 @@ class AirframeModel(SectionModel):
         self.state = {k: np.asarray(state[k], dtype=float).copy() for k in STATE_KEYS}
         self._reset_integrators()
 
-    def _cosines(self) -> dict:
-        """DCOSINE: from the Euler angles in the fixed-point frame, else the quaternion."""
-        st = self.state
-        if self.principal:
-            return tasks.direction_cosines(st["phi"], st["theta"], st["psi"], principal=True)
-        quat, d = self._quat_cosines
-        if quat is not self.quat:      # the attitude was set anew (not integrated)
-            d, _ = tasks.quaternion_cosines(self.quat)
-            self._quat_cosines = (self.quat, d)
-        return d
-
     def _reset_integrators(self):
-        for ab in (self.ab_motion, self.ab_euler, self.ab_earth, self.ab_attitude):
-            ab.reset()
-        st = self.state
-        self.quat = tasks.quaternion_of(st["phi"], st["theta"], st["psi"])
+        self.primed[:] = False
+        kernel.attitude(tuple(self.state[k] for k in STATE_KEYS), self.quat)

@@ -5,7 +5,9 @@ condition. Below 30 kt the aircraft starts on the ground: U0 = TAS, everything e
 CG at H:MIN. Otherwise each INIT frame moves U0, W0 (hence alpha and theta0 = gamma + alpha),
 delta_th0 and delta_e0 (or delta_H0, T:MODE = 1) against the residual accelerations of the
 frame before, with the gains of config/trim.yaml (Fig. 4.7 is not in the text; the law is in
-docs/report-gaps.md). A trim that cannot converge says why in `status`.
+docs/report-gaps.md). A trim that cannot converge says why in `status`. The trim point and
+the feedback are compiled (`point`, `feedback`, `ground_feedback`: one member's, called by
+the airframe's kernel); TrimSet holds the variables and names the statuses.
 """
 from __future__ import annotations
 
@@ -18,8 +20,10 @@ from fspk_core.data.files import read_document
 from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import CommandError, number, switch, unknown_keys
 from fspk_core.paths import CONFIG
+from fspk_core.numerics.compiled import F2, FLOAT, INT, clamp, compiled, kernel, maximum
 from fspk_core.numerics.units import DEG, FT, G0, KT, NM
-from fspk_core.numerics.limits import clamp
+
+from .tasks import STATE_KEYS
 
 GROUND_START_KT = 30.0
 
@@ -152,8 +156,59 @@ def initial_values(args: dict, where: str = "initial"):
     return InitialState.from_request(args, where)
 
 
+# rows of TrimSet.rows: the trim variables, the frames in a row within the tolerances, the
+# residuals (4), the requested flap and spoiler
+(V, GAMMA, ALPHA, THROTTLE, ELEVATOR, STABILIZER, X0, Y0, Z0, FLAP, SPOILER, THETA_GROUND,
+ SETTLED, RESIDUAL, REQ_FLAP, REQ_SPOILER) = (*range(13), 13, 17, 18)
+ROWS = 19
+# how a batch starts: trimmed in the air, trimmed on its gear, or from a given state
+AIR, GROUND, GIVEN = 0, 1, 2
+# how TRIM:SET takes the flap and spoiler: not at all (a given state), the cockpit's levers,
+# the request less the autopilots' share
+KEEP, LEVERS, REQUEST = 0, 1, 2
+# the statuses `feedback` and `ground_feedback` give (UNCHANGED: a converged member's stays)
+UNCHANGED, TRIMMING, CONVERGED, THRUST, DRAG, STALL, ALPHA_LIMIT, ON_GEAR = range(-1, 7)
+STATUS = {TRIMMING: "trimming", CONVERGED: "converged",
+          ALPHA_LIMIT: "below stall: alpha at its upper limit", ON_GEAR: "trimming on the gear"}
+# the constants the compiled trim takes (`constants`)
+(K_WO, K_DT, K_CM, K_ZG, K_THG, TOL_ACC, TOL_QDOT, FP_TOL_ACC, FP_TOL_QDOT, SETTLE, ALPHA_LO,
+ ALPHA_HI, DT_MIN, DT_MAX, DE_MIN, DE_MAX, DH_MIN, DH_MAX, T_MODE, IY, MAC) = range(21)
+
+
+def constants(c: Constants, gains: dict) -> np.ndarray:
+    """The gains (config/trim.yaml) and the aircraft's limits as `feedback` reads them; a
+    gain the file lacks is NaN (only a ground start reads K_zg, K_thg; only the fixed-point
+    frame its tolerances)."""
+    lo, hi = (x * DEG for x in gains.get("alpha_limits_deg", (-10.0, 30.0)))
+    g = [gains.get(k, math.nan) for k in ("K_wO", "K_dT", "K_cm", "K_zg", "K_thg", "tol_acc",
+                                          "tol_qdot", "fixed_point_tol_acc",
+                                          "fixed_point_tol_qdot", "settle_frames")]
+    return np.array(g + [lo, hi] + [c[k] for k in ("DT:MIN", "DT:MAX", "DE:MIN", "DE:MAX",
+                                                   "DH:MIN", "DH:MAX", "T:MODE", "IY", "MAC")],
+                    dtype=float)
+
+
+class _Row:
+    """A row of TrimSet.rows by name: reads as a view of it, assigns into it."""
+
+    def __init__(self, row: int, count: int = 0):
+        self.index = slice(row, row + count) if count else row
+
+    def __get__(self, trim, owner=None):
+        return self if trim is None else trim.rows[self.index]
+
+    def __set__(self, trim, value):
+        trim.rows[self.index] = value
+
+
 class TrimSet:
-    """Trim variables of a batch of aircraft and their INIT-frame update."""
+    """Trim variables of a batch of aircraft (rows of `rows`, by name below); their
+    INIT-frame update is the airframe kernel's (`feedback`, `ground_feedback`)."""
+    v, gamma, alpha, throttle = _Row(V), _Row(GAMMA), _Row(ALPHA), _Row(THROTTLE)
+    elevator, stabilizer = _Row(ELEVATOR), _Row(STABILIZER)
+    flap, spoiler = _Row(FLAP), _Row(SPOILER)
+    x0, y0, z0, theta_ground = _Row(X0), _Row(Y0), _Row(Z0), _Row(THETA_GROUND)
+    settled, residual = _Row(SETTLED), _Row(RESIDUAL, 4)
 
     def __init__(self, c: Constants, initial: InitialValues, n: int, gains: dict):
         self.c, self.n, self.g = c, n, gains
@@ -175,6 +230,7 @@ class TrimSet:
         self.initial = iv = ivs[0]
         self.initials = ivs
         self.given = None
+        self.rows = np.zeros((ROWS, self.n))
         if isinstance(iv, InitialState):
             self._restart_given(ivs)
             return
@@ -182,11 +238,11 @@ class TrimSet:
         def col(f):
             return np.array([f(x) for x in ivs], dtype=float)
         n = self.n
+        self.kind = GROUND if iv.on_ground else AIR
         self.v = col(lambda x: x.tas_kt * KT)
         self.gamma = np.zeros(n) if iv.on_ground else col(lambda x: x.gamma_deg * DEG)
         self.alpha = np.zeros(n) if iv.on_ground else np.full(n, 4.0 * DEG)
         self.throttle = np.zeros(n) if iv.on_ground else np.full(n, 50.0)
-        self.elevator = np.zeros(n)
         self.stabilizer = col(lambda x: x.stabilizer_deg * DEG)
         lo, hi = self.c["DH:MIN"], self.c["DH:MAX"]
         if np.any((self.stabilizer < lo - 1e-9) | (self.stabilizer > hi + 1e-9)):
@@ -195,32 +251,27 @@ class TrimSet:
         self.x0 = col(lambda x: x.x0_nm * NM)
         self.y0 = col(lambda x: x.y0_m)
         self.z0 = np.full(n, -self.c["H:MIN"]) if iv.on_ground else col(lambda x: -x.h0_ft * FT)
-        self.flap = col(lambda x: x.flap_deg * DEG)
-        self.spoiler = col(lambda x: x.spoiler_deg * DEG)
-        self.theta_ground = np.zeros(n)
-        self.settled = np.zeros(n, dtype=int)
-        self.residual = np.zeros((4, n))
+        self.flap = self.rows[REQ_FLAP] = col(lambda x: x.flap_deg * DEG)
+        self.spoiler = self.rows[REQ_SPOILER] = col(lambda x: x.spoiler_deg * DEG)
         self.status = ["trimming"] * n
 
     def _restart_given(self, ivs):
-        """A state start: no trim; the levers and configuration as given."""
-        n = self.n
-
+        """A state start: no trim; the levers and configuration as given (`given`: the
+        state, the airframe's STATE_KEYS by row)."""
         def col(f):
             return np.array([f(x) for x in ivs], dtype=float)
-        self.given = {k: col(lambda x, k=k: x.state()[k]) for k in ivs[0].state()}
-        self.v = np.hypot(np.hypot(self.given["u"], self.given["v"]), self.given["w"])
-        self.gamma, self.alpha = np.zeros(n), np.zeros(n)
+        self.kind = GIVEN
+        self.given = np.array([col(lambda x, k=k: x.state()[k]) for k in STATE_KEYS])
+        u, v, w = self.given[:3]
+        self.v = np.hypot(np.hypot(u, v), w)
         self.throttle = col(lambda x: x.throttle_pct)
         self.elevator = col(lambda x: x.elevator_deg * DEG)
         self.stabilizer = col(lambda x: x.stabilizer_deg * DEG)
         self.flap = col(lambda x: x.flap_deg * DEG)
         self.spoiler = col(lambda x: x.spoiler_deg * DEG)
-        self.x0, self.y0, self.z0 = self.given["x_e"], self.given["y_e"], self.given["z_e"]
-        self.theta_ground = np.zeros(n)
-        self.settled = np.full(n, self.g["settle_frames"])
-        self.residual = np.zeros((4, n))
-        self.status = ["converged"] * n         # nothing to trim: the state is given
+        self.x0, self.y0, self.z0 = self.given[9:12]
+        self.settled = self.g["settle_frames"]
+        self.status = ["converged"] * self.n        # nothing to trim: the state is given
 
     @property
     def converged(self) -> np.ndarray:
@@ -228,129 +279,136 @@ class TrimSet:
 
     def state(self) -> dict:
         """The aircraft at the current trim point (wings level, heading along the runway or
-        crabbed into a steady crosswind)."""
-        z = np.zeros(self.n)
+        crabbed into a steady crosswind): the airframe's STATE_KEYS."""
         if self.given is not None:
-            return {k: v.copy() for k, v in self.given.items()}
-        if self.initial.on_ground:
-            u, w, theta = self.v.copy(), z.copy(), self.theta_ground.copy()
-            v, psi = z.copy(), z.copy()
-        else:
-            # TRIM:SET trims at the true airspeed V_TAS on the air path gamma (§4.9 (ii)):
-            # the body velocity is the air-relative one plus the steady wind, wings level.
-            # The report heads along the runway (psi = 0); in a steady crosswind fspk heads
-            # into it by the crab angle that keeps the ground track on the runway,
-            # sin psi = -Y_W / (V cos gamma) (docs/report-gaps.md), so the run does not
-            # begin drifting off the centre line
-            theta = self.gamma + self.alpha
-            xw, yw, zw = self.steady_wind
-            psi = np.arcsin(clamp(-yw / np.maximum(self.v * np.cos(self.gamma), 1.0),
-                                  -0.5, 0.5)) + 0.0
-            cps, sps = np.cos(psi), np.sin(psi)
-            xh, yh = xw * cps + yw * sps, yw * cps - xw * sps      # the wind in heading axes
-            ct, st = np.cos(theta), np.sin(theta)
-            u = self.v * np.cos(self.alpha) + xh * ct - zw * st
-            v = z + yh
-            w = self.v * np.sin(self.alpha) + xh * st + zw * ct
+            return dict(zip(STATE_KEYS, self.given.copy()))
+        z = np.zeros(self.n)
+        u, v, w, theta, psi = _point(self.rows, self.kind, *self.steady_wind)
         return dict(u=u, v=v, w=w, p=z.copy(), q=z.copy(), r=z.copy(), phi=z.copy(),
-                    theta=theta, psi=z + psi, x_e=self.x0.copy(), y_e=self.y0.copy(),
+                    theta=theta, psi=psi, x_e=self.x0.copy(), y_e=self.y0.copy(),
                     z_e=self.z0.copy())
 
-    def update(self, deriv: dict, air: dict, aero: dict, fixed_point: bool = False):
-        """One feedback step from the derivatives the trim point gave in the frame before."""
-        if self.given is not None:
-            return
-        if self.initial.on_ground:
-            self._ground_update(deriv, fixed_point)
-            return
-        g, c = self.g, self.c
-        # a converged aircraft stays put: its trim (and so its flight) does not depend on how
-        # many INIT frames the others, or the clock, took
-        moving = ~self.converged
-        ca, sa = np.cos(self.alpha), np.sin(self.alpha)
-        a_xw = deriv["u_dot"] * ca + deriv["w_dot"] * sa
-        a_zw = -deriv["u_dot"] * sa + deriv["w_dot"] * ca
-        qd = deriv["q_dot"]
-        cm_res = qd * c["IY"] / np.maximum(air["qbar_s"] * c["MAC"], 1.0)
-        self.residual = np.stack([deriv["u_dot"], deriv["w_dot"], qd, a_xw / G0])
-        lo, hi = (x * DEG for x in g.get("alpha_limits_deg", (-10.0, 30.0)))
-        self.alpha = np.where(moving, clamp(
-            self.alpha + g["K_wO"] * (a_zw / G0) / np.maximum(self.v, 1.0), lo, hi), self.alpha)
-        self.throttle = np.where(moving, clamp(self.throttle - g["K_dT"] * a_xw / G0,
-                                               c["DT:MIN"], c["DT:MAX"]), self.throttle)
-        step = np.where(moving, g["K_cm"] * cm_res * DEG, 0.0)
-        if c["T:MODE"] == 1.0:
-            self.stabilizer = clamp(self.stabilizer + step, c["DH:MIN"], c["DH:MAX"])
-        else:
-            self.elevator = clamp(self.elevator + step, c["DE:MIN"], c["DE:MAX"])
-        tol_acc = g["fixed_point_tol_acc"] if fixed_point else g["tol_acc"]
-        tol_qdot = g["fixed_point_tol_qdot"] if fixed_point else g["tol_qdot"]
-        ok = (np.abs(a_xw) < tol_acc) & (np.abs(a_zw) < tol_acc) & (np.abs(qd) < tol_qdot)
-        self.settled = np.where(moving, np.where(ok, self.settled + 1, 0), self.settled)
-        alpha_max = aero["alpha_max_deg"] * DEG
-        for i in range(self.n):
-            if not moving[i]:
+    def name(self, codes, alpha_max_deg):
+        """The statuses of the feedback's codes (UNCHANGED: as they were); alpha_max_deg:
+        the aero section's (the stall's status names member 0's)."""
+        c = self.c
+        for i, code in enumerate(codes.tolist()):
+            if code == UNCHANGED:
                 continue
-            if ok[i]:
-                self.status[i] = "converged" if self.converged[i] else "trimming"
-            elif self.throttle[i] >= c["DT:MAX"] and a_xw[i] < 0:
-                self.status[i] = (f"beyond available thrust: {c['DT:MAX']:.0f} % throttle "
-                                  f"leaves {a_xw[i] / G0:+.4f} g along the path")
-            elif self.throttle[i] <= c["DT:MIN"] and a_xw[i] > 0:
-                self.status[i] = (f"too little drag: idle thrust still accelerates "
-                                  f"{a_xw[i] / G0:+.4f} g along the path")
-            elif self.alpha[i] >= np.ravel(alpha_max)[min(i, np.size(alpha_max) - 1)]:
-                self.status[i] = (f"below stall: alpha {self.alpha[i] / DEG:.1f} deg reaches "
-                                  f"alpha_max {float(np.ravel(alpha_max)[0]) / DEG:.1f} deg")
-            elif self.alpha[i] >= hi:
-                self.status[i] = "below stall: alpha at its upper limit"
+            if code == THRUST:
+                text = (f"beyond available thrust: {c['DT:MAX']:.0f} % throttle leaves "
+                        f"{self.residual[3][i]:+.4f} g along the path")
+            elif code == DRAG:
+                text = (f"too little drag: idle thrust still accelerates "
+                        f"{self.residual[3][i]:+.4f} g along the path")
+            elif code == STALL:
+                alpha_max = float(np.ravel(alpha_max_deg * DEG)[0])
+                text = (f"below stall: alpha {self.alpha[i] / DEG:.1f} deg reaches alpha_max "
+                        f"{alpha_max / DEG:.1f} deg")
             else:
-                self.status[i] = "trimming"
+                text = STATUS[code]
+            self.status[i] = text
 
-    def configuration(self, cockpit, autopilot_flap, autopilot_spoiler, master: bool):
-        """DF:TRM, DS:TRM from TRIM:SET's inputs (Table 3.1): the cockpit's levers DF:CP,
-        DS:CP when the initial values come from the cockpit (`from_cockpit`, MASTER = 1);
-        otherwise the request less what the engaged SCAS and DCS command on the flap and the
-        spoiler (DFSCAS + DFDCS, DSSCAS + DSDCS: CONNECTOR sums them in, so the surfaces are
-        at the requested configuration)."""
-        if self.given is not None:
-            return
-        if self.initial.from_cockpit and master and cockpit is not None:
-            self.flap = np.broadcast_to(np.asarray(cockpit["flap_cp_deg"], dtype=float) * DEG,
-                                        (self.n,)).copy()
-            self.spoiler = np.broadcast_to(np.asarray(cockpit["speedbrake_cp_deg"], dtype=float)
-                                           * DEG, (self.n,)).copy()
-            return
-        req_flap = np.array([iv.flap_deg * DEG for iv in self.initials])
-        req_spoiler = np.array([iv.spoiler_deg * DEG for iv in self.initials])
-        self.flap = req_flap - autopilot_flap
-        self.spoiler = req_spoiler - autopilot_spoiler
 
-    def _ground_update(self, deriv: dict, fixed_point: bool):
-        """A ground start in equilibrium on its gear (config/trim.yaml: K_zg, K_thg): the
-        CG height and the attitude move against the vertical and pitching accelerations the
-        gear loads of the frame before leave."""
-        g = self.g
-        moving = ~self.converged
-        wd, qd = deriv["w_dot"], deriv["q_dot"]
-        self.residual = np.stack([deriv["u_dot"], wd, qd, np.zeros(self.n)])
-        self.z0 = np.where(moving, self.z0 + g["K_zg"] * wd, self.z0)
-        self.theta_ground = np.where(moving, self.theta_ground + g["K_thg"] * qd,
-                                     self.theta_ground)
-        tol_acc = g["fixed_point_tol_acc"] if fixed_point else g["tol_acc"]
-        tol_qdot = g["fixed_point_tol_qdot"] if fixed_point else g["tol_qdot"]
-        ok = (np.abs(wd) < tol_acc) & (np.abs(qd) < tol_qdot)
-        self.settled = np.where(moving, np.where(ok, self.settled + 1, 0), self.settled)
-        self.status = ["converged" if c else "trimming on the gear" for c in self.converged]
+@compiled
+def point(t, i, kind, xw, yw, zw):
+    """(u, v, w, theta, psi) of member i at its trim point (t: TrimSet.rows; xw, yw, zw: the
+    steady wind, earth axes): a ground start at rest at its attitude on the gear, heading
+    along the runway."""
+    if kind == GROUND:
+        return t[V, i], 0.0, 0.0, t[THETA_GROUND, i], 0.0
+    # TRIM:SET trims at the true airspeed V_TAS on the air path gamma (§4.9 (ii)): the body
+    # velocity is the air-relative one plus the steady wind, wings level. The report heads
+    # along the runway (psi = 0); in a steady crosswind fspk heads into it by the crab angle
+    # that keeps the ground track on the runway, sin psi = -Y_W / (V cos gamma)
+    # (docs/report-gaps.md), so the run does not begin drifting off the centre line
+    v, gamma, alpha = t[V, i], t[GAMMA, i], t[ALPHA, i]
+    theta = gamma + alpha
+    psi = math.asin(clamp(-yw / maximum(v * math.cos(gamma), 1.0), -0.5, 0.5)) + 0.0
+    cps, sps = math.cos(psi), math.sin(psi)
+    xh, yh = xw * cps + yw * sps, yw * cps - xw * sps      # the wind in heading axes
+    ct, st = math.cos(theta), math.sin(theta)
+    u = v * math.cos(alpha) + xh * ct - zw * st
+    w = v * math.sin(alpha) + xh * st + zw * ct
+    return u, 0.0 + yh, w, theta, 0.0 + psi
 
-    def values(self) -> dict:
-        conv = self.converged
-        point = self.state()
-        return dict(converged=conv, on_ground=np.full(self.n, self.initial.on_ground),
-                    status=self.status[0],
-                    u0=point["u"], w0=point["w"],
-                    theta0=point["theta"], x0=self.x0, y0=self.y0, z0=self.z0,
-                    throttle_pct=self.throttle, elevator=self.elevator,
-                    stabilizer=self.stabilizer, flap=self.flap, spoiler=self.spoiler,
-                    residual_u_dot=self.residual[0], residual_w_dot=self.residual[1],
-                    residual_q_dot=self.residual[2], residual_gamma=self.residual[3])
+
+@kernel(F2, INT, FLOAT, FLOAT, FLOAT, F2)
+def _points(t, kind, xw, yw, zw, out):
+    for i in range(t.shape[1]):
+        values = point(t, i, kind, xw, yw, zw)
+        for k in range(5):
+            out[k, i] = values[k]
+
+
+def _point(t, kind, xw, yw, zw):
+    """`point` of every member: (u, v, w, theta, psi) by row."""
+    out = np.empty((5, t.shape[1]))
+    _points(t, kind, float(xw), float(yw), float(zw), out)
+    return out
+
+
+@compiled
+def _settle(t, i, ok):
+    """The frames in a row within the tolerances: one more, or none."""
+    t[SETTLED, i] = t[SETTLED, i] + 1.0 if ok else 0.0
+
+
+@compiled
+def feedback(t, i, g, ud, wd, qd, qbar_s, fixed_point, alpha_max):
+    """One feedback step of member i in the air from the derivatives its trim point gave
+    in the frame before (t: TrimSet.rows, updated; g: `constants`; qbar_s: that frame's;
+    alpha_max: the aero section's [rad]); its status code."""
+    # a converged aircraft stays put: its trim (and so its flight) does not depend on how
+    # many INIT frames the others, or the clock, took
+    moving = not t[SETTLED, i] >= g[SETTLE]
+    alpha = t[ALPHA, i]
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    a_xw = ud * ca + wd * sa
+    a_zw = -ud * sa + wd * ca
+    cm_res = qd * g[IY] / maximum(qbar_s * g[MAC], 1.0)
+    t[RESIDUAL, i], t[RESIDUAL + 1, i], t[RESIDUAL + 2, i] = ud, wd, qd
+    t[RESIDUAL + 3, i] = a_xw / G0
+    step = 0.0
+    if moving:
+        t[ALPHA, i] = clamp(alpha + g[K_WO] * (a_zw / G0) / maximum(t[V, i], 1.0),
+                            g[ALPHA_LO], g[ALPHA_HI])
+        t[THROTTLE, i] = clamp(t[THROTTLE, i] - g[K_DT] * a_xw / G0, g[DT_MIN], g[DT_MAX])
+        step = g[K_CM] * cm_res * DEG
+    if g[T_MODE] == 1.0:
+        t[STABILIZER, i] = clamp(t[STABILIZER, i] + step, g[DH_MIN], g[DH_MAX])
+    else:
+        t[ELEVATOR, i] = clamp(t[ELEVATOR, i] + step, g[DE_MIN], g[DE_MAX])
+    tol_acc = g[FP_TOL_ACC] if fixed_point else g[TOL_ACC]
+    tol_qdot = g[FP_TOL_QDOT] if fixed_point else g[TOL_QDOT]
+    ok = abs(a_xw) < tol_acc and abs(a_zw) < tol_acc and abs(qd) < tol_qdot
+    if not moving:
+        return UNCHANGED
+    _settle(t, i, ok)
+    if ok:
+        return CONVERGED if t[SETTLED, i] >= g[SETTLE] else TRIMMING
+    if t[THROTTLE, i] >= g[DT_MAX] and a_xw < 0:
+        return THRUST
+    if t[THROTTLE, i] <= g[DT_MIN] and a_xw > 0:
+        return DRAG
+    if t[ALPHA, i] >= alpha_max:
+        return STALL
+    return ALPHA_LIMIT if t[ALPHA, i] >= g[ALPHA_HI] else TRIMMING
+
+
+@compiled
+def ground_feedback(t, i, g, ud, wd, qd, fixed_point):
+    """A ground start in equilibrium on its gear (config/trim.yaml: K_zg, K_thg): the CG
+    height and the attitude of member i move against the vertical and pitching
+    accelerations the gear loads of the frame before leave; its status code."""
+    moving = not t[SETTLED, i] >= g[SETTLE]
+    t[RESIDUAL, i], t[RESIDUAL + 1, i], t[RESIDUAL + 2, i] = ud, wd, qd
+    t[RESIDUAL + 3, i] = 0.0
+    if moving:
+        t[Z0, i] = t[Z0, i] + g[K_ZG] * wd
+        t[THETA_GROUND, i] = t[THETA_GROUND, i] + g[K_THG] * qd
+    tol_acc = g[FP_TOL_ACC] if fixed_point else g[TOL_ACC]
+    tol_qdot = g[FP_TOL_QDOT] if fixed_point else g[TOL_QDOT]
+    if moving:
+        _settle(t, i, abs(wd) < tol_acc and abs(qd) < tol_qdot)
+    return CONVERGED if t[SETTLED, i] >= g[SETTLE] else ON_GEAR

@@ -132,3 +132,48 @@ def test_noise_generators_jump_twelve_steps_with_the_sequential_generators_bits(
             state[i] = s
             assert sample[i] == total - 6.0
         assert gen.state.ravel().tolist() == state
+
+
+def test_a_batch_member_is_the_same_aircraft_alone_bit_for_bit():
+    """The kernel computes each member on its own: three aircraft trimmed from different
+    requests, with their own turbulence seeds and inputs, give member by member the bits of
+    each aircraft alone — through INIT frames (TRIM:SET's feedback, converged members held)
+    and RUN frames (AB2, the quaternion, the turbulence)."""
+    from fspk_airframe.model import AirframeModel
+    from fspk_airframe.trim import InitialValues
+    from fspk_airframe.wind import WindSettings
+    from fspk_core.contract.model import FrameInfo
+    from fspk_core.runtime.core import MODE_INIT, MODE_RUN
+    ivs = [InitialValues(tas_kt=78.0 + 10.0 * i, gamma_deg=-3.0 * i, h0_ft=500.0 + 300.0 * i,
+                         flap_deg=40.0) for i in range(3)]
+    seeds = np.array([[7 + i, 5 + 2 * i, 3 + 3 * i, 1 + 4 * i] for i in range(3)])
+    sigma = np.array([1.9, 0.5, 1.0])         # one a member (every one on: see Wind.inputs)
+    batch = AirframeModel(QSTOL, ivs, 3, seeds=seeds, strict=False)
+    batch.wind.settings = WindSettings(west=2.0, sigma_u=sigma, gust_z=True)
+    alone = []
+    for i in range(3):
+        m = AirframeModel(QSTOL, ivs[i], 1, seeds=seeds[i:i + 1], strict=False)
+        m.wind.settings = WindSettings(west=2.0, sigma_u=float(sigma[i]), gust_z=True)
+        alone.append(m)
+    rng = np.random.default_rng(5)
+    topics = {"aero": ("c_l", "c_d", "c_m", "c_y", "c_roll", "c_n", "alpha_max_deg"),
+              "gear": ("x_g", "y_g", "z_g", "l_g", "m_g", "n_g"), "engine": ("x_t", "z_t")}
+    scale = {"c_l": 1.0, "c_d": 0.1, "c_m": 0.01, "c_y": 0.01, "c_roll": 0.001, "c_n": 0.001,
+             "alpha_max_deg": 20.0, "x_t": 1e5, "z_t": 1e4}
+    for k in range(80):
+        mode = MODE_INIT if k < 40 else MODE_RUN
+        frame = FrameInfo(k, k * 0.02, 0.02, mode=mode)
+        inputs = {t: {f: scale.get(f, 1e3) * rng.normal(size=3) for f in fs}
+                  for t, fs in topics.items()}
+        inputs["aero"]["c_l"] = 1.5 + 0.1 * inputs["aero"]["c_l"]
+        inputs["flags"] = None
+        out = batch.step(frame, inputs)
+        for i, m in enumerate(alone):
+            one = m.step(frame, {t: v if v is None else {f: x[i:i + 1] for f, x in v.items()}
+                                 for t, v in inputs.items()})
+            for topic, fields in one.items():
+                for name, v in fields.items():
+                    if isinstance(v, np.ndarray):
+                        assert v.tobytes() == out[topic][name][i:i + 1].tobytes(), (k, i,
+                                                                                    topic, name)
+    assert batch.trim.status[0] != "converged"           # the feedback ran throughout

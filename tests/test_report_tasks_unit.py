@@ -14,25 +14,31 @@ pytestmark = pytest.mark.unit
 HEADWIND = {"north_kt": -20.0, "gust_z": True, "sigma_u": 1.5}
 
 
-def test_wind_filters_take_the_true_airspeed(monkeypatch):
+def test_wind_filters_take_the_true_airspeed():
     """(4.10.1)-(4.10.6) scale by V_TAS (Table 3.1(a): WIND reads TAS): in a 20 kt headwind
-    the filters get the airspeed of the frame before, not the ground speed."""
-    from fspk_airframe import wind
-    seen = []
-    step = wind.Wind.step
-
-    def spy(self, dt, tas, *a, **k):
-        seen.append(np.array(tas, dtype=float))
-        return step(self, dt, tas, *a, **k)
-    monkeypatch.setattr(wind.Wind, "step", spy)
+    the filters get the airspeed of the frame before, not the ground speed: the airframe's
+    wind is, bit for bit, TASK WIND's run beside it on that airspeed, and not the one run on
+    the ground speed."""
+    import copy
+    from tests.helpers import QSTOL
     loop = trimmed_loop(APPROACH, flags={"MASTER": 0, "GUST:Z": 1}, wind=HEADWIND)
+    wind = loop.by_name["airframe"].wind
+    by_tas, by_ground = copy.deepcopy(wind), copy.deepcopy(wind)
+    dcm = ("l1", "l2", "l3", "m1", "m2", "m3", "n1", "n2", "n3")
     for _ in range(50):
         before = loop.get("airframe/air")["tas"].copy()
         st = loop.get("airframe/state")
-        ground = float(np.hypot(st["u"], st["w"])[0])
+        ground = np.hypot(st["u"], st["w"])
+        assert abs(before[0] - ground[0]) > 8.0          # 20 kt of headwind apart
         loop.frame(MODE_RUN)
-        assert seen[-1][0] == pytest.approx(before[0], abs=1e-12)
-        assert abs(seen[-1][0] - ground) > 8.0          # 20 kt of headwind apart
+        st, air = loop.get("airframe/state"), loop.get("airframe/air")
+        want = by_tas.step(loop.dt, before, st["h"], QSTOL["SPAN"], [st[k] for k in dcm],
+                           advance=True)
+        other = by_ground.step(loop.dt, ground, st["h"], QSTOL["SPAN"], [st[k] for k in dcm],
+                               advance=True)
+        for k, v in want.items():
+            assert air[k].tobytes() == v.tobytes(), k
+    assert other["u_wind"][0] != want["u_wind"][0]
 
 
 def test_trim_is_at_the_true_airspeed_in_a_steady_wind():
