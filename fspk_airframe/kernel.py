@@ -28,10 +28,12 @@ CONSTANTS = ("MASS", "IX", "IY", "IZ", "IXZ", "S", "SPAN", "MAC", "XCG", "ZCG")
 MASS, IX, IY, IZ, IXZ, S, SPAN, MAC, XCG, ZCG = range(len(CONSTANTS))
 # the state's fields (STATE_KEYS) as `step` takes them
 U, V, W, P, Q, R, PHI, THETA, PSI, X_E, Y_E, Z_E = range(len(STATE_KEYS))
-# the inputs of frame k-1 as `step` takes them
-INPUTS = (("aero", ("c_l", "c_d", "c_m", "c_y", "c_roll", "c_n")),
-          ("gear", ("x_g", "y_g", "z_g", "l_g", "m_g", "n_g")), ("engine", ("x_t", "z_t")))
-CL, CD, CM, CY, CROLL, CN, XG, YG, ZG, LG, MG, NG, XT, ZT = range(14)
+# the inputs of frame k-1 the forces take, (input, field) as `step` takes them
+FORCE_INPUTS = tuple((topic, field) for topic, names in (
+    ("aero", ("c_l", "c_d", "c_m", "c_y", "c_roll", "c_n")),
+    ("gear", ("x_g", "y_g", "z_g", "l_g", "m_g", "n_g")), ("engine", ("x_t", "z_t")))
+    for field in names)
+CL, CD, CM, CY, CROLL, CN, XG, YG, ZG, LG, MG, NG, XT, ZT = range(len(FORCE_INPUTS))
 # the air data of frame k-1 the forces take, and the cockpit's fields TRIM:SET reads
 AIR_BEFORE = ("qbar_s", "cos_alpha", "sin_alpha")
 COCKPIT = ("autopilot_flap", "autopilot_spoiler", "flap_cp_deg", "speedbrake_cp_deg")
@@ -78,7 +80,7 @@ def cosines(s, quat, i, principal):
 @compiled
 def derivatives(c, s, i, d, f, before, out):
     """AIRFORCE (4.7), FORCE (4.8) and MOTION (4.1) of member i at state k-1 (d: its
-    cosines; f: the inputs of frame k-1, INPUTS; before: AIR_BEFORE of frame k-1), written
+    cosines; f: the inputs of frame k-1, FORCE_INPUTS; before: AIR_BEFORE of frame k-1), written
     to out's FORCES_OUT; returns MOTION's derivatives."""
     fa = airforce(f[CL][i], f[CD][i], f[CM][i], f[CY][i], f[CROLL][i], f[CN][i], before[0][i],
                   before[1][i], before[2][i], c[SPAN], c[MAC])
@@ -243,7 +245,8 @@ def trim_out(t, given, g, i, kind, xw, yw, zw, out, flags):
 # (over 60 lines: the frame's phases in the order of §4's tasks, each a call)
 @kernel(F1, F1, FLOAT, BOOL, BOOL, BOOL, BOOL, BOOL, BOOL, BOOL, BOOL, INT, INT, FLOAT, FLOAT,
         FLOAT, fields(len(STATE_KEYS)), F2, F2, B1, F2, F2, F1, F2, F3, F1, BOOL, FLOAT, FLOAT,
-        FLOAT, FLOAT, FLOAT, FLOAT, F1, fields(len(AIR_BEFORE)), F1, F1, fields(14), F1,
+        FLOAT, FLOAT, FLOAT, FLOAT, F1, fields(len(AIR_BEFORE)), F1, F1,
+        fields(len(FORCE_INPUTS)), F1,
         fields(len(COCKPIT)), F2, B2)
 def step(c, g, dt, init, advance, principal, have_prev, was_run, view, strict, first, kind,
          how, xw, yw, zw, s, quat, ab, primed, t, given, codes, f, noise, sigma, turb, wind_x,

@@ -109,13 +109,11 @@ class AirframeModel(SectionModel):
             if self.was_run:
                 tr.restart(tr.initials)
             tr.steady_wind = self.wind.steady()
-        forces, air_before = (_UNREAD,) * 14, (_UNREAD,) * 3
+        forces = (_UNREAD,) * len(kernel.FORCE_INPUTS)
+        air_before = (_UNREAD,) * len(kernel.AIR_BEFORE)
         if have_prev:
-            gear, engine = inputs["gear"], inputs["engine"]
-            forces = (aero["c_l"], aero["c_d"], aero["c_m"], aero["c_y"], aero["c_roll"],
-                      aero["c_n"], gear["x_g"], gear["y_g"], gear["z_g"], gear["l_g"],
-                      gear["m_g"], gear["n_g"], engine["x_t"], engine["z_t"])
-            air_before = (before["qbar_s"], before["cos_alpha"], before["sin_alpha"])
+            forces = tuple([inputs[topic][k] for topic, k in kernel.FORCE_INPUTS])
+            air_before = tuple([before[k] for k in kernel.AIR_BEFORE])
         alpha_max, how, cockpit = self._trim_inputs(frame, inputs, flags, have_prev)
         turb, sigma, noise, count = self.wind.inputs(frame.drive == 1)
         (wind_x, wind_y, wind_z), (udg, wdg) = self.wind.steady(), self.wind.gusts()

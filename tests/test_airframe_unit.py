@@ -177,3 +177,28 @@ def test_a_batch_member_is_the_same_aircraft_alone_bit_for_bit():
                         assert v.tobytes() == out[topic][name][i:i + 1].tobytes(), (k, i,
                                                                                     topic, name)
     assert batch.trim.status[0] != "converged"           # the feedback ran throughout
+
+
+def test_an_altitude_outside_the_atmosphere_is_an_error_or_a_batch_members_own():
+    """Strict (the graph): a state above 32 km raises AtmosphereError naming the altitude.
+    Not strict (a batch; the option is read each frame): that member sees the atmosphere's
+    nearest edge (NaN: sea level), the others theirs."""
+    from fspk_airframe.model import AirframeModel
+    from fspk_airframe.trim import InitialValues
+    from fspk_core.contract.model import FrameInfo
+    from fspk_core.runtime.core import MODE_RUN
+
+    def started(heights):
+        af = AirframeModel(QSTOL, InitialValues(tas_kt=150.0, h0_ft=20000.0), len(heights))
+        z = np.zeros(len(heights))
+        af.set_state(dict(u=z + 80.0, v=z, w=z, p=z, q=z, r=z, phi=z, theta=z, psi=z, x_e=z,
+                          y_e=z, z_e=-np.array(heights)))
+        return af
+    frame = FrameInfo(0, 0.0, 0.02, mode=MODE_RUN)
+    nothing = {"aero": None, "gear": None, "engine": None, "flags": None}
+    with pytest.raises(AtmosphereError, match="altitude 40000 m outside"):
+        started([40000.0]).step(frame, nothing)
+    batch = started([6000.0, 40000.0, np.nan])
+    batch.strict = False
+    rho = batch.step(frame, nothing)["airframe/air"]["rho"]
+    assert rho.tolist() == [atmosphere([h])[2][0] for h in (6000.0, 32000.0, 0.0)]
