@@ -93,17 +93,22 @@ PART_FIELDS = ("wing_body", "dynamic", "htail", "vtail", "spoiler", "aileron", "
 
 
 @compiled
-def _at(tables, t, x0, x1=0.0, x2=0.0, x3=0.0):
-    """Table t at a point in SI."""
+def look_up_row(tables, row, flap, cj, cj_aeo, alpha, beta, mach):
+    """The tables at the frame's inputs, into row (each table's index): at (flap, C_J,
+    alpha), (flap, C_J, alpha, beta), (flap, C_J,AEO, alpha), (flap, C_J,AEO), Mach. (A
+    lookup is called with the pack's arrays themselves: passing the pack down one more call
+    costs as much as the lookup.)"""
     index, bp, values, scales = tables
-    return lookup(index, bp, values, scales, t, x0, x1, x2, x3)
-
-
-@compiled
-def _look_up(tables, row, first, end, x0, x1=0.0, x2=0.0, x3=0.0):
-    """Tables first..end - 1 (on the same axes) at one point, into row."""
-    for t in range(first, end):
-        row[t] = _at(tables, t, x0, x1, x2, x3)
+    for t in range(CL_WB, CY_WB):
+        row[t] = lookup(index, bp, values, scales, t, flap, cj, alpha, 0.0)
+    for t in range(CY_WB, CL_WB_OEI):
+        row[t] = lookup(index, bp, values, scales, t, flap, cj, alpha, beta)
+    for t in range(CL_WB_OEI, SIGMA_BETA):
+        row[t] = lookup(index, bp, values, scales, t, flap, cj_aeo, alpha, 0.0)
+    for t in range(SIGMA_BETA, DK_CL_M):
+        row[t] = lookup(index, bp, values, scales, t, flap, cj_aeo, 0.0, 0.0)
+    for t in range(DK_CL_M, ROW):
+        row[t] = lookup(index, bp, values, scales, t, mach, 0.0, 0.0, 0.0)
 
 
 @compiled
@@ -125,6 +130,7 @@ def wingbody(tables, v, up, flap, cj_aeo, alpha, beta, beta_a, k_ef, failed_left
     amax = v[ALPHA_MAX]
     dsig = v[DSIGMA_J]
     w = 1.0 - k_ef
+    index, bp, values, scales = tables
     # decided per member (the numpy model blended every member once any was failing: the
     # same values for w > 0, and for w = 0 the engine-out terms weighted by zero)
     if w > 0:
@@ -133,9 +139,15 @@ def wingbody(tables, v, up, flap, cj_aeo, alpha, beta, beta_a, k_ef, failed_left
         cl = cl + w * (v[CL_WB_OEI] - cl)
         cd = cd + w * (v[CD_WB_OEI] - cd)
         cm = cm + w * (v[CM_WB_OEI] - cm)
-        cy = cy + w * (sgn * _at(tables, CY_WB_OEI, flap, cj_aeo, alpha, beta * sgn) - cy)
-        cr = cr + w * (sgn * _at(tables, CR_WB_OEI, flap, cj_aeo, alpha, beta * sgn) - cr)
-        cn = cn + w * (sgn * _at(tables, CN_WB_OEI, flap, cj_aeo, alpha, beta * sgn) - cn)
+        cy_oei = lookup(index, bp, values, scales, CY_WB_OEI, flap, cj_aeo, alpha,
+                        beta * sgn)
+        cy = cy + w * (sgn * cy_oei - cy)
+        cr_oei = lookup(index, bp, values, scales, CR_WB_OEI, flap, cj_aeo, alpha,
+                        beta * sgn)
+        cr = cr + w * (sgn * cr_oei - cr)
+        cn_oei = lookup(index, bp, values, scales, CN_WB_OEI, flap, cj_aeo, alpha,
+                        beta * sgn)
+        cn = cn + w * (sgn * cn_oei - cn)
         amax = amax + w * (v[ALPHA_MAX_OEI] - amax)
         dsig = dsig + w * (sgn * v[DSIGMA_J_OEI] - dsig)
     # Mach corrections, flaps up only (6.3.7)-(6.3.12); faded out by the 2nd flap setting
@@ -176,10 +188,11 @@ def ground(tables, c, h, cj, alpha, on):
         return 0.0, 0.0, 0.0, 0.0
     hbar = (h + c[ZWING] - c[ZCG]) / c[MAC]                                 # (6.9.5)
     hbar = maximum(hbar, 0.0)
-    return (_at(tables, CL_GE, hbar, cj, alpha),                            # (6.9.1)-(6.9.3)
-            _at(tables, CD_GE, hbar, cj, alpha),
-            _at(tables, CM_GE, hbar, cj, alpha),
-            _at(tables, EPS_GE, hbar, cj, alpha))                           # (6.9.4)
+    index, bp, values, scales = tables
+    return (lookup(index, bp, values, scales, CL_GE, hbar, cj, alpha, 0.0),  # (6.9.1)-(6.9.3)
+            lookup(index, bp, values, scales, CD_GE, hbar, cj, alpha, 0.0),
+            lookup(index, bp, values, scales, CM_GE, hbar, cj, alpha, 0.0),
+            lookup(index, bp, values, scales, EPS_GE, hbar, cj, alpha, 0.0))  # (6.9.4)
 
 
 @compiled
@@ -199,12 +212,14 @@ def htail(tables, c, v, alpha_a, eps_h, x_ha, z_ha, tas, q_a, elevator, stabiliz
     speed = maximum(tas, 1.0)
     alpha_h = (stabilizer + alpha_a - eps_h + math.atan(x_ha * q_a / speed)
                + delta_alpha_h)                                             # (6.5.1)
-    clt0 = _at(tables, CLT, 0.0, alpha_h)
-    clt_de = _at(tables, CLT, elevator, alpha_h)                            # (6.5.6)
+    index, bp, values, scales = tables
+    clt0 = lookup(index, bp, values, scales, CLT, 0.0, alpha_h, 0.0, 0.0)
+    clt_de = lookup(index, bp, values, scales, CLT, elevator, alpha_h, 0.0, 0.0)  # (6.5.6)
     clt = ((1 + v[DK_CLELV_M]) * (clt_de - clt0)
            + (1 + v[DK_CLH_M]) * clt0)                                      # (6.5.10)
-    cdt = (_at(tables, CD0_T, elevator)
-           + _at(tables, KIND_T, elevator) * clt * clt)                     # (6.5.7)-(6.5.9)
+    cd0 = lookup(index, bp, values, scales, CD0_T, elevator, 0.0, 0.0, 0.0)
+    kind = lookup(index, bp, values, scales, KIND_T, elevator, 0.0, 0.0, 0.0)
+    cdt = cd0 + kind * clt * clt                                            # (6.5.7)-(6.5.9)
     qh = v[QH_RATIO]                                                        # (6.5.14)
     k = qh * c[SH] / c[S] * c[HRZ]
     ce, se = math.cos(eps_h), math.sin(eps_h)
@@ -219,14 +234,16 @@ def vtail(tables, c, v, flap, beta, beta_a, sigma_v, x_va, z_va, tas, p_a, r_a, 
           delta_beta_v):
     """TASK VTAIL (6.6.1)-(6.6.18) of one member; sigma_v: the sidewash at the fin
     (delayed). Returns C_D, C_Y, C_l, C_n, q_V ratio, alpha_V."""
-    z_vc = _at(tables, ZVC, flap, beta)                                     # (6.6.5)
+    index, bp, values, scales = tables
+    z_vc = lookup(index, bp, values, scales, ZVC, flap, beta, 0.0, 0.0)     # (6.6.5)
     speed = maximum(tas, 1.0)
     alpha_v = (-beta_a + sigma_v + math.atan(x_va * r_a / speed)
                - math.atan((z_va - z_vc) * p_a / speed) - delta_beta_v)     # (6.6.1)
     mag = abs(rudder)
     sgn = 1.0 if rudder >= 0 else -1.0
-    cnv = sgn * _at(tables, CNV, mag, sgn * alpha_v)                        # (6.6.7)-(6.6.8)
-    cnv0 = _at(tables, CNV, 0.0, alpha_v)
+    cnv = sgn * lookup(index, bp, values, scales, CNV, mag, sgn * alpha_v, 0.0,
+                       0.0)                                                 # (6.6.7)-(6.6.8)
+    cnv0 = lookup(index, bp, values, scales, CNV, 0.0, alpha_v, 0.0, 0.0)
     cnv = (1 + v[DK_CNRUD_M]) * (cnv - cnv0) + cnv0                         # (6.6.9)
     qv = v[QV_RATIO]                                                        # (6.6.13)
     k = qv * c[SV] / c[S] * c[VRT]
@@ -234,8 +251,10 @@ def vtail(tables, c, v, flap, beta, beta_a, sigma_v, x_va, z_va, tas, p_a, r_a, 
     d_cl = d_cy * z_va / c[SPAN]                                            # (6.6.11)
     d_cn = -d_cy * x_va / c[SPAN]                                           # (6.6.12)
     clv = cnv * math.cos(alpha_v)                                           # (6.6.18)
-    cxv = (-(_at(tables, CD0_V, mag) + _at(tables, KIND_V, mag) * clv * clv)
-           * math.cos(alpha_v) + clv * math.sin(alpha_v))                   # (6.6.15)-(6.6.17)
+    cd0 = lookup(index, bp, values, scales, CD0_V, mag, 0.0, 0.0, 0.0)
+    kind = lookup(index, bp, values, scales, KIND_V, mag, 0.0, 0.0, 0.0)
+    cxv = (-(cd0 + kind * clv * clv) * math.cos(alpha_v)
+           + clv * math.sin(alpha_v))                                       # (6.6.15)-(6.6.17)
     d_cd = -cxv * k                                                         # (6.6.14)
     return d_cd, d_cy, d_cl, d_cn, qv, alpha_v
 
@@ -244,9 +263,10 @@ def vtail(tables, c, v, flap, beta, beta_a, sigma_v, x_va, z_va, tas, p_a, r_a, 
 def spoiler(tables, v, up, flap, cj_l, cj_r, alpha, sp_l, sp_r, stalled, parts, i):
     """TASK SPOILER (6.7.1)-(6.7.12) of member i into parts: left-spoiler data for both
     sides (the right's lateral terms of opposite sign)."""
+    index, bp, values, scales = tables
     for j in range(6):
-        left = _at(tables, CL_SP + j, flap, cj_l, alpha, sp_l)
-        right = _at(tables, CL_SP + j, flap, cj_r, alpha, sp_r)
+        left = lookup(index, bp, values, scales, CL_SP + j, flap, cj_l, alpha, sp_l)
+        right = lookup(index, bp, values, scales, CL_SP + j, flap, cj_r, alpha, sp_r)
         sign = 1.0 if j < 3 else -1.0
         value = left + sign * right                                         # (6.7.1)-(6.7.6)
         value = (1 + up * v[DK_CL_SP_M + j]) * value                        # (6.7.7)-(6.7.12)
@@ -257,10 +277,15 @@ def spoiler(tables, v, up, flap, cj_l, cj_r, alpha, sp_l, sp_r, stalled, parts, 
 @compiled
 def aileron(tables, v, cj_aeo, alpha, ail):
     """TASK AILERON (6.8.1)-(6.8.7) of one member: C_D, C_Y, C_l, C_n."""
-    return (_at(tables, CD_AIL, cj_aeo, alpha, ail),                        # (6.8.1)
-            (1 + v[DK_CYAIL_M]) * _at(tables, CY_AIL, cj_aeo, alpha, ail),  # (6.8.2), (6.8.5)
-            (1 + v[DK_CRAIL_M]) * _at(tables, CR_AIL, cj_aeo, alpha, ail),  # (6.8.3), (6.8.6)
-            (1 + v[DK_CNAIL_M]) * _at(tables, CN_AIL, cj_aeo, alpha, ail))  # (6.8.4), (6.8.7)
+    index, bp, values, scales = tables
+    cd = lookup(index, bp, values, scales, CD_AIL, cj_aeo, alpha, ail, 0.0)
+    cy = lookup(index, bp, values, scales, CY_AIL, cj_aeo, alpha, ail, 0.0)
+    cr = lookup(index, bp, values, scales, CR_AIL, cj_aeo, alpha, ail, 0.0)
+    cn = lookup(index, bp, values, scales, CN_AIL, cj_aeo, alpha, ail, 0.0)
+    return (cd,                                                             # (6.8.1)
+            (1 + v[DK_CYAIL_M]) * cy,                                       # (6.8.2), (6.8.5)
+            (1 + v[DK_CRAIL_M]) * cr,                                       # (6.8.3), (6.8.6)
+            (1 + v[DK_CNAIL_M]) * cn)                                       # (6.8.4), (6.8.7)
 
 
 @compiled
@@ -299,11 +324,7 @@ def member(c, tables, row, i, air, eng, failed, n_engines, ck, h, user, ground_o
     flap, cj, cj_aeo = ck[FLAP][i], eng[C_J][i], eng[C_J_AEO][i]
     f, n_e = failed[i], n_engines[i]
     failed_left = f > 0 and f - 1 < (n_e - 1) / 2.0
-    _look_up(tables, row, CL_WB, CY_WB, flap, cj, alpha)
-    _look_up(tables, row, CY_WB, CL_WB_OEI, flap, cj, alpha, beta)
-    _look_up(tables, row, CL_WB_OEI, SIGMA_BETA, flap, cj_aeo, alpha)
-    _look_up(tables, row, SIGMA_BETA, DK_CL_M, flap, cj_aeo)
-    _look_up(tables, row, DK_CL_M, ROW, air[MACH_NUMBER][i])
+    look_up_row(tables, row, flap, cj, cj_aeo, alpha, beta, air[MACH_NUMBER][i])
     up = clamp(1.0 - flap / c[USB20], 0.0, 1.0)        # the flaps-up weight of the Mach terms
     cl, cd, cm, cy, cr, cn, eps_wb, sigma, amax = wingbody(
         tables, row, up, flap, cj_aeo, alpha, beta, beta_a, eng[K_EF][i], failed_left)

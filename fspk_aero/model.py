@@ -147,7 +147,11 @@ def _user_terms(user, n: int) -> np.ndarray:
 
 def _ground_effect(flags) -> bool:
     """GRNSW (1 when the flags do not name it): the ground effect on. The flag's value as
-    flag_values reads it, without the dict of every flag."""
-    if flags is None or "GRNSW" not in flags["names"]:
+    flag_values reads it (the first member's), without its dict of every flag."""
+    if flags is None:
         return True
-    return int(np.ravel(flags["values"])[list(flags["names"]).index("GRNSW")]) == 1
+    try:
+        k = list(flags["names"]).index("GRNSW")
+    except ValueError:
+        return True
+    return int(np.ravel(flags["values"])[k]) == 1

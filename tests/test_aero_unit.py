@@ -160,3 +160,96 @@ def test_rudder_antisymmetry_and_spoilers_past_stall():
     stalled = coefficients(alpha=35.0)
     assert stalled["alpha_max_deg"] < 35.0
     assert stalled["spoiler"][4] == 0.0 and stalled["spoiler"][5] == 0.0
+
+
+MEMBERS = [  # three aircraft, each input different; member 0 with both engines fine
+    dict(alpha=5.0, beta=2.0, flap=80.0, cj=1.0, k_ef=1.0, failed=0, rudder=4.0, aileron=2.0,
+         spoiler=0.0, q=0.02, p=0.01, r=-0.01, h=2.0, user=0.0),
+    dict(alpha=12.0, beta=-3.0, flap=40.0, cj=1.6, k_ef=0.3, failed=1, rudder=-6.0,
+         aileron=-1.0, spoiler=0.2, q=-0.01, p=-0.02, r=0.02, h=300.0, user=0.01),
+    dict(alpha=-2.0, beta=6.0, flap=0.0, cj=0.2, k_ef=0.0, failed=4, rudder=0.0, aileron=5.0,
+         spoiler=0.1, q=0.0, p=0.03, r=0.0, h=30.0, user=-0.02)]
+
+
+def batch_inputs(members, k):
+    """Inputs of frame k for these members (each changing from frame to frame, so the delay
+    lines carry different histories)."""
+    col = {key: np.array([m[key] for m in members], dtype=float) for key in members[0]}
+    n = len(members)
+    alpha, beta = col["alpha"] + 0.3 * k, col["beta"] - 0.1 * k
+    a = np.radians(alpha)
+    air = normalize("airframe/air", dict(
+        tas=40.0 + k, alpha_ref_deg=alpha, beta_ref_deg=beta, alpha_body=a,
+        beta_body=np.radians(beta), mach=0.12 + 0.001 * k, cos_alpha=np.cos(a),
+        sin_alpha=np.sin(a), p_a=col["p"], q_a=col["q"], r_a=col["r"], p_hat=col["p"] * 0.1,
+        q_hat=col["q"] * 0.05, r_hat=col["r"] * 0.1, alpha_hat=0.01 * k), n)
+    cj = col["cj"] * (1.0 + 0.05 * k)
+    eng = normalize("engine/outputs", dict(
+        c_j=cj, c_j_aeo=cj * 0.9, c_j_left=cj * 1.1, c_j_right=cj * 0.8, k_ef=col["k_ef"],
+        n_engines=np.full(n, 4), failed_engine=col["failed"].astype(int)), n)
+    ck = normalize("cockpit/controls", dict(
+        flap=np.radians(col["flap"]), rudder=np.radians(col["rudder"]),
+        aileron=np.radians(col["aileron"]), elevator=np.radians(-2.0 + 0.1 * k + 0 * cj),
+        stabilizer=np.radians(1.0 + 0 * cj), spoiler_left=col["spoiler"],
+        spoiler_right=col["spoiler"] * 0.5), n)
+    user = {f: col["user"] * (j + 1) for j, f in enumerate(
+        ("d_c_l", "d_c_d", "d_c_m", "d_c_y", "d_c_roll", "d_c_n"))}
+    return dict(air=air, engine=eng, cockpit=ck, state=normalize("airframe/state", dict(
+        h=col["h"]), n), flags={"names": ["GRNSW"], "values": np.array([[1]])}, user=user)
+
+
+def fly(model, members, frames=40):
+    """Two INIT frames, then RUN frames: every frame's outputs."""
+    out = []
+    for k in range(frames):
+        frame = FrameInfo(k=k, t=0.02 * k, dt=0.02, mode=0 if k < 2 else 1)
+        out.append(model.step(frame, batch_inputs(members, k))["aero/coefficients"])
+    return out
+
+
+def test_a_batch_member_is_the_aircraft_alone_bit_for_bit():
+    """Each member is computed on its own (the engine-out blend too: member 0 flies with
+    both engines while the others fail), so a batch of three gives each aircraft's bits."""
+    batch = fly(AeroModel(QSTOL, 3), MEMBERS)
+    for i, member in enumerate(MEMBERS):
+        alone = fly(AeroModel(QSTOL, 1), [member])
+        for k, (b, a) in enumerate(zip(batch, alone)):
+            for field, value in a.items():
+                assert value[0].tobytes() == b[field][i].tobytes(), (i, k, field)
+
+
+def test_outputs_are_fresh_arrays_and_the_state_survives_a_snapshot():
+    model = AeroModel(QSTOL, 3)
+    first = fly(model, MEMBERS, frames=20)
+    again = AeroModel(QSTOL, 3)
+    again.restore(model.snapshot())
+    later = model.step(FrameInfo(k=20, t=0.4, dt=0.02), batch_inputs(MEMBERS, 20))
+    restored = again.step(FrameInfo(k=20, t=0.4, dt=0.02), batch_inputs(MEMBERS, 20))
+    for field, value in later["aero/coefficients"].items():
+        assert value.tobytes() == restored["aero/coefficients"][field].tobytes(), field
+    assert not np.shares_memory(first[-1]["epsilon"], model.eps_line.buf)
+
+
+def test_the_tail_incidences_are_read_at_each_frame():
+    model = AeroModel(QSTOL)
+    before = coefficients(model=model)
+    model.delta_alpha_h, model.delta_beta_v = np.radians(1.0), np.radians(2.0)
+    after = coefficients(model=model)
+    assert after["alpha_h_deg"] - before["alpha_h_deg"] == pytest.approx(1.0, abs=1e-9)
+    assert after["alpha_v_deg"] - before["alpha_v_deg"] == pytest.approx(-2.0, abs=1e-9)
+
+
+def test_a_primed_downwash_rate_reaches_the_tail_as_its_delay_times_the_rate():
+    """prime_downwash_rate (the linear model's alpha-dot column): the next RUN frame's tail
+    reads the downwash of Delta T_H ago on the primed ramp."""
+    steady, primed = AeroModel(QSTOL), AeroModel(QSTOL)
+    rate = 0.05
+    for m in (steady, primed):
+        coefficients(model=m, init=True)
+    primed.prime_downwash_rate(np.array([rate]))
+    a = coefficients(model=steady, init=False)["alpha_h_deg"]
+    b = coefficients(model=primed, init=False)["alpha_h_deg"]
+    a0 = np.radians(5.0)
+    om = np.arctan2(QSTOL["ZH"], QSTOL["XH"])
+    delay = QSTOL["XH"] * np.cos(om - a0) / np.cos(om) / 40.0      # (6.5.5), V = 40 m/s
+    assert np.radians(b - a) == pytest.approx(rate * delay, rel=1e-6)
