@@ -18,7 +18,7 @@ import numpy as np
 
 from fspk_core.numerics.compiled import (BOOL, F1, F2, F3, FLOAT, INT, clamp, compiled, fields,
                                          kernel, maximum)
-from fspk_core.numerics.packed_tables import TABLES, lookup
+from fspk_core.numerics.packed_tables import TABLES, lookup1, lookup2, lookup3, lookup4
 from fspk_core.numerics.units import DEG
 
 from .delay import store, value_at
@@ -100,15 +100,15 @@ def look_up_row(tables, row, flap, cj, cj_aeo, alpha, beta, mach):
     costs as much as the lookup.)"""
     index, bp, values, scales = tables
     for t in range(CL_WB, CY_WB):
-        row[t] = lookup(index, bp, values, scales, t, flap, cj, alpha, 0.0)
+        row[t] = lookup3(index, bp, values, scales, t, flap, cj, alpha)
     for t in range(CY_WB, CL_WB_OEI):
-        row[t] = lookup(index, bp, values, scales, t, flap, cj, alpha, beta)
+        row[t] = lookup4(index, bp, values, scales, t, flap, cj, alpha, beta)
     for t in range(CL_WB_OEI, SIGMA_BETA):
-        row[t] = lookup(index, bp, values, scales, t, flap, cj_aeo, alpha, 0.0)
+        row[t] = lookup3(index, bp, values, scales, t, flap, cj_aeo, alpha)
     for t in range(SIGMA_BETA, DK_CL_M):
-        row[t] = lookup(index, bp, values, scales, t, flap, cj_aeo, 0.0, 0.0)
+        row[t] = lookup2(index, bp, values, scales, t, flap, cj_aeo)
     for t in range(DK_CL_M, ROW):
-        row[t] = lookup(index, bp, values, scales, t, mach, 0.0, 0.0, 0.0)
+        row[t] = lookup1(index, bp, values, scales, t, mach)
 
 
 @compiled
@@ -139,14 +139,14 @@ def wingbody(tables, v, up, flap, cj_aeo, alpha, beta, beta_a, k_ef, failed_left
         cl = cl + w * (v[CL_WB_OEI] - cl)
         cd = cd + w * (v[CD_WB_OEI] - cd)
         cm = cm + w * (v[CM_WB_OEI] - cm)
-        cy_oei = lookup(index, bp, values, scales, CY_WB_OEI, flap, cj_aeo, alpha,
-                        beta * sgn)
+        cy_oei = lookup4(index, bp, values, scales, CY_WB_OEI, flap, cj_aeo, alpha,
+                         beta * sgn)
         cy = cy + w * (sgn * cy_oei - cy)
-        cr_oei = lookup(index, bp, values, scales, CR_WB_OEI, flap, cj_aeo, alpha,
-                        beta * sgn)
+        cr_oei = lookup4(index, bp, values, scales, CR_WB_OEI, flap, cj_aeo, alpha,
+                         beta * sgn)
         cr = cr + w * (sgn * cr_oei - cr)
-        cn_oei = lookup(index, bp, values, scales, CN_WB_OEI, flap, cj_aeo, alpha,
-                        beta * sgn)
+        cn_oei = lookup4(index, bp, values, scales, CN_WB_OEI, flap, cj_aeo, alpha,
+                         beta * sgn)
         cn = cn + w * (sgn * cn_oei - cn)
         amax = amax + w * (v[ALPHA_MAX_OEI] - amax)
         dsig = dsig + w * (sgn * v[DSIGMA_J_OEI] - dsig)
@@ -189,10 +189,10 @@ def ground(tables, c, h, cj, alpha, on):
     hbar = (h + c[ZWING] - c[ZCG]) / c[MAC]                                 # (6.9.5)
     hbar = maximum(hbar, 0.0)
     index, bp, values, scales = tables
-    return (lookup(index, bp, values, scales, CL_GE, hbar, cj, alpha, 0.0),  # (6.9.1)-(6.9.3)
-            lookup(index, bp, values, scales, CD_GE, hbar, cj, alpha, 0.0),
-            lookup(index, bp, values, scales, CM_GE, hbar, cj, alpha, 0.0),
-            lookup(index, bp, values, scales, EPS_GE, hbar, cj, alpha, 0.0))  # (6.9.4)
+    return (lookup3(index, bp, values, scales, CL_GE, hbar, cj, alpha),  # (6.9.1)-(6.9.3)
+            lookup3(index, bp, values, scales, CD_GE, hbar, cj, alpha),
+            lookup3(index, bp, values, scales, CM_GE, hbar, cj, alpha),
+            lookup3(index, bp, values, scales, EPS_GE, hbar, cj, alpha))  # (6.9.4)
 
 
 @compiled
@@ -213,12 +213,12 @@ def htail(tables, c, v, alpha_a, eps_h, x_ha, z_ha, tas, q_a, elevator, stabiliz
     alpha_h = (stabilizer + alpha_a - eps_h + math.atan(x_ha * q_a / speed)
                + delta_alpha_h)                                             # (6.5.1)
     index, bp, values, scales = tables
-    clt0 = lookup(index, bp, values, scales, CLT, 0.0, alpha_h, 0.0, 0.0)
-    clt_de = lookup(index, bp, values, scales, CLT, elevator, alpha_h, 0.0, 0.0)  # (6.5.6)
+    clt0 = lookup2(index, bp, values, scales, CLT, 0.0, alpha_h)
+    clt_de = lookup2(index, bp, values, scales, CLT, elevator, alpha_h)  # (6.5.6)
     clt = ((1 + v[DK_CLELV_M]) * (clt_de - clt0)
            + (1 + v[DK_CLH_M]) * clt0)                                      # (6.5.10)
-    cd0 = lookup(index, bp, values, scales, CD0_T, elevator, 0.0, 0.0, 0.0)
-    kind = lookup(index, bp, values, scales, KIND_T, elevator, 0.0, 0.0, 0.0)
+    cd0 = lookup1(index, bp, values, scales, CD0_T, elevator)
+    kind = lookup1(index, bp, values, scales, KIND_T, elevator)
     cdt = cd0 + kind * clt * clt                                            # (6.5.7)-(6.5.9)
     qh = v[QH_RATIO]                                                        # (6.5.14)
     k = qh * c[SH] / c[S] * c[HRZ]
@@ -235,15 +235,14 @@ def vtail(tables, c, v, flap, beta, beta_a, sigma_v, x_va, z_va, tas, p_a, r_a, 
     """TASK VTAIL (6.6.1)-(6.6.18) of one member; sigma_v: the sidewash at the fin
     (delayed). Returns C_D, C_Y, C_l, C_n, q_V ratio, alpha_V."""
     index, bp, values, scales = tables
-    z_vc = lookup(index, bp, values, scales, ZVC, flap, beta, 0.0, 0.0)     # (6.6.5)
+    z_vc = lookup2(index, bp, values, scales, ZVC, flap, beta)         # (6.6.5)
     speed = maximum(tas, 1.0)
     alpha_v = (-beta_a + sigma_v + math.atan(x_va * r_a / speed)
                - math.atan((z_va - z_vc) * p_a / speed) - delta_beta_v)     # (6.6.1)
     mag = abs(rudder)
     sgn = 1.0 if rudder >= 0 else -1.0
-    cnv = sgn * lookup(index, bp, values, scales, CNV, mag, sgn * alpha_v, 0.0,
-                       0.0)                                                 # (6.6.7)-(6.6.8)
-    cnv0 = lookup(index, bp, values, scales, CNV, 0.0, alpha_v, 0.0, 0.0)
+    cnv = sgn * lookup2(index, bp, values, scales, CNV, mag, sgn * alpha_v)  # (6.6.7)-(6.6.8)
+    cnv0 = lookup2(index, bp, values, scales, CNV, 0.0, alpha_v)
     cnv = (1 + v[DK_CNRUD_M]) * (cnv - cnv0) + cnv0                         # (6.6.9)
     qv = v[QV_RATIO]                                                        # (6.6.13)
     k = qv * c[SV] / c[S] * c[VRT]
@@ -251,8 +250,8 @@ def vtail(tables, c, v, flap, beta, beta_a, sigma_v, x_va, z_va, tas, p_a, r_a, 
     d_cl = d_cy * z_va / c[SPAN]                                            # (6.6.11)
     d_cn = -d_cy * x_va / c[SPAN]                                           # (6.6.12)
     clv = cnv * math.cos(alpha_v)                                           # (6.6.18)
-    cd0 = lookup(index, bp, values, scales, CD0_V, mag, 0.0, 0.0, 0.0)
-    kind = lookup(index, bp, values, scales, KIND_V, mag, 0.0, 0.0, 0.0)
+    cd0 = lookup1(index, bp, values, scales, CD0_V, mag)
+    kind = lookup1(index, bp, values, scales, KIND_V, mag)
     cxv = (-(cd0 + kind * clv * clv) * math.cos(alpha_v)
            + clv * math.sin(alpha_v))                                       # (6.6.15)-(6.6.17)
     d_cd = -cxv * k                                                         # (6.6.14)
@@ -265,8 +264,8 @@ def spoiler(tables, v, up, flap, cj_l, cj_r, alpha, sp_l, sp_r, stalled, parts, 
     sides (the right's lateral terms of opposite sign)."""
     index, bp, values, scales = tables
     for j in range(6):
-        left = lookup(index, bp, values, scales, CL_SP + j, flap, cj_l, alpha, sp_l)
-        right = lookup(index, bp, values, scales, CL_SP + j, flap, cj_r, alpha, sp_r)
+        left = lookup4(index, bp, values, scales, CL_SP + j, flap, cj_l, alpha, sp_l)
+        right = lookup4(index, bp, values, scales, CL_SP + j, flap, cj_r, alpha, sp_r)
         sign = 1.0 if j < 3 else -1.0
         value = left + sign * right                                         # (6.7.1)-(6.7.6)
         value = (1 + up * v[DK_CL_SP_M + j]) * value                        # (6.7.7)-(6.7.12)
@@ -278,10 +277,10 @@ def spoiler(tables, v, up, flap, cj_l, cj_r, alpha, sp_l, sp_r, stalled, parts, 
 def aileron(tables, v, cj_aeo, alpha, ail):
     """TASK AILERON (6.8.1)-(6.8.7) of one member: C_D, C_Y, C_l, C_n."""
     index, bp, values, scales = tables
-    cd = lookup(index, bp, values, scales, CD_AIL, cj_aeo, alpha, ail, 0.0)
-    cy = lookup(index, bp, values, scales, CY_AIL, cj_aeo, alpha, ail, 0.0)
-    cr = lookup(index, bp, values, scales, CR_AIL, cj_aeo, alpha, ail, 0.0)
-    cn = lookup(index, bp, values, scales, CN_AIL, cj_aeo, alpha, ail, 0.0)
+    cd = lookup3(index, bp, values, scales, CD_AIL, cj_aeo, alpha, ail)
+    cy = lookup3(index, bp, values, scales, CY_AIL, cj_aeo, alpha, ail)
+    cr = lookup3(index, bp, values, scales, CR_AIL, cj_aeo, alpha, ail)
+    cn = lookup3(index, bp, values, scales, CN_AIL, cj_aeo, alpha, ail)
     return (cd,                                                             # (6.8.1)
             (1 + v[DK_CYAIL_M]) * cy,                                       # (6.8.2), (6.8.5)
             (1 + v[DK_CRAIL_M]) * cr,                                       # (6.8.3), (6.8.6)

@@ -15,7 +15,7 @@ import numba
 
 from fspk_core.numerics.compiled import (B2, BOOL, F1, F2, F3, FLOAT, INT, clamp, compiled,
                                          kernel, maximum, minimum)
-from fspk_core.numerics.packed_tables import lookup
+from fspk_core.numerics.packed_tables import lookup1, lookup2
 
 MAX_ENGINES = 4
 CJ_CAP_FACTOR = 2.0        # C_j is capped at this times CJBND (finite at q = 0)
@@ -37,12 +37,6 @@ TABLE_ARRAYS = (I2, F1, F1, F2)
 
 
 @compiled
-def _table(tables, t, x0, x1):
-    index, bp, values, scales = tables
-    return lookup(index, bp, values, scales, t, x0, x1, 0.0, 0.0)
-
-
-@compiled
 def coef(force, cap, qs, area_share):
     """C = F / (q S_share), capped (finite at q = 0)."""
     return cap if force > cap * qs * area_share else force / maximum(qs * area_share, 1e-9)
@@ -57,9 +51,10 @@ def engine(scalars, sides, tables, n_e, drive, dt, i, throttle_pct, mach, z_e, f
     cap = CJ_CAP_FACTOR * scalars[CJBND]
     q = qs[i]
     # the lever's travel spans idle (F:TIDL) to full thrust; a failed engine has no fuel
-    idle = _table(tables, IDLE, mach[i], 0.0)
-    k_b = _table(tables, BLEED, flap[i], 0.0)
-    f_gmax = (1.0 - k_b) * _table(tables, F_MAX, mach[i], -z_e[i])    # (7.1.3)
+    index, bp, values, scales = tables
+    idle = lookup1(index, bp, values, scales, IDLE, mach[i])
+    k_b = lookup1(index, bp, values, scales, BLEED, flap[i])
+    f_gmax = (1.0 - k_b) * lookup2(index, bp, values, scales, F_MAX, mach[i], -z_e[i])    # (7.1.3)
     f_g = 0.0
     cj_sum = 0.0
     f_left = 0.0

@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 from fspk_core.numerics import compiled
-from fspk_core.numerics.packed_tables import TablePack, lookup, pack
+from fspk_core.numerics import packed_tables
+from fspk_core.numerics.packed_tables import AXES, TablePack, pack
 from fspk_core.numerics.tables import Table
 from fspk_core.data.aircraft import UnitTable, load_tables
 
@@ -85,8 +86,10 @@ def test_maximum_minimum_clamp_give_numpys_bits(a, b):
 
 
 def _lookup(p: TablePack, t, *x):
-    x = list(x) + [0.0] * (4 - len(x))
-    return lookup(p.index, p.breakpoints, p.values, p.scales, t, *x)
+    """Table t through the lookup of its count of axes (extra coordinates ignored)."""
+    n = int(p.index[t, AXES])
+    lookup = getattr(packed_tables, f"lookup{n}")
+    return lookup(p.index, p.breakpoints, p.values, p.scales, t, *(list(x) + [0.0] * 4)[:n])
 
 
 def test_packed_tables_give_each_tables_own_bits_in_and_out_of_range():

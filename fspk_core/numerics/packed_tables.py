@@ -3,9 +3,9 @@ fspk_core.numerics.tables, the same bits, inside a kernel.
 
 A pack holds some tables of an aircraft: their breakpoints and values concatenated, and per
 table its number of axes, where its values and each axis's breakpoints start, each axis's
-stride and unit factor. `lookup(pack, t, x0, x1, x2, x3)` is table t's value at a point in SI
-(unused coordinates ignored); `lookup1`..`lookup4` are the same for a table of that many axes,
-the fast way a kernel that knows them takes. The arithmetic is the point path's of tables._Grid: the
+stride and unit factor. `lookupN(index, breakpoints, values, scales, t, x0, ..)` is table t's
+value at a point in SI, for a table of N axes: a kernel knows its tables' axes (a dispatcher on
+the pack's count of axes cost ~100 ns a lookup more, its calls not inlined: numba 0.68). The arithmetic is the point path's of tables._Grid: the
 coordinate divided by its unit's factor, clamped to the breakpoints (Python's max/min, so a
 zero keeps its sign as there), the cell by bisection, the fraction (x - lo) / (hi - lo), the
 corners collapsed one axis at a time as v0 (1 - t) + v1 t, the result times the output unit's
@@ -157,19 +157,3 @@ def lookup4(index, bp, values, scales, t, x0, x1, x2, x3):
     c2, c3 = a4 * (1.0 - f1) + a5 * f1, a6 * (1.0 - f1) + a7 * f1
     d0, d1 = c0 * (1.0 - f2) + c1 * f2, c2 * (1.0 - f2) + c3 * f2
     return (d0 * (1.0 - f3) + d1 * f3) * out_scale
-
-
-@compiled
-def lookup(index, bp, values, scales, t, x0, x1, x2, x3):
-    """Table t of a pack at (x0, x1, x2, x3) in SI (as many as it has axes; the others
-    ignored). A kernel that knows a table's axes calls lookup1..lookup4 itself: through
-    this one a lookup took ~100 ns more than lookup1's ~4 or lookup3's ~20 (numba 0.68;
-    the calls it makes are not inlined, each paying the arrays' reference counts)."""
-    n = index[t, AXES]
-    if n == 1:
-        return lookup1(index, bp, values, scales, t, x0)
-    if n == 2:
-        return lookup2(index, bp, values, scales, t, x0, x1)
-    if n == 3:
-        return lookup3(index, bp, values, scales, t, x0, x1, x2)
-    return lookup4(index, bp, values, scales, t, x0, x1, x2, x3)
