@@ -116,3 +116,38 @@ def test_a_packed_table_with_one_breakpoint_and_a_nan_argument():
     assert _lookup(p, 0, 0.25, 123.0) == 2.5
     assert np.isnan(_lookup(p, 0, np.nan, 0.0)) == np.isnan(one(np.array([np.nan]),
                                                                  np.array([0.0]))[0])
+
+
+def test_a_kernels_fresh_output_block_is_kept_and_anything_the_model_holds_is_copied():
+    """The core loop keeps a model's fresh outputs as they are (a block's rows viewed by the
+    outputs only, even across topics) and copies what the model may still change: its
+    state, a block it keeps, a block it keeps another view of, a view it keeps."""
+    from fspk_core.runtime.core import normalized_outputs
+
+    def fresh():
+        block = np.ones((4, 1))
+        return {"engine/outputs": {"k_ef": block[0], "c_j": block[1]},
+                "gear/loads": {"x_g": block[2]}}
+
+    out = normalized_outputs(fresh(), 1)
+    assert out["engine/outputs"]["k_ef"].base is out["gear/loads"]["x_g"].base is not None
+    kept = np.ones((4, 1))
+    out = normalized_outputs({"engine/outputs": {"k_ef": kept[0], "c_j": kept[1]}}, 1)
+    assert out["engine/outputs"]["k_ef"].base is None and out["engine/outputs"]["c_j"].base is None
+    block = np.ones((4, 1))
+    other_view, values = block[3], {"k_ef": block[0]}
+    del block
+    assert normalized_outputs({"engine/outputs": values}, 1)["engine/outputs"]["k_ef"].base is None
+    assert other_view.shape == (1,)
+    state = np.ones(1)
+    assert normalized_outputs({"engine/outputs": {"k_ef": state}}, 1)["engine/outputs"]["k_ef"] \
+        is not state
+    block = np.ones((4, 1))
+    row = block[0]
+    del block
+    assert normalized_outputs({"engine/outputs": {"k_ef": row}}, 1)["engine/outputs"]["k_ef"] \
+        is not row
+    # every field present, numbers as arrays of the message's type
+    out = normalized_outputs({"engine/outputs": {"n_engines": 4}}, 1)["engine/outputs"]
+    assert out["n_engines"].dtype == np.int64 and out["n_engines"].tolist() == [4]
+    assert out["thrust"].tolist() == [0.0]

@@ -50,31 +50,67 @@ def _sequences(topic: str) -> tuple[str, ...]:
     return tuple(f for f, kind, _, _ in _plan(topic) if kind == "sequence")
 
 
+@lru_cache(maxsize=None)
+def _shapes(topic: str, n: int):
+    """_plan for n members: its numbers as (field, dtype, shape), its strings' and its
+    sequences' fields."""
+    plan = _plan(topic)
+    return (tuple((field, dtype, (n,) if length is None else (n, length))
+                  for field, kind, dtype, length in plan if kind == "number"),
+            tuple(field for field, kind, _, _ in plan if kind == "string"),
+            tuple(field for field, kind, _, _ in plan if kind == "sequence"))
+
+
 def normalize(topic: str, values: dict, n: int) -> dict:
-    """A model's output as its message would carry it: every field present, numeric
-    fields as float64 / bool / int arrays with the batch axis first."""
-    if topic not in _FSPK:
-        return values
-    out = {}
-    for field, kind, dtype, length in _plan(topic):
-        v = values.get(field)
-        if kind == "string":
-            out[field] = "" if v is None else v
-        elif kind == "sequence":
-            out[field] = np.asarray([] if v is None else v)[None]
-        else:
-            shape = (n,) if length is None else (n, length)
-            if v is None:
+    """One topic's message (normalized_outputs)."""
+    return normalized_outputs({topic: values}, n)[topic]
+
+
+def normalized_outputs(outputs: dict, n: int) -> dict:
+    """A model's outputs, topic -> fields, as their messages would carry them: every field
+    present, numeric fields as float64 / bool / int arrays with the batch axis first.
+
+    An array of the right shape and type is kept as it is when nothing but `outputs` holds
+    it — a fresh result, or a row of a fresh block that only the outputs' fields view (a
+    kernel's output block, perhaps shared by several topics); anything the model may still
+    hold (its state, a view of it) is copied, since the model may change it later. At N = 1
+    copying every field cost ~0.2 ms a frame; at N = 10 000, 2.5 ms of an 80 ms frame."""
+    refs, ndarray = sys.getrefcount, np.ndarray
+    result = {}
+    views = {}               # id(base) -> [base, (topic, field) of each of its views]
+    for topic, values in outputs.items():
+        if topic not in _FSPK:
+            result[topic] = values
+            continue
+        result[topic] = out = {}
+        numbers, strings, sequences = _shapes(topic, n)
+        for field, dtype, shape in numbers:
+            v = values.get(field)
+            # held by `values`, `v` and getrefcount's argument only
+            if v.__class__ is ndarray and v.shape == shape and v.dtype is dtype \
+                    and refs(v) == 3:
+                out[field] = v
+                if v.base is not None:
+                    views.setdefault(id(v.base), [v.base]).append((topic, field))
+            elif v is None:
                 out[field] = np.zeros(shape, dtype=dtype)
-            elif v.__class__ is np.ndarray and v.shape == shape and v.dtype == dtype:
-                # kept as it is when nothing else holds it (only `values`, `v` and
-                # getrefcount's argument: a fresh result); the model's state, or a view of
-                # it, it may change later and is copied (at N = 10 000 the copies of every
-                # field took 2.5 ms of an 80 ms frame)
-                out[field] = v if v.base is None and sys.getrefcount(v) == 3 else v.copy()
             else:
                 out[field] = np.broadcast_to(np.asarray(v).astype(dtype), shape).copy()
-    return out
+        for field in strings:
+            v = values.get(field)
+            out[field] = "" if v is None else v
+        for field in sequences:
+            v = values.get(field)
+            out[field] = np.asarray([] if v is None else v)[None]
+    v = None
+    for base, *shared in views.values():
+        # a base held by its views in the outputs only (and here: the list, `base`, the
+        # argument) belongs to these messages; one more holder (the model, another view)
+        # may change it
+        if refs(base) != len(shared) + 3:
+            for topic, field in shared:
+                result[topic][field] = result[topic][field].copy()
+    return result
 
 
 class CoreLoop:
@@ -119,9 +155,8 @@ class CoreLoop:
                 outputs = m.step(info, inputs)
                 self.last[m.name] = outputs
                 self.events += [(k, m.name, kind, args) for kind, args in drain(m.events)]
-            for topic, values in outputs.items():
+            for topic, values in normalized_outputs(outputs, self.n).items():
                 stamp = k - 1 if topic in m.lagged_outputs else k
-                values = normalize(topic, values, self.n)
                 self._check_finite(k, m.name, topic, values)
                 self.history.setdefault(topic, {})[stamp] = values
         for hist in self.history.values():
@@ -164,4 +199,4 @@ class CoreLoop:
         return hist[max(hist) if stamp is None else stamp]
 
 
-__all__ = ["CoreLoop", "normalize", "MODE_INIT", "MODE_RUN", "MODE_HOLD"]
+__all__ = ["CoreLoop", "normalize", "normalized_outputs", "MODE_INIT", "MODE_RUN", "MODE_HOLD"]
