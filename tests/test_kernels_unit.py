@@ -1,6 +1,7 @@
 """The compiled kernels' machinery (fspk_core/numerics/compiled.py): a cache that cannot be
 stale, kernels that never compile at a call, numpy's values in the shared arithmetic, and the
 packed tables' lookup giving the tables' own bits."""
+import os
 import shutil
 
 import numpy as np
@@ -58,12 +59,63 @@ def test_fspk_compile_keeps_the_current_cache_and_removes_stale_ones(monkeypatch
     current.mkdir()
     stale.mkdir()
     (stale / "old.nbi").write_text("x")
+    users, old_users = tmp_path / "user" / compiled.source_key(), tmp_path / "user" / ("0" * 16)
+    (users / "0123456789abcdef").mkdir(parents=True)
+    old_users.mkdir()
     monkeypatch.setattr(compiled, "cache_root", lambda: tmp_path)
     monkeypatch.setattr(compiled, "cache_dir", lambda: current)
     lines = []
     assert compile_kernels(log=lines.append) == 0
     assert current.exists() and not stale.exists()
-    assert "1 stale cache(s) removed" in lines[0]
+    assert (users / "0123456789abcdef").exists() and not old_users.exists()
+    assert "2 stale cache(s) removed" in lines[0]
+
+
+USER_LAW = """
+import numpy as np
+from fspk_core.numerics.compiled import F1, kernel
+from gains import gain
+
+@kernel(F1)
+def law(x):
+    out = np.empty_like(x)
+    for i in range(x.size):
+        out[i] = gain(x[i])
+    return out
+
+print(law(np.ones(2))[0])
+"""
+
+
+def test_a_users_kernel_compiles_once_says_so_and_recompiles_when_a_helper_beside_it_changes(
+        tmp_path):
+    """A kernel in a user's folder (a plug-in's module) is cached by a hash of that folder's
+    Python files: the first import compiles and says so on stderr, the next loads it
+    silently, and a change of a compiled helper in another file of the folder (which
+    numba's own index would not notice) compiles afresh with the new value."""
+    import subprocess
+    import sys
+    law = tmp_path / "law"
+    law.mkdir()
+    (law / "user_law.py").write_text(USER_LAW)
+    gains = law / "gains.py"
+    gains.write_text("from fspk_core.numerics.compiled import compiled\n\n"
+                     "@compiled\ndef gain(x):\n    return 2.0 * x\n")
+    env = {**os.environ, compiled.CACHE_ENV: str(tmp_path / "cache"), "PYTHONPATH":
+           os.pathsep.join([str(law), str(compiled.ROOT)])}
+
+    def run():
+        r = subprocess.run([sys.executable, "-c", "import user_law"], env=env, cwd=law,
+                           capture_output=True, text=True, timeout=120)
+        assert r.returncode == 0, r.stderr
+        return r.stdout.strip(), r.stderr
+    value, said = run()
+    assert value == "2.0" and "compiled the kernel user_law.law" in said
+    assert str(tmp_path / "cache" / "user") in said
+    assert run() == ("2.0", "")
+    gains.write_text(gains.read_text().replace("2.0 * x", "3.0 * x"))
+    value, said = run()
+    assert value == "3.0" and "compiled the kernel user_law.law" in said
 
 
 def test_a_kernel_never_compiles_at_a_call_other_types_are_refused():

@@ -1,7 +1,7 @@
 """`fspk compile`: every compiled kernel of the sections and shipped plug-ins compiled, or
 loaded from its cache (fspk_core.numerics.compiled), so that no run compiles one. `make setup`
 runs it; caches of older sources are removed (their key can never come back but by the same
-sources, which would compile the same code again).
+sources, which would compile the same code again), with users' kernels' caches made by them.
 """
 from __future__ import annotations
 
@@ -20,7 +20,10 @@ def compile_kernels(log=print) -> int:
     for name in modules:
         importlib.import_module(name)
     here = compiled.cache_dir()
-    stale = [d for d in compiled.cache_root().glob("*") if d.is_dir() and d != here]
+    users = compiled.user_cache_root()
+    stale = [d for d in compiled.cache_root().glob("*") if d.is_dir() and d not in (here,
+                                                                                   users.parent)]
+    stale += [d for d in users.parent.glob("*") if d.is_dir() and d != users]
     for d in stale:
         shutil.rmtree(d, ignore_errors=True)
     log(f"kernels of {len(modules)} model modules ready in {time.perf_counter() - t0:.1f} s "

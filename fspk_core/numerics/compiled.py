@@ -11,6 +11,9 @@ The cache lives in a directory keyed by a hash of every kernel's source and what
 (`KERNEL_SOURCES`, numba's and Python's versions), so it can never be stale: numba's own index
 notices a change of the decorated function's file only, not of a function it calls from
 another file. A missing cache costs only time: the kernel compiles at its first call.
+A kernel in a user's own file (a plug-in's module outside fspk's packages) is cached apart,
+under fspk's key and a hash of the Python files of its own folder, and compiling one says so
+on stderr (a user waits for it once, at `fspk check` or the first run that imports it).
 A kernel is compiled for its declared argument types when its module is imported, so
 importing the sections compiles or loads every kernel: `make setup` does it (`fspk compile`),
 and the node server imports the sections before it forks the nodes, so no node compiles or
@@ -19,6 +22,7 @@ loads one on its own.
 from __future__ import annotations
 
 import hashlib
+import inspect
 import os
 import sys
 from functools import lru_cache
@@ -58,9 +62,50 @@ def cache_dir() -> Path:
     return cache_root() / source_key()
 
 
+@lru_cache(maxsize=None)
+def user_key(folder: Path) -> str:
+    """The hash that names a user's kernels' cache beside fspk's key: the Python files of
+    the folder the kernel's module is in (keep the compiled functions a kernel calls there)."""
+    h = hashlib.sha256()
+    for path in sorted(folder.glob("*.py")):
+        h.update(path.name.encode())
+        h.update(path.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def _cache_of(source: Path) -> Path:
+    """The cache directory of the kernels in a file: fspk's, or a user's own (user_key)."""
+    if any(source.is_relative_to(ROOT / folder) for folder in KERNEL_SOURCES):
+        return cache_dir()
+    return user_cache_root() / user_key(source.parent)
+
+
+def user_cache_root() -> Path:
+    """Where users' kernels of this fspk are cached (fspk compile removes the others')."""
+    return cache_root() / "user" / source_key()
+
+
 numba.config.CACHE_DIR = str(cache_dir())
 
 _OPTIONS = dict(cache=True, error_model="numpy", nogil=True, fastmath=False)
+
+
+def _njit(fn, signatures=None):
+    """numba's njit of fn with the kernels' options, its cache in _cache_of(fn's file)
+    (numba's locator reads numba.config.CACHE_DIR when the function is decorated)."""
+    source = Path(inspect.getfile(fn)).resolve()
+    where = _cache_of(source)
+    numba.config.CACHE_DIR = str(where)
+    try:
+        dispatcher = (numba.njit(**_OPTIONS) if signatures is None
+                      else numba.njit(signatures, **_OPTIONS))(fn)
+    finally:
+        numba.config.CACHE_DIR = str(cache_dir())
+    if where != cache_dir() and signatures is not None and dispatcher.stats.cache_misses:
+        print(f"fspk: compiled the kernel {fn.__module__}.{fn.__qualname__} ({source}) into "
+              f"{where}; later runs load it from there", file=sys.stderr)
+    return dispatcher
+
 
 # argument types of kernels (C-contiguous arrays: a section's arrays are made so)
 FLOAT, INT, BOOL = numba.float64, numba.int64, numba.boolean
@@ -77,12 +122,12 @@ def kernel(*argtypes):
     """A kernel called from Python, compiled for these argument types when its module is
     imported (loaded from the cache when it is there): no call ever compiles, and a call
     with other types is a TypeError naming them."""
-    return numba.njit([tuple(argtypes)], **_OPTIONS)
+    return lambda fn: _njit(fn, [tuple(argtypes)])
 
 
 def compiled(fn):
     """A function kernels call, compiled into them for the types they call it with."""
-    return numba.njit(**_OPTIONS)(fn)
+    return _njit(fn)
 
 
 def floats(values) -> np.ndarray:
