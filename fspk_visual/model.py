@@ -1,5 +1,11 @@
-"""模擬視界信号発生部 (report §10): EYEPOINT (10.2.1-10.2.6) and VISUAL (§10.1)."""
+"""模擬視界信号発生部 (report §10): EYEPOINT (10.2.1-10.2.6) and VISUAL (§10.1).
+
+The arithmetic of a frame is one compiled call (fspk_visual.kernel); this class holds the
+settings and the filters' state.
+"""
 from __future__ import annotations
+
+from operator import itemgetter
 
 import numpy as np
 
@@ -8,8 +14,8 @@ from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.units import KT, RAD2DEG
-from fspk_core.numerics.limits import clamp
+
+from . import kernel
 
 
 class VisualModel(SectionModel):
@@ -18,37 +24,42 @@ class VisualModel(SectionModel):
               InputSpec("air", "airframe/air", 0),
               InputSpec("instruments", "instruments/signals", 0))
     outputs = ("visual/eyepoint",)
-    state_attrs = ("filt",)
+    state_attrs = ("filt",)         # the filters by kernel.CHANNELS (None before a frame)
+
+    _state = itemgetter(*kernel.STATE_FIELDS)
 
     def __init__(self, constants: Constants, n: int = 1, settings: dict | None = None):
         self.c = constants
         self.n = n
         self.s = settings or read_document(CONFIG / "visual.yaml", DataError)
         self.filt = None
+        self._pack()
+
+    def _pack(self):
+        """The settings as the kernel takes them."""
+        c, s = self.c, self.s
+        self._eye = np.array([c["X:CP"], c["Y:CP"], c["Z:CP"]], dtype=float)
+        self._scales = np.array([s["full_scale"][k] for k in kernel.CHANNELS], dtype=float)
+        pt = s["pitch_tau"]
+        self._pitch_eas = np.array(pt["eas_kt"], dtype=float)
+        self._pitch_tau = np.array(pt["tau_s"], dtype=float)
+        self._gain_dt = self._gain = None
+
+    def _filter_gain(self, dt) -> float:
+        """1 - exp(-dt / tau) of the filters but pitch's, numpy's, computed again only when
+        the frame's length changes."""
+        if dt != self._gain_dt:
+            self._gain = float(1 - np.exp(-dt / self.s["tau_s"]))
+            self._gain_dt = dt
+        return self._gain
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
-        s, c = inputs["state"], self.c
-        xcp, ycp, zcp = c["X:CP"], c["Y:CP"], c["Z:CP"]
-        # EYEPOINT: the eye point moved by the body-to-earth rotation, consistent with
-        # (4.4.1)-(4.4.3) (as printed, (10.2.1)-(10.2.3) take the transposed elements)
-        x = s["x_e"] + s["l1"] * xcp + s["l2"] * ycp + s["l3"] * zcp        # (10.2.1)
-        y = s["y_e"] + s["m1"] * xcp + s["m2"] * ycp + s["m3"] * zcp        # (10.2.2)
-        z = s["z_e"] + s["n1"] * xcp + s["n2"] * ycp + s["n3"] * zcp        # (10.2.3)
-        phi, theta, psi = s["phi"], s["theta"], s["psi"]                    # (10.2.4)-(10.2.6)
-        # VISUAL: 0.5 s filters, pitch's from V_EAS (Fig. 10.1 in config/visual.yaml)
-        raw = {"x": x, "y": y, "z": z, "theta": theta * RAD2DEG, "phi": phi * RAD2DEG,
-               "psi": psi * RAD2DEG}
-        pt = self.s["pitch_tau"]
-        tau_pitch = np.interp(inputs["air"]["eas"] / KT, pt["eas_kt"], pt["tau_s"])
-        if self.filt is None or frame.init:
-            self.filt = {k: np.array(v, dtype=float) for k, v in raw.items()}
-        else:
-            for k, v in raw.items():
-                tau = tau_pitch if k == "theta" else self.s["tau_s"]
-                self.filt[k] = self.filt[k] + (1 - np.exp(-frame.dt / tau)) * (v - self.filt[k])
-        fs = self.s["full_scale"]
-        vd = {k: clamp(self.filt[k] / fs[k], -1.0, 1.0) for k in raw}
-        return {"visual/eyepoint": dict(
-            x_eye=x, y_eye=y, z_eye=z, theta_eye=theta, phi_eye=phi, psi_eye=psi,
-            x_vd=vd["x"], y_vd=vd["y"], z_vd=vd["z"], theta_vd=vd["theta"], phi_vd=vd["phi"],
-            psi_vd=vd["psi"])}
+        """EYEPOINT and VISUAL (report §10) in one compiled call (fspk_visual.kernel)."""
+        start = self.filt is None or frame.init
+        if self.filt is None:
+            self.filt = np.empty((len(kernel.CHANNELS), self.n))
+        out = np.empty((len(kernel.OUTPUTS), self.n))
+        kernel.step(self._eye, self._filter_gain(frame.dt), frame.dt, self._scales,
+                    self._pitch_eas, self._pitch_tau, start, self._state(inputs["state"]),
+                    inputs["air"]["eas"], self.filt, out)
+        return {"visual/eyepoint": dict(zip(kernel.OUTPUTS, out))}
