@@ -8,15 +8,20 @@ Angles are SI (rad) inside; levers keep the report's % and cm.
 """
 from __future__ import annotations
 
+import operator
+
 import numpy as np
 
 from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, number,
                                       switch)
 from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.compiled import floats
+from fspk_core.numerics.packed_tables import pack
 from fspk_core.numerics.units import DEG
-from fspk_core.numerics.limits import clamp
 
+from . import kernel
+from .kernel import CHANNELS, PILOT
 from .switch import FlagSet
 
 PULSE_KINDS = {1: "column", 2: "wheel", 3: "pedal", 4: "throttle", 5: "fpc", 6: "speedbrake",
@@ -29,18 +34,22 @@ STEP_WIDTH_S = 10.0               # T:PLS above this makes a step (§8.4)
 PULSE_LIMITS = {"deg": 90.0, "cm": 20.0, "%": 100.0}
 PULSE_MAX_WIDTH_S = 600.0
 PULSE_DEFAULT = (1.0, 1.0)       # A:PLS, T:PLS before any pulse command (1 unit for 1 s)
-LAMP_THROTTLE_PCT, LAMP_ELEVATOR, LAMP_STABILIZER = 2.0, 0.5 * DEG, 0.2 * DEG  # (§8.5 (vi))
-CHANNELS = ("wheel_deg", "throttle_pct", "flap", "spoiler", "stabilizer", "elevator",
-            "aileron", "rudder")
-PILOT = ("column", "wheel", "pedal", "throttle", "fpc", "flap_lever", "speedbrake",
-         "aileron_trim", "rudder_trim", "steering")
+PULSE_INDEX = {name: kernel.PULSES.index(name) for name in PULSE_KINDS.values()}  # its rows
+# the fields of the inputs the kernel takes, as they come
+PILOT_FIELDS = operator.itemgetter(*PILOT)
+TRIM_FIELDS = operator.itemgetter(*kernel.TRIM_FIELDS)
+CHANNEL_FIELDS = operator.itemgetter(*CHANNELS)
 
 
-def lamp_word(lamps, scas_engaged: bool) -> int:
-    """LAMP:A: the trim-set lamps LAMP:T, LAMP:H, LAMP:E (bits 0-2, §8.5 (vi)) and SCASOFF
-    (bit 3), SWITCH's lamp inputs of Table 3.1 (the bit map of Fig. 8.7 is not in the text)."""
-    t, e, h = (bool(np.ravel(x)[0]) for x in lamps)
-    return int(t) | int(h) << 1 | int(e) << 2 | int(not scas_engaged) << 3
+def converted(fields: tuple) -> tuple:
+    """The inputs' fields (kernel.INPUTS) as the kernel takes them: float64 (the brakes
+    bool), C-contiguous. A message's fields are so already (fspk_core.runtime.cdr, the core
+    loop's normalize), so a frame hands them over as they come and converts only when the
+    kernel refuses one (each conversion costs about as much as the kernel's arithmetic)."""
+    pilot, brake_left, brake_right, trim, eas, scas, dcs = fields
+    return (tuple(floats(v) for v in pilot), np.ascontiguousarray(brake_left, dtype=bool),
+            np.ascontiguousarray(brake_right, dtype=bool), tuple(floats(v) for v in trim),
+            floats(eas), tuple(floats(v) for v in scas), tuple(floats(v) for v in dcs))
 
 
 class CockpitModel(SectionModel):
@@ -71,11 +80,12 @@ class CockpitModel(SectionModel):
         self.brake_max = t.scalar("BRAKE_MAX")
         self.steer_max = t.scalar("STEER_MAX")
         self.feel_rate = t.scalar("FEEL_TRIM_RATE")          # [rad of column / s]
-        z = np.zeros(n)
-        self.filtered = {k: z.copy() for k in PILOT}
+        self.filtered = np.zeros((len(PILOT), n))            # LAG:1's outputs, PILOT's order
+        # set by the first frame (_start): the flap command, the stabilizer, the feel-trim
+        # motor's column neutral [rad of column], the servos' positions (kernel.SURFACES)
         self.flap_cmd = None
         self.stab = None
-        self.feel = None               # the feel-trim motor's column neutral [rad of column]
+        self.feel = None
         self.positions = None
         self.pulse = None              # (kind name, amplitude SI, width s, start t)
         # A:PLS (in its kind's unit) and T:PLS [s] of the last pulse command: what KICK fires
@@ -88,6 +98,34 @@ class CockpitModel(SectionModel):
             "elevator": max(abs(c["DE:MAX"]), abs(c["DE:MIN"])), "aileron": c["DA:MAX"],
             "rudder": c["DR:MAX"]}
         self.clamped = 0
+        self._gain_dt = self._gain = None
+        self._pack()
+
+    def _pack(self):
+        """The data as the kernel takes it (fspk_cockpit.kernel: its rows and tables by
+        name), and the arguments it takes where an input or a pulse is absent."""
+        c, t, n = self.c, self.t, self.n
+        self._k = np.zeros(kernel.K_ROWS)
+        self._k[:len(kernel.CONSTANTS)] = [c[name] for name in kernel.CONSTANTS]
+        for row, value in ((kernel.STEER_MAX, self.steer_max), (kernel.BRAKE_MAX, self.brake_max),
+                           (kernel.TRIM_RATE, self.trim_rate), (kernel.FEEL_RATE, self.feel_rate)):
+            self._k[row] = value
+        self._k[kernel.CHANNEL_LIMIT:] = [self.channel_limit[ch] for ch in CHANNELS]
+        # TASK SERVO (§8.3): each surface's rate, lowest and highest position (kernel.SURFACES)
+        self._servo = np.array([(c["R:USB"], c["DF:MIN"], c["DF:MAX"]),
+                                (c["R:SPL"], c["DS:MIN"], c["DS:MAX"]),
+                                (c["R:SPL"], c["DS:MIN"], c["DS:MAX"]),
+                                (c["R:ELV"], c["DE:MIN"], c["DE:MAX"]),
+                                (c["R:AIL"], -c["DA:MAX"], c["DA:MAX"]),
+                                (c["R:RUD"], -c["DR:MAX"], c["DR:MAX"])], dtype=float)
+        self._tables = pack([t["DE_GR"], t["DA_GR"], t["DR_GR"], t["FLAP_LEVER"],
+                             t["SPOILER_MIX"]])
+        self._no_pilot = (tuple(np.zeros(n) for _ in PILOT), np.zeros(n, dtype=bool),
+                          np.zeros(n, dtype=bool))
+        self._no_command = tuple(np.zeros(n) for _ in CHANNELS)
+        self._no_pulse = np.zeros(len(kernel.PULSES))
+        # the kernel's: by source (SCAS, DCS) the channels it clamped this frame
+        self._clamped_now = np.zeros((2, len(CHANNELS)), dtype=bool)
 
     # ---- commands -------------------------------------------------------------------
     def check_command(self, kind, args):
@@ -139,249 +177,125 @@ class CockpitModel(SectionModel):
         amp = self.pulse_amplitude * (DEG if PULSE_UNITS[name] == "deg" else 1.0)
         self.pulse = (name, amp, self.pulse_width, None)
 
-    # ---- tasks ----------------------------------------------------------------------
-    def cockpit(self, pilot, eas, dt, init):
-        """TASK COCKPIT (Table 8.1, Fig. 8.1): the 12 pilot signals to physical units."""
-        c = self.c
-        raw = {k: np.zeros(self.n) for k in PILOT}
-        brakes = (np.zeros(self.n), np.zeros(self.n))
-        if pilot is not None:
-            for k in PILOT:
-                raw[k] = clamp(pilot[k], -1.0, 1.0)
-            brakes = (pilot["brake_left"].astype(float), pilot["brake_right"].astype(float))
-        a = 1.0 - np.exp(-dt / self.tau)                  # LAG:1 noise filter
-        for k in PILOT:
-            self.filtered[k] = raw[k] if init else self.filtered[k] + a * (raw[k] - self.filtered[k])
-        f = self.filtered
-
-        def two_sided(x, hi, lo):
-            return np.where(x >= 0, x * hi, -x * lo)
-
-        def dband(x, db):                                  # DBND
-            return np.sign(x) * np.maximum(np.abs(x) - db, 0.0)
-        out = dict(
-            column=dband(two_sided(f["column"], c["DC:MAX"], c["DC:MIN"]), c["DC:DB"]),
-            wheel=dband(f["wheel"] * c["DW:MAX"], c["DW:DB"]),
-            pedal=dband(two_sided(f["pedal"], c["DP:MAX"], c["DP:MIN"]), c["DP:DB"]),
-            throttle=dband(c["DT:MIN"] + clamp(f["throttle"], 0, 1) * (c["DT:MAX"] - c["DT:MIN"])
-                           - c["DT:MIN"], c["DT:DB"]) + c["DT:MIN"],
-            fpc=dband(two_sided(f["fpc"], c["FP:MAX"], c["FP:MIN"]), c["FP:DB"]),
-            speedbrake=dband(clamp(f["speedbrake"], 0, 1) * c["DS:MAX"], c["DS:DB"]),
-            aileron_trim=dband(f["aileron_trim"] * c["AT:MAX"], c["AT:DB"]),
-            rudder_trim=dband(f["rudder_trim"] * c["RT:MAX"], c["RT:DB"]),
-            steering=f["steering"] * self.steer_max,
-            brake_left=brakes[0] * self.brake_max, brake_right=brakes[1] * self.brake_max)
-        out["column"] = clamp(out["column"], c["DC:MIN"], c["DC:MAX"])      # LIMIT
-        out["pedal"] = clamp(out["pedal"], c["DP:MIN"], c["DP:MAX"])
-        flap_target = self.t["FLAP_LEVER"](clamp(f["flap_lever"], 0.0, 1.0))  # F:USBCP
-        if init or self.flap_cmd is None:
-            self.flap_cmd = flap_target
-        else:                                              # R:FLP flap setting rate
-            step = c["R:FLP"] * dt
-            self.flap_cmd = self.flap_cmd + clamp(flap_target - self.flap_cmd, -step, step)
-        out["flap"] = self.flap_cmd
-        # F:DEGR, F:DAGR, F:DRGR: the gear ratios as functions of V_EAS
-        out["gears"] = (self.t["DE_GR"](eas), self.t["DA_GR"](eas), self.t["DR_GR"](eas))
-        return out
-
-    def stabil(self, trim_value, dt, init):
-        """TASK STABIL, the stabilizer drive (Fig. 8.4, not in the text): from the trim,
-        the trim motor moves it at TRIM_RATE while BEPUP or BEPDN is on and the cockpit is
-        connected (MASTER = 1; cut off, Table 8.3 gives it the trim and the pulse only),
-        within DH:MIN..DH:MAX."""
-        c = self.c
-        if init or self.stab is None:
-            self.stab = np.array(trim_value, dtype=float)
-            return self.stab
-        if self.flags["MASTER"] != 1:
-            self.stab = np.broadcast_to(np.asarray(trim_value, dtype=float), (self.n,)).copy()
-            return self.stab
-        up, dn = self.flags["BEPUP"], self.flags["BEPDN"]
-        rate = self.trim_rate * (float(dn) - float(up))   # trailing edge up = leading edge down
-        self.stab = clamp(self.stab + rate * dt, c["DH:MIN"], c["DH:MAX"])
-        return self.stab
-
-    def feel_trim(self, trim_elevator, gear_e, dt, init):
-        """TASK STABIL, the feel-trim motor (Fig. 8.3, not in the text; docs/report-gaps.md):
-        it sets the column's neutral, the column position the elevator follows with no
-        force. In INIT it is set where the column gives the trim elevator through the gear
-        ratio (-DE:TRM / DE:GR). In RUN, FELUP / FELDN drive it at FEEL_TRIM_RATE within
-        DC:MIN..DC:MAX: the motor asks for its lock to be released (TMULK), runs (TMON, TMFWD
-        forward = nose down) once the cockpit answers TMRET, and locks again."""
-        c, fl = self.c, self.flags
-        target = -np.asarray(trim_elevator, dtype=float) / np.maximum(gear_e, 1e-6)
-        if init or self.feel is None:
-            self.feel = clamp(target, c["DC:MIN"], c["DC:MAX"])
-            fl.set(["TMULK", "TMON", "TMFWD"], [0, 0, 0])
-            return self.feel
-        asked = (fl["FELUP"] - fl["FELDN"]) if fl["MASTER"] == 1 else 0
-        runs = asked != 0 and fl["TMRET"] == 1
-        if runs:                           # FELUP: neutral aft (column +) = nose up
-            self.feel = clamp(self.feel + asked * self.feel_rate * dt, c["DC:MIN"], c["DC:MAX"])
-        fl.set(["TMULK", "TMON", "TMFWD"], [int(asked != 0), int(runs), int(runs and asked < 0)])
-        return self.feel
-
+    # ---- the frame ------------------------------------------------------------------
     def pulse_signals(self, t):
         """TASK PULSE (Table 8.2): amplitude A:PLS for T:PLS seconds from KICK; a step when
-        T:PLS > 10 s."""
-        sig = {k: 0.0 for k in PULSE_KINDS.values()}
+        T:PLS > 10 s. The signals by kind (K:PLS - 1), zero but the pulse's."""
         if self.pulse is None:
-            return sig
+            return self._no_pulse
         name, amp, width, start = self.pulse
         if start is None:
             start = t
             self.pulse = (name, amp, width, start)
             self.flags.set(["KICK"], [0])
+        sig = np.zeros(len(kernel.PULSES))
         if width > STEP_WIDTH_S or t - start < width - 1e-9:
-            sig[name] = amp
+            sig[PULSE_INDEX[name]] = amp
         return sig
 
-    # (over 60 lines: one task of the report, Tables 8.3 and 8.4 in their order)
-    def connector(self, pilot, pulse, trim, scas, dcs, stab):
-        """TASK CONNECTOR (§8.5): levers from the pilot (connected) or from trim, pulse and
-        zero signals (cut off, Table 8.3); surfaces from the levers through the gear
-        ratios, plus SCAS and DCS (Table 8.4) when engaged."""
-        c, fl = self.c, self.flags
-        z = np.zeros(self.n)
-        connected = fl["MASTER"] == 1
-        fbw = connected and fl["FBWSW"] == 1
-        if connected:
-            hp = {k: pilot[k] for k in ("column", "wheel", "pedal", "throttle", "fpc",
-                                        "speedbrake", "flap", "aileron_trim", "rudder_trim",
-                                        "steering", "brake_left", "brake_right")}
-        else:                              # (i) cut off (Table 8.3)
-            hp = dict(column=z, wheel=z, pedal=z, throttle=trim["throttle_pct"] + z, fpc=z,
-                      speedbrake=trim["spoiler"] + z, flap=trim["flap"] + z, aileron_trim=z,
-                      rudder_trim=z, steering=z, brake_left=z, brake_right=z)
-        ap = {ch: z.copy() for ch in CHANNELS}
-        for engaged, cmd, source in ((fl["SCAS"] == 1, scas, "autopilot/scas"),   # (iii)
-                                     (fl["DCS"] == 1, dcs, "autopilot/dcs")):
-            if engaged and cmd is not None:
-                for ch in CHANNELS:
-                    ap[ch] = ap[ch] + self._checked(cmd, ch, source)
-        # (iv) input limits on the six levers
-        column = clamp(hp["column"] + pulse["column"], c["DC:MIN"], c["DC:MAX"])
-        wheel = clamp(hp["wheel"] + pulse["wheel"] + ap["wheel_deg"] * DEG,
-                      -c["DW:MAX"], c["DW:MAX"])
-        pedal = clamp(hp["pedal"] + pulse["pedal"], c["DP:MIN"], c["DP:MAX"])
-        throttle = clamp(hp["throttle"] + pulse["throttle"] + ap["throttle_pct"],
-                         c["DT:MIN"], c["DT:MAX"])
-        fpc = clamp(hp["fpc"] + pulse["fpc"], c["FP:MIN"], c["FP:MAX"])
-        speedbrake = clamp(hp["speedbrake"] + pulse["speedbrake"] + ap["spoiler"],
-                           c["DS:MIN"], c["DS:MAX"])
-        gr_e, gr_a, gr_r = self._gears
-        mix = self.t["SPOILER_MIX"]                                      # (v) F:SPMITX
-        # column aft (+) pitches up: elevator trailing edge up, delta_e negative. Connected,
-        # the elevator follows the column about the feel-trim neutral; cut off, the trim
-        # (Table 8.3). (ii) fly-by-wire zeroes the deflections the pilot's column, wheel and
-        # pedal (and trim wheels) give; the levers themselves, and the wheel's roll-spoiler
-        # mixing, stay
-        pilot_e = -gr_e * hp["column"]
-        pilot_a = gr_a * hp["wheel"] + hp["aileron_trim"]
-        pilot_r = -(gr_r * hp["pedal"] + hp["rudder_trim"])
-        if fbw:
-            pilot_e, pilot_a, pilot_r = z, z, z
-        neutral = -gr_e * self.feel if connected else trim["elevator"] + z
-        cmd = dict(
-            flap=hp["flap"] + pulse["flap"] + ap["flap"],
-            stabilizer=clamp(stab + pulse["stabilizer"] + ap["stabilizer"],
-                             c["DH:MIN"], c["DH:MAX"]),
-            elevator=neutral + pilot_e - gr_e * (column - hp["column"]) + pulse["elevator"]
-            + ap["elevator"],
-            aileron=pilot_a + gr_a * (wheel - hp["wheel"]) + pulse["aileron"] + ap["aileron"],
-            rudder=pilot_r - gr_r * (pedal - hp["pedal"]) + pulse["rudder"] + ap["rudder"],
-            spoiler_left=speedbrake + mix(np.maximum(-wheel, 0.0)),
-            spoiler_right=speedbrake + mix(np.maximum(wheel, 0.0)))
-        levers = dict(column=column, wheel=wheel, pedal=pedal, throttle=throttle, fpc=fpc,
-                      speedbrake=speedbrake, steering=hp["steering"],
-                      brake_left=hp["brake_left"], brake_right=hp["brake_right"])
-        lamps = (np.abs(throttle - trim["throttle_pct"]) > LAMP_THROTTLE_PCT,   # (vi)
-                 np.abs(cmd["elevator"] - trim["elevator"]) > LAMP_ELEVATOR,
-                 np.abs(cmd["stabilizer"] - trim["stabilizer"]) > LAMP_STABILIZER)
-        return cmd, levers, lamps, ap
+    def _feel_motor(self, start: bool) -> float:
+        """TASK STABIL's feel-trim motor's flags (Fig. 8.3, not in the text;
+        docs/report-gaps.md): in RUN, FELUP / FELDN ask for its lock to be released (TMULK)
+        while the cockpit is connected, it runs (TMON, TMFWD forward = nose down) once the
+        cockpit answers TMRET, and locks again; at the start all off. Returns the way it
+        drives the column neutral: +1 FELUP (aft: nose up), -1 FELDN, 0 still."""
+        fl = self.flags.values
+        if start:
+            fl["TMULK"] = fl["TMON"] = fl["TMFWD"] = 0
+            return 0.0
+        asked = (fl["FELUP"] - fl["FELDN"]) if fl["MASTER"] == 1 else 0
+        runs = asked != 0 and fl["TMRET"] == 1
+        fl["TMULK"], fl["TMON"], fl["TMFWD"] = int(asked != 0), int(runs), int(runs and asked < 0)
+        return float(asked) if runs else 0.0
 
-    def _checked(self, cmd, ch, source):
-        """An autopilot channel, clamped to what the surface or lever can do (counted)."""
-        limit = self.channel_limit[ch]
-        v = np.asarray(cmd[ch], dtype=float)
-        out = clamp(v, -limit, limit)
-        if (out != v).any():
-            self.clamped += 1
-            self.warnings.append((source, ch, float(np.ravel(v)[0]),
-                                  f"out of range +-{limit:g}, clamped"))
-        return out
+    def _filter_gain(self, dt: float) -> float:
+        """LAG:1's gain for a frame of dt (worked out again only when dt changes)."""
+        if dt != self._gain_dt:
+            self._gain_dt, self._gain = dt, float(1.0 - np.exp(-dt / self.tau))
+        return self._gain
 
-    def servo(self, cmd, dt, init):
-        """TASK SERVO (§8.3, Fig. 8.5): delta_1 = delta - rate dt, delta_2 = delta + rate dt,
-        then the position limits."""
-        c = self.c
-        spec = {"flap": (c["R:USB"], c["DF:MIN"], c["DF:MAX"]),
-                "spoiler_left": (c["R:SPL"], c["DS:MIN"], c["DS:MAX"]),
-                "spoiler_right": (c["R:SPL"], c["DS:MIN"], c["DS:MAX"]),
-                "elevator": (c["R:ELV"], c["DE:MIN"], c["DE:MAX"]),
-                "aileron": (c["R:AIL"], -c["DA:MAX"], c["DA:MAX"]),
-                "rudder": (c["R:RUD"], -c["DR:MAX"], c["DR:MAX"])}
-        if init or self.positions is None:
-            self.positions = {k: clamp(cmd[k], lo, hi) for k, (_, lo, hi) in spec.items()}
-            return self.positions
-        for k, (rate, lo, hi) in spec.items():
-            prev = self.positions[k]
-            d1, d2 = prev - rate * dt, prev + rate * dt
-            self.positions[k] = clamp(clamp(cmd[k], d1, d2), lo, hi)
-        return self.positions
-
-    # ---- the frame ------------------------------------------------------------------
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
-        init = frame.init
-        self.flags.values["DRIVE"] = frame.drive
-        trim = inputs["trim"]
-        pilot = self.cockpit(inputs["pilot"], inputs["air"]["eas"], frame.dt, init)
-        self._gears = pilot["gears"]
-        self._switch(inputs["pilot"], inputs.get("engine"))
-        trim_stab = trim["stabilizer"]
-        stab = self.stabil(trim_stab, frame.dt, init)
-        self.feel_trim(trim["elevator"], self._gears[0], frame.dt, init)
-        pulse = {k: 0.0 for k in PULSE_KINDS.values()} if init else self.pulse_signals(frame.t)
-        cmd, levers, lamps, ap = self.connector(pilot, pulse, trim, inputs["scas"],
-                                                inputs["dcs"], stab)
-        surf = self.servo(cmd, frame.dt, init)
-        # ENGINE reads THRLV alone: the FPC lever (FPCLV) is an output for a control law
-        thr = levers["throttle"]
-        gr_e, gr_a, gr_r = self._gears
-        controls = dict(
-            flap=surf["flap"], elevator=surf["elevator"], aileron=surf["aileron"],
-            rudder=surf["rudder"], spoiler_left=surf["spoiler_left"],
-            spoiler_right=surf["spoiler_right"], stabilizer=cmd["stabilizer"],
-            throttle_pct=levers["throttle"], throttle_engine_pct=np.repeat(thr[:, None], 4, 1),
-            fpc_deg=levers["fpc"] / DEG, speedbrake_deg=levers["speedbrake"] / DEG,
-            steering=levers["steering"], brake_left=levers["brake_left"],
-            brake_right=levers["brake_right"], column_deg=levers["column"] / DEG,
-            wheel_deg=levers["wheel"] / DEG, pedal_cm=levers["pedal"],
-            elevator_gear=gr_e, aileron_gear=gr_a, rudder_gear=gr_r,
-            column_cp_deg=pilot["column"] / DEG, wheel_cp_deg=pilot["wheel"] / DEG,
-            pedal_cp_cm=pilot["pedal"], throttle_cp_pct=pilot["throttle"],
-            elevator_cp_deg=-gr_e * pilot["column"] / DEG,
-            autopilot_flap=ap["flap"], autopilot_spoiler=ap["spoiler"],
-            feel_trim_deg=self.feel / DEG,
-            flap_cp_deg=pilot["flap"] / DEG, speedbrake_cp_deg=pilot["speedbrake"] / DEG,
-            stabilizer_cp_deg=stab / DEG, lamp_throttle=lamps[0], lamp_elevator=lamps[1],
-            lamp_stabilizer=lamps[2], scas_engaged=self.flags["SCAS"] == 1,
-            dcs_engaged=self.flags["DCS"] == 1, rejected_inputs=self.clamped)
-        names, values = self.flags.as_lists()
+        """COCKPIT, STABIL, CONNECTOR and SERVO (report §8) in one compiled call
+        (fspk_cockpit.kernel), after SWITCH, the motors' flags and PULSE's signals here:
+        the flags say what each task does this frame. Cut off (MASTER = 0, Table 8.3) the
+        stabilizer takes the trim; connected the trim motor moves it at TRIM_RATE while
+        BEPUP or BEPDN is on. The SCAS's and DCS's commands count when engaged and there."""
+        init, dt, fl = frame.init, frame.dt, self.flags.values
+        fl["DRIVE"] = frame.drive
+        pilot, scas, dcs = inputs["pilot"], inputs["scas"], inputs["dcs"]
+        self._switch(pilot, inputs.get("engine"))
+        if self.positions is None:
+            self._start()
+            start = True
+        else:
+            start = init
+        feel_drive = self._feel_motor(start)
+        pulse = self._no_pulse if init else self.pulse_signals(frame.t)
+        connected = fl["MASTER"] == 1
+        scas_engaged, dcs_engaged = fl["SCAS"] == 1, fl["DCS"] == 1
+        scas_on = scas_engaged and scas is not None
+        dcs_on = dcs_engaged and dcs is not None
+        signals = self._no_pilot if pilot is None else (
+            PILOT_FIELDS(pilot), pilot["brake_left"], pilot["brake_right"])
+        fields = (*signals, TRIM_FIELDS(inputs["trim"]), inputs["air"]["eas"],
+                  CHANNEL_FIELDS(scas) if scas_on else self._no_command,
+                  CHANNEL_FIELDS(dcs) if dcs_on else self._no_command)
+        n = self.n
+        out = np.empty((len(kernel.OUTPUTS), n))
+        engines = np.empty((n, kernel.ENGINES))
+        lamps = np.empty((3, n), dtype=bool)
+        lamp_a = np.empty(n, dtype=np.int64)
+        head = (self._k, self._servo, *self._tables, init, start, dt, self._filter_gain(dt),
+                connected, connected and fl["FBWSW"] == 1, scas_engaged, scas_on, dcs_on,
+                float(fl["BEPDN"]) - float(fl["BEPUP"]), feel_drive, pulse)
+        tail = (self.filtered, self.flap_cmd, self.stab, self.feel, self.positions, out,
+                engines, lamps, lamp_a, self._clamped_now)
+        try:
+            count = kernel.step(*head, *fields, *tail)
+        except TypeError:        # a field not as a message's (float64 or bool, C-contiguous)
+            count = kernel.step(*head, *converted(fields), *tail)
+        if count:
+            self._clamped(scas, dcs)
+        controls = dict(zip(kernel.OUTPUTS, out), throttle_engine_pct=engines,
+                        lamp_throttle=lamps[kernel.LAMP_T], lamp_elevator=lamps[kernel.LAMP_E],
+                        lamp_stabilizer=lamps[kernel.LAMP_H], scas_engaged=scas_engaged,
+                        dcs_engaged=dcs_engaged, rejected_inputs=self.clamped)
+        names, values, bits = self.flags.message()
+        # LAMP:A of each member (kernel.step: the trim-set lamps and SCASOFF)
         return {"cockpit/controls": controls,
-                "cockpit/flags": dict(names=names, values=values, bits=self.flags.bits(),
-                                      lamp_a=lamp_word(lamps, self.flags["SCAS"] == 1),
+                "cockpit/flags": dict(names=names, values=values, bits=bits, lamp_a=lamp_a,
                                       lamp_b=0)}
+
+    def _start(self):
+        """The state the first frame sets (as INIT does): the flap command, the stabilizer,
+        the feel-trim neutral, the servos' positions."""
+        n = self.n
+        self.flap_cmd, self.stab, self.feel = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.positions = np.zeros((len(kernel.SURFACES), n))
+
+    def _clamped(self, scas, dcs):
+        """(iii) the autopilot's channels clamped to what the surface or lever can do this
+        frame, each counted and named (SCAS's, then DCS's, in CHANNELS' order)."""
+        clamped = self._clamped_now
+        for source, cmd, row in (("autopilot/scas", scas, clamped[0]),
+                                 ("autopilot/dcs", dcs, clamped[1])):
+            for ch, was in zip(CHANNELS, row):
+                if was:
+                    self.clamped += 1
+                    self.warnings.append((source, ch, float(np.ravel(cmd[ch])[0]),
+                                          f"out of range +-{self.channel_limit[ch]:g}, "
+                                          f"clamped"))
 
     def _switch(self, pilot, engine):
         """TASK SWITCH's inputs: a panel's bit words (SWITCH:0..2, when the pilot's message
         says it has a panel) set the writable flags; EGSG reports the engine section's state
         of the frame before (every engine running: 1)."""
-        if pilot is not None and bool(np.ravel(pilot.get("panel", False))[0]):
+        if pilot is not None and np.asarray(pilot.get("panel", False)).item(0):
             words = [int(w) for w in np.ravel(pilot["switch_words"])]
             got = self.flags.unpack(words)
             self.flags.set(list(got), list(got.values()))
         if engine is not None:
-            running = np.asarray(engine["running"]).reshape(self.n, -1)[:, :int(np.ravel(
-                engine["n_engines"])[0])]
-            self.flags.values["EGSG"] = int(running.all())
+            in_use = int(np.asarray(engine["n_engines"]).item(0))
+            running = np.asarray(engine["running"]).reshape(self.n, -1)[:, :in_use]
+            # all of them (count_nonzero: a fifth of all()'s cost on a few values)
+            self.flags.values["EGSG"] = int(np.count_nonzero(running) == running.size)

@@ -31,6 +31,8 @@ class FlagSet:
 
     report: list[str] = field(default_factory=list)      # Table A-1's, in its order
     reserved: set[tuple[int, int]] = field(default_factory=set)   # (word, bit) not flags
+    # the values message() packed last and their words (packed again when one changes)
+    packed: tuple | None = field(default=None, init=False, repr=False, compare=False)
 
     @classmethod
     def load(cls, path=FLAGS_FILE, overrides: dict | None = None) -> "FlagSet":
@@ -73,6 +75,15 @@ class FlagSet:
 
     def as_lists(self):
         return list(self.names), [self.values[n] for n in self.names]
+
+    def message(self) -> tuple[list[str], list[int], list[int]]:
+        """The names, their values and bits(), as a frame's cockpit/flags carries them (fresh
+        lists). The words are packed again only when a value has changed: the flags change
+        seldom, and packing them took more than the cockpit's arithmetic of a frame."""
+        names, values = list(self.names), list(map(self.values.__getitem__, self.names))
+        if self.packed is None or self.packed[0] != values:
+            self.packed = (list(values), self.bits())
+        return names, values, list(self.packed[1])
 
     @cached_property
     def positions(self) -> dict[str, tuple[int, int]]:

@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from fspk_cockpit.kernel import PILOT as PILOT_SIGNALS
 from fspk_cockpit.model import CockpitModel
 from fspk_cockpit.switch import FlagSet
 from fspk_core.runtime.core import normalize
@@ -148,3 +149,69 @@ def test_out_of_range_autopilot_command_is_clamped_counted_and_named():
     assert np.ravel(out["rejected_inputs"])[0] == 1
     topic, field, value, reason = m.warnings[0]
     assert (topic, field, value) == ("autopilot/scas", "rudder", 2.0) and "clamped" in reason
+
+
+def test_a_batch_member_is_the_same_aircraft_alone_bit_for_bit():
+    """Three members with their own pilots (levers, trim wheels, brakes, the flap lever),
+    trims, airspeeds (the gear ratios) and SCAS / DCS commands (one member's out of range:
+    clamped) through INIT, RUN, the autopilot engaged, a pulse and a step, the feel-trim and
+    trim motors, the cockpit cut off and fly-by-wire: each member's every output, the lamp
+    word LAMP:A included, has the bits of the same aircraft flown alone."""
+    rng = np.random.default_rng(7)
+    phase = np.array([0.0, 1.3, 2.9])
+    levers = rng.uniform(-1.2, 1.2, (3, len(PILOT_SIGNALS)))      # past the stops too
+
+    def member_inputs(rows, k):
+        wobble = np.sin(0.07 * k + phase[rows])
+        p = {name: levers[rows, j] * wobble for j, name in enumerate(PILOT_SIGNALS)}
+        p["flap_lever"] = np.abs(p["flap_lever"])
+        p.update(brake_left=(k + rows) % 7 < 3, brake_right=(k + 2 * rows) % 5 < 2)
+        tr = dict(throttle_pct=40.0 + 10.0 * rows + wobble, elevator=(-2.0 + 0.5 * rows) * DEG,
+                  stabilizer=0.3 * rows * DEG, flap=(20.0 + 20.0 * rows) * DEG,
+                  spoiler=0.5 * rows * DEG)
+        n = len(rows)
+        scas = dict(elevator=1.5 * DEG * wobble, rudder=np.where(rows == 2, 2.0, 0.01 * wobble),
+                    wheel_deg=20.0 * wobble, throttle_pct=5.0 * wobble)
+        dcs = dict(flap=2.0 * DEG * wobble, spoiler=1.0 * DEG + 0.0 * wobble,
+                   stabilizer=0.5 * DEG * wobble, aileron=1.0 * DEG * wobble)
+        return dict(air=normalize("airframe/air", dict(eas=(50.0 + 40.0 * rows + 3.0 * wobble)
+                                                       * KT), n),
+                    trim=normalize("airframe/trim", tr, n),
+                    pilot=normalize("cockpit/pilot", p, n),
+                    scas=normalize("autopilot/scas", scas, n),
+                    dcs=normalize("autopilot/dcs", dcs, n))
+
+    commands = {5: ("engage", {"scas": True, "dcs": False}),
+                20: ("engage", {"scas": True, "dcs": True}),
+                30: ("pulse", {"kind": 9, "amplitude": 3.0, "width_s": 0.4}),
+                45: ("flags", {"names": ["FELUP", "TMRET"], "values": [1, 1]}),
+                60: ("flags", {"names": ["FELUP", "FELDN"], "values": [0, 1]}),
+                70: ("flags", {"names": ["FELDN", "BEPUP"], "values": [0, 1]}),
+                85: ("flags", {"names": ["BEPUP", "BEPDN"], "values": [0, 1]}),
+                95: ("flags", {"names": ["BEPDN", "MASTER"], "values": [0, 0]}),
+                110: ("pulse", {"kind": 2, "amplitude": 5.0, "width_s": 12.0}),
+                125: ("flags", {"names": ["MASTER", "FBWSW"], "values": [1, 1]}),
+                140: ("engage", {"scas": False, "dcs": True})}
+    batch = CockpitModel(QSTOL, n=3)
+    alone = [CockpitModel(QSTOL) for _ in range(3)]
+    compared = 0
+    for k in range(160):
+        if k in commands:
+            for m in [batch] + alone:
+                m.apply_command(*commands[k])
+        frame = FrameInfo(k=k, t=k * 0.02, dt=0.02, mode=0 if k < 3 else 1)
+        out = batch.step(frame, member_inputs(np.arange(3), k))
+        for i, m in enumerate(alone):
+            one = m.step(frame, member_inputs(np.array([i]), k))
+            for topic, values in one.items():
+                together = normalize(topic, out[topic], 3)
+                for name, v in normalize(topic, values, 1).items():
+                    # the flags' names and words are the section's, as the count of clamped
+                    # inputs is (one for the batch)
+                    if np.shape(together[name])[:1] == (3,) and name != "rejected_inputs":
+                        assert v[0].tobytes() == together[name][i].tobytes(), (k, i, topic, name)
+                        compared += 1
+    assert compared == 160 * 3 * 38          # every field of controls and flags but the counts
+    lamps = normalize("cockpit/flags", out["cockpit/flags"], 3)["lamp_a"]
+    assert len(set(lamps.tolist())) > 1            # LAMP:A is each member's own
+    assert batch.clamped and not alone[0].clamped and alone[2].clamped
