@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import numba
 
-from fspk_core.numerics.compiled import B1, B2, BOOL, F1, F2, FLOAT, INT, clamp, compiled, kernel
+from fspk_core.numerics.compiled import B1, B2, BOOL, F1, F2, FLOAT, INT, clamp, interp, kernel
 from fspk_core.numerics.units import KT, RAD2DEG
 
 # the normalised analog inputs of PilotInputs (Table 8.1), the rows of `out`
@@ -24,34 +24,6 @@ BRAKES = len(SIGNALS)          # a time history's target: the brakes (on above 0
 SCALARS = 13
 
 I1 = numba.int64[::1]
-
-
-@compiled
-def interp(x, xp, fp, first, count):
-    """np.interp(x, xp, fp) on the points first..first + count - 1: the values at the ends
-    held, a point's own value at a breakpoint (the last of equal times: a step), the
-    segment's slope times the distance from its start otherwise."""
-    last = first + count - 1
-    if count == 1:
-        return fp[first]
-    if x != x:
-        return x
-    if x < xp[first]:
-        return fp[first]
-    if x >= xp[last]:
-        return fp[last]
-    j = first
-    while xp[j + 1] <= x:                    # the last breakpoint at or before x
-        j += 1
-    if xp[j] == x:
-        return fp[j]
-    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
-    value = slope * (x - xp[j]) + fp[j]
-    if value != value:                       # a NaN one way: numpy tries the other
-        value = slope * (x - xp[j + 1]) + fp[j + 1]
-        if value != value and fp[j] == fp[j + 1]:
-            value = fp[j]
-    return value
 
 
 @kernel(F1, BOOL, BOOL, BOOL, BOOL, BOOL, INT, FLOAT, FLOAT, I1, I1, I1, F1, F1, F1, F1, F1,

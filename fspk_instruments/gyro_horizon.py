@@ -69,17 +69,6 @@ def advance(x, y, dt, substeps, theta, theta_y, mu_dot, eps, a):
     return x, y
 
 
-def rk4(x, y, h, f):
-    """rk4_step's step for a derivative function f(x, y) -> (x', y') written in Python
-    (tools/plot_gyro_horizon.py)."""
-    k1 = f(x, y)
-    k2 = f(x + 0.5 * h * k1[0], y + 0.5 * h * k1[1])
-    k3 = f(x + 0.5 * h * k2[0], y + 0.5 * h * k2[1])
-    k4 = f(x + h * k3[0], y + h * k3[1])
-    return (x + h / 6.0 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]),
-            y + h / 6.0 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]))
-
-
 class GyroHorizon:
     """The indicator's state for a batch of aircraft (the tilt x, y of each member), which
     the instruments' kernel advances frame by frame (`advance`)."""

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 import math
 
-from fspk_autopilot.pilot_kernel import interp
-from fspk_core.numerics.compiled import BOOL, F1, F2, FLOAT, clamp, compiled, fields, kernel
+from fspk_core.numerics.compiled import (BOOL, F1, F2, FLOAT, clamp, compiled, fields, interp,
+                                         kernel)
 from fspk_core.numerics.units import KT, RAD2DEG
 
 # the airframe state's fields the kernel reads, in the order it takes them (a tuple)

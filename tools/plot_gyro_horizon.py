@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from fspk_core.numerics.units import G0 as G, KMH
-from fspk_instruments.gyro_horizon import A_DEFAULT, EPS_DEFAULT, derivatives, rk4
+from fspk_instruments.gyro_horizon import A_DEFAULT, EPS_DEFAULT, rk4_step
 
 OUT = Path(__file__).resolve().parent.parent / "docs" / "img" / "gyro_horizon.png"
 
@@ -23,8 +23,7 @@ def main(c=0.04, v_kmh=300.0, bank_deg=30.0, t_end=120.0, dt=0.01):
         t = k * dt
         theta = min(beta * t, np.radians(bank_deg))
         mu_dot = c * t if t < t_full else G * np.tan(theta) / v
-        x, y = rk4(x, y, dt, lambda xx, yy: derivatives(xx, yy, theta, 0.0, mu_dot,
-                                                        EPS_DEFAULT, A_DEFAULT))
+        x, y = rk4_step(x, y, dt, (theta,) * 3, 0.0, (mu_dot,) * 3, EPS_DEFAULT, A_DEFAULT)
         ts.append(t)
         true.append(np.degrees(theta))
         ind.append(np.degrees(theta - x))

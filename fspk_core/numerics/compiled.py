@@ -158,3 +158,31 @@ def minimum(a, b):
 def clamp(x, lo, hi):
     """fspk_core.numerics.limits.clamp's value: np.minimum(np.maximum(x, lo), hi)."""
     return minimum(maximum(x, lo), hi)
+
+
+@compiled
+def interp(x, xp, fp, first, count):
+    """np.interp(x, xp, fp) on the points first..first + count - 1: the values at the ends
+    held, a point's own value at a breakpoint (the last of equal times: a step), the
+    segment's slope times the distance from its start otherwise."""
+    last = first + count - 1
+    if count == 1:
+        return fp[first]
+    if x != x:
+        return x
+    if x < xp[first]:
+        return fp[first]
+    if x >= xp[last]:
+        return fp[last]
+    j = first
+    while xp[j + 1] <= x:                    # the last breakpoint at or before x
+        j += 1
+    if xp[j] == x:
+        return fp[j]
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    value = slope * (x - xp[j]) + fp[j]
+    if value != value:                       # a NaN one way: numpy tries the other
+        value = slope * (x - xp[j + 1]) + fp[j + 1]
+        if value != value and fp[j] == fp[j + 1]:
+            value = fp[j]
+    return value
