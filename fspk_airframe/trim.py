@@ -178,14 +178,15 @@ STATUS = {TRIMMING: "trimming", CONVERGED: "converged",
 def constants(c: Constants, gains: dict) -> np.ndarray:
     """The gains (config/trim.yaml) and the aircraft's limits as `feedback` reads them; a
     gain the file lacks is NaN (only a ground start reads K_zg, K_thg; only the fixed-point
-    frame its tolerances)."""
+    frame its tolerances), and so is a limit the aircraft lacks (an airframe flown from
+    given forces, as NASA's check cases fly it, never trims)."""
     lo, hi = (x * DEG for x in gains.get("alpha_limits_deg", (-10.0, 30.0)))
     g = [gains.get(k, math.nan) for k in ("K_wO", "K_dT", "K_cm", "K_zg", "K_thg", "tol_acc",
                                           "tol_qdot", "fixed_point_tol_acc",
                                           "fixed_point_tol_qdot", "settle_frames")]
-    return np.array(g + [lo, hi] + [c[k] for k in ("DT:MIN", "DT:MAX", "DE:MIN", "DE:MAX",
-                                                   "DH:MIN", "DH:MAX", "T:MODE", "IY", "MAC")],
-                    dtype=float)
+    return np.array(g + [lo, hi] + [c.get(k, math.nan) for k in (
+        "DT:MIN", "DT:MAX", "DE:MIN", "DE:MAX", "DH:MIN", "DH:MAX", "T:MODE", "IY", "MAC")],
+        dtype=float)
 
 
 class _Row:
