@@ -17,7 +17,7 @@ import numpy as np
 
 from fspk_core.numerics.compiled import (B1, B2, BOOL, F1, F2, FLOAT, clamp, compiled, fields,
                                          kernel, maximum)
-from fspk_core.numerics.packed_tables import lookup1
+from fspk_core.numerics.packed_tables import TABLE_ARRAYS, lookup1
 from fspk_core.numerics.units import DEG
 
 # the pilot's signals LAG:1 filters (COCKPIT's inputs but the brakes), in the rows of `filtered`
@@ -90,10 +90,6 @@ STABILIZER_CMD = N_SURFACES
 N_COMMANDS = N_SURFACES + 1
 
 I1 = numba.int64[::1]           # the lamp word of each member
-I2 = numba.int64[:, ::1]
-# The pack's four arrays (a TablePack's fields) as four arguments: a named tuple argument
-# costs the call some 1.2 us more than its arrays do.
-TABLE_ARRAYS = (I2, F1, F1, F2)
 
 
 @compiled

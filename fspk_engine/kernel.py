@@ -15,7 +15,7 @@ import numba
 
 from fspk_core.numerics.compiled import (B2, BOOL, F1, F2, F3, FLOAT, INT, clamp, compiled,
                                          kernel, maximum, minimum)
-from fspk_core.numerics.packed_tables import lookup1, lookup2
+from fspk_core.numerics.packed_tables import TABLE_ARRAYS, lookup1, lookup2
 
 MAX_ENGINES = 4
 CJ_CAP_FACTOR = 2.0        # C_j is capped at this times CJBND (finite at q = 0)
@@ -30,10 +30,6 @@ OUT_ROWS = 9
 THRUST_ENGINE, C_J_ENGINE = range(2)
 
 I1 = numba.int64[::1]       # the failed engine of each member (1..n_e, 0 = none)
-# The pack's four arrays (a TablePack's fields) as four arguments: a named tuple argument
-# costs the call some 1.2 us more than its arrays do (numba types it in Python).
-I2 = numba.int64[:, ::1]
-TABLE_ARRAYS = (I2, F1, F1, F2)
 
 
 @compiled

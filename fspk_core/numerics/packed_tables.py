@@ -63,9 +63,13 @@ def pack(tables) -> TablePack:
     return TablePack(index, np.concatenate(bps), np.concatenate(vals), scales)
 
 
-# a pack's type, as a kernel declares it
+# a pack's type, as a kernel declares it, and its arrays' types as a kernel's arguments (a
+# named tuple argument costs the call some 1.2 us more than its arrays do: numba types it
+# in Python)
 TABLES = numba.typeof(TablePack(np.zeros((1, AXIS0 + PER_AXIS * MAX_AXES), dtype=np.int64),
                                 np.zeros(1), np.zeros(1), np.zeros((1, MAX_AXES + 1))))
+TABLE_ARRAYS = (numba.int64[:, ::1], numba.float64[::1], numba.float64[::1],
+                numba.float64[:, ::1])
 
 
 @compiled
