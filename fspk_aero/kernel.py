@@ -200,8 +200,8 @@ def tail_arm(length, omega, alpha_a):
     """A tail's arm in the wind's axes: (6.5.2), (6.5.3) for the horizontal tail, (6.6.2),
     (6.6.3) for the fin ((6.6.3) as printed reads z_V sin(...); x_V sin(...) is the
     rotation, cf. 6.5.3)."""
-    return (length * math.cos(omega - alpha_a) / math.cos(omega),
-            length * math.sin(omega - alpha_a) / math.cos(omega))
+    return (length * math.cos(omega - alpha_a) / math.cos(omega),      # (6.5.2), (6.6.2)
+            length * math.sin(omega - alpha_a) / math.cos(omega))      # (6.5.3), (6.6.3)
 
 
 @compiled

@@ -109,6 +109,10 @@ class AirframeModel(SectionModel):
             if self.was_run:
                 tr.restart(tr.initials)
             tr.steady_wind = self.wind.steady()
+            lacking = [] if tr.kind == trim.GIVEN else trim.missing(
+                self.c, tr.g, tr.kind, frame.fixed_point)
+            if lacking:
+                raise ValueError(f"TRIM:SET (§4.9) reads {', '.join(lacking)}: not given")
         forces = (_UNREAD,) * len(kernel.FORCE_INPUTS)
         air_before = (_UNREAD,) * len(kernel.AIR_BEFORE)
         if have_prev:

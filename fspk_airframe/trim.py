@@ -184,9 +184,22 @@ def constants(c: Constants, gains: dict) -> np.ndarray:
     g = [gains.get(k, math.nan) for k in ("K_wO", "K_dT", "K_cm", "K_zg", "K_thg", "tol_acc",
                                           "tol_qdot", "fixed_point_tol_acc",
                                           "fixed_point_tol_qdot", "settle_frames")]
-    return np.array(g + [lo, hi] + [c.get(k, math.nan) for k in (
-        "DT:MIN", "DT:MAX", "DE:MIN", "DE:MAX", "DH:MIN", "DH:MAX", "T:MODE", "IY", "MAC")],
-        dtype=float)
+    return np.array(g + [lo, hi] + [c.get(k, math.nan) for k in AIRCRAFT_LIMITS], dtype=float)
+
+
+# the aircraft's constants the feedback reads
+AIRCRAFT_LIMITS = ("DT:MIN", "DT:MAX", "DE:MIN", "DE:MAX", "DH:MIN", "DH:MAX", "T:MODE", "IY",
+                   "MAC")
+
+
+def missing(c: Constants, gains: dict, kind: int, fixed_point: bool) -> list[str]:
+    """What a trim of this kind (AIR, GROUND) reads and lacks: the aircraft's limits, the
+    ground start's gains, the fixed-point frame's tolerances (config/trim.yaml)."""
+    names = [f"{c.aircraft}'s {k}" for k in AIRCRAFT_LIMITS if c.get(k) is None]
+    need = (("K_zg", "K_thg") if kind == GROUND else ()) + (
+        ("fixed_point_tol_acc", "fixed_point_tol_qdot") if fixed_point else ())
+    return names + [f"config/trim.yaml's {k}" for k in need
+                    if not isinstance(gains.get(k), (int, float))]
 
 
 class _Row:
@@ -291,7 +304,7 @@ class TrimSet:
 
     def name(self, codes, alpha_max_deg):
         """The statuses of the feedback's codes (UNCHANGED: as they were); alpha_max_deg:
-        the aero section's (the stall's status names member 0's)."""
+        the aero section's, member by member."""
         c = self.c
         for i, code in enumerate(codes.tolist()):
             if code == UNCHANGED:
@@ -303,7 +316,8 @@ class TrimSet:
                 text = (f"too little drag: idle thrust still accelerates "
                         f"{self.residual[3][i]:+.4f} g along the path")
             elif code == STALL:
-                alpha_max = float(np.ravel(alpha_max_deg * DEG)[0])
+                alpha_max = np.ravel(alpha_max_deg * DEG)
+                alpha_max = float(alpha_max[min(i, alpha_max.size - 1)])
                 text = (f"below stall: alpha {self.alpha[i] / DEG:.1f} deg reaches alpha_max "
                         f"{alpha_max / DEG:.1f} deg")
             else:

@@ -19,6 +19,7 @@ from fspk_core.contract.protocol import InputSpec
 from fspk_core.numerics.compiled import floats
 from fspk_core.numerics.packed_tables import pack
 from fspk_core.numerics.units import DEG
+from fspk_core.numerics.lags import LagGains
 
 from . import kernel
 from .kernel import CHANNELS, PILOT
@@ -98,7 +99,7 @@ class CockpitModel(SectionModel):
             "elevator": max(abs(c["DE:MAX"]), abs(c["DE:MIN"])), "aileron": c["DA:MAX"],
             "rudder": c["DR:MAX"]}
         self.clamped = 0
-        self._gain_dt = self._gain = None
+        self._gains = LagGains()
         self._pack()
 
     def _pack(self):
@@ -208,12 +209,6 @@ class CockpitModel(SectionModel):
         fl["TMULK"], fl["TMON"], fl["TMFWD"] = int(asked != 0), int(runs), int(runs and asked < 0)
         return float(asked) if runs else 0.0
 
-    def _filter_gain(self, dt: float) -> float:
-        """LAG:1's gain for a frame of dt (worked out again only when dt changes)."""
-        if dt != self._gain_dt:
-            self._gain_dt, self._gain = dt, float(1.0 - np.exp(-dt / self.tau))
-        return self._gain
-
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         """COCKPIT, STABIL, CONNECTOR and SERVO (report §8) in one compiled call
         (fspk_cockpit.kernel), after SWITCH, the motors' flags and PULSE's signals here:
@@ -245,8 +240,9 @@ class CockpitModel(SectionModel):
         engines = np.empty((n, kernel.ENGINES))
         lamps = np.empty((3, n), dtype=bool)
         lamp_a = np.empty(n, dtype=np.int64)
-        head = (self._k, self._servo, *self._tables, init, start, dt, self._filter_gain(dt),
-                connected, connected and fl["FBWSW"] == 1, scas_engaged, scas_on, dcs_on,
+        gain = float(self._gains(dt, (self.tau,))[0])
+        head = (self._k, self._servo, *self._tables, init, start, dt, gain, connected,
+                connected and fl["FBWSW"] == 1, scas_engaged, scas_on, dcs_on,
                 float(fl["BEPDN"]) - float(fl["BEPUP"]), feel_drive, pulse)
         tail = (self.filtered, self.flap_cmd, self.stab, self.feel, self.positions, out,
                 engines, lamps, lamp_a, self._clamped_now)

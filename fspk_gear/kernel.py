@@ -140,7 +140,7 @@ def motion_g(legs, i, s, steering, out_hg, out_dx, out_rate, out_ug, out_vg, out
         # (5.1.15)-(5.1.17): phi_C = V_G / U_G, taken as atan2(V_G, |U_G|) so it is finite
         # at rest and V/U for the small angles the report means
         out_phi[i, j] = math.atan2(vg, abs(ug))
-        # the legs' deflection rates from the wheels' earth-vertical velocities
+        # the legs' deflection rates from the wheels' earth-vertical velocities (5.1.4)-(5.1.6)
         wheel_down = (n1 * (u + lz * q - ly * r) + n2 * (v + lx * r - lz * p)
                       + n3 * (w + ly * p - lx * q))
         out_rate[i, j] = wheel_down / n3 if hg < 0.0 else 0.0
@@ -175,7 +175,8 @@ def oleotire(legs, tables, i, init, drive, dt, substeps, x, xdot, dx, dx_rate, o
         out_tire[i, j] = maximum(y, 0.0)
         out_fv[i, j] = fv
         out_loaded[i, j] = loaded
-        out_fs[i, j] = oleo_force(tables, j, x[i, j]) if loaded or x[i, j] > 0 else 0.0
+        out_fs[i, j] = (oleo_force(tables, j, x[i, j]) if loaded or x[i, j] > 0
+                        else 0.0)                                   # (5.2.7)-(5.2.9)
 
 
 @compiled

@@ -16,6 +16,7 @@ from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.lags import LagGains
 
 from . import kernel
 from .gyro_horizon import GyroHorizon
@@ -73,18 +74,10 @@ class InstrumentsModel(SectionModel):
         for row, value in rows.items():
             self._settings[row] = value
         self._taus = [s["tau"][k] for k in kernel.LAGS]
-        self._gains_dt = self._gains = None
+        self._gains = LagGains()            # LAG:1's, by kernel.LAGS
         self._scales = np.array([s["full_scale"][k] for k in kernel.ANALOG], dtype=float)
         self._zeros = np.zeros(self.n)
         self._no_forces = (self._zeros,) * len(kernel.FORCES_FIELDS)     # (not read)
-
-    def _lag_gains(self, dt) -> np.ndarray:
-        """LAG:1's gains 1 - exp(-dt / tau) by kernel.LAGS, numpy's, computed again only
-        when the frame's length changes."""
-        if dt != self._gains_dt:
-            self._gains = np.array([1.0 - np.exp(-dt / tau) for tau in self._taus])
-            self._gains_dt = dt
-        return self._gains
 
     def _flags(self, flags) -> tuple[bool, bool, bool]:
         """MASTER, STALL and INSTSW of the cockpit's flags as flag_values reads them
@@ -121,7 +114,8 @@ class InstrumentsModel(SectionModel):
         ias_digital = np.empty(n, dtype=np.int64)
         analog = np.empty((n, len(kernel.ANALOG)))
         orientation, rates, acceleration = np.empty((n, 4)), np.empty((n, 3)), np.empty((n, 3))
-        kernel.step(self._settings, self._lag_gains(frame.dt), self._scales, start, frame.init,
+        gains = self._gains(frame.dt, self._taus)
+        kernel.step(self._settings, gains, self._scales, start, frame.init,
                     drive == 1, drive == 0 and master, forces is not None, stall, panel,
                     g is not None, frame.dt, *gyro[:3], int(np.ravel(eng["n_engines"])[0]),
                     self._state(inputs["state"]), self._air(inputs["air"]),

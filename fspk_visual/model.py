@@ -14,6 +14,7 @@ from fspk_core.data.aircraft import Constants, DataError
 from fspk_core.contract.model import FrameInfo, SectionModel
 from fspk_core.paths import CONFIG
 from fspk_core.contract.protocol import InputSpec
+from fspk_core.numerics.lags import LagGains
 
 from . import kernel
 
@@ -43,15 +44,7 @@ class VisualModel(SectionModel):
         pt = s["pitch_tau"]
         self._pitch_eas = np.array(pt["eas_kt"], dtype=float)
         self._pitch_tau = np.array(pt["tau_s"], dtype=float)
-        self._gain_dt = self._gain = None
-
-    def _filter_gain(self, dt) -> float:
-        """1 - exp(-dt / tau) of the filters but pitch's, numpy's, computed again only when
-        the frame's length changes."""
-        if dt != self._gain_dt:
-            self._gain = float(1 - np.exp(-dt / self.s["tau_s"]))
-            self._gain_dt = dt
-        return self._gain
+        self._gains = LagGains()            # the filters' but pitch's
 
     def step(self, frame: FrameInfo, inputs: dict) -> dict:
         """EYEPOINT and VISUAL (report §10) in one compiled call (fspk_visual.kernel)."""
@@ -59,7 +52,8 @@ class VisualModel(SectionModel):
         if self.filt is None:
             self.filt = np.empty((len(kernel.CHANNELS), self.n))
         out = np.empty((len(kernel.OUTPUTS), self.n))
-        kernel.step(self._eye, self._filter_gain(frame.dt), frame.dt, self._scales,
+        gain = float(self._gains(frame.dt, (self.s["tau_s"],))[0])
+        kernel.step(self._eye, gain, frame.dt, self._scales,
                     self._pitch_eas, self._pitch_tau, start, self._state(inputs["state"]),
                     inputs["air"]["eas"], self.filt, out)
         return {"visual/eyepoint": dict(zip(kernel.OUTPUTS, out))}

@@ -202,3 +202,20 @@ def test_an_altitude_outside_the_atmosphere_is_an_error_or_a_batch_members_own()
     batch.strict = False
     rho = batch.step(frame, nothing)["airframe/air"]["rho"]
     assert rho.tolist() == [atmosphere([h])[2][0] for h in (6000.0, 32000.0, 0.0)]
+
+
+def test_a_trim_that_lacks_a_constant_it_reads_is_an_error_naming_it():
+    """TRIM:SET's feedback reads the aircraft's throttle and surface limits (an airframe
+    flown from given values, as NASA's check cases fly it, needs none): an INIT frame of a
+    trim without DT:MIN says so by name, instead of trimming to NaN."""
+    import dataclasses
+    from fspk_airframe.model import AirframeModel
+    from fspk_airframe.trim import InitialValues
+    from fspk_core.contract.model import FrameInfo
+    from fspk_core.runtime.core import MODE_INIT
+    values = {k: v for k, v in QSTOL.values.items() if k != "DT:MIN"}
+    lacking = dataclasses.replace(QSTOL, values=values)
+    af = AirframeModel(lacking, InitialValues(tas_kt=78.0, h0_ft=1000.0), 1)
+    nothing = {"aero": None, "gear": None, "engine": None, "flags": None}
+    with pytest.raises(ValueError, match="qstol's DT:MIN: not given"):
+        af.step(FrameInfo(0, 0.0, 0.02, mode=MODE_INIT), nothing)

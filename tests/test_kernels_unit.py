@@ -199,6 +199,18 @@ def test_a_kernels_fresh_output_block_is_kept_and_anything_the_model_holds_is_co
     del block
     assert normalized_outputs({"engine/outputs": {"k_ef": row}}, 1)["engine/outputs"]["k_ef"] \
         is not row
+    # a kernel's own result (numba's base, perhaps the model's state) and a column are copied
+    import numba
+    state = np.zeros((3, 1))
+    row = numba.njit(lambda a: a[0])(state)
+    out = normalized_outputs({"engine/outputs": {"k_ef": row}}, 1)["engine/outputs"]
+    state[0, 0] = 42.0
+    assert out["k_ef"].tolist() == [0.0]
+    block = np.ones((1, 4))
+    values = {"k_ef": block[:, 1]}
+    del block
+    out = normalized_outputs({"engine/outputs": values}, 1)["engine/outputs"]
+    assert out["k_ef"].flags.c_contiguous and out["k_ef"].tolist() == [1.0]
     # every field present, numbers as arrays of the message's type
     out = normalized_outputs({"engine/outputs": {"n_engines": 4}}, 1)["engine/outputs"]
     assert out["n_engines"].dtype == np.int64 and out["n_engines"].tolist() == [4]

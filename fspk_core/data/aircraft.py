@@ -20,7 +20,7 @@ from fspk_core.numerics import units
 from fspk_core.data.files import read_document
 from fspk_core.numerics.fixed_point import load_pool
 from fspk_core.paths import CONFIG
-from fspk_core.numerics.tables import Group, Table, TableError, scaled
+from fspk_core.numerics.tables import Table, TableError, scaled
 
 AIRCRAFT_DIR = CONFIG / "aircraft"
 
@@ -308,12 +308,6 @@ class TableSet:
         except KeyError:
             raise DataError(f"{self.path}: table {name!r} missing") from None
 
-    def group(self, *names: str) -> "UnitGroup":
-        """Tables looked up together at one point: called with SI arguments, returns
-        {name: SI value}. Each value is the bits its table alone gives; tables on the
-        same breakpoints in the same units share the work (fspk_core.numerics.tables.Group)."""
-        return UnitGroup([(name, self[name]) for name in names])
-
     def within(self, name: str, lo: float, hi: float, what: str):
         """Check that every value of a table lies in [lo, hi)."""
         v = np.asarray(self[name].table.values, dtype=float)
@@ -348,25 +342,6 @@ class UnitTable:
         """The value at one point given as floats: the bits __call__ gives there, without
         its handling of arrays (a third of the cost where a model has the floats)."""
         return self.table._grid.value(scaled(x, self.in_scale), self.out_scale)
-
-
-class UnitGroup:
-    """UnitTables looked up at the same SI point (TableSet.group)."""
-
-    def __init__(self, named: list[tuple[str, UnitTable]]):
-        self.names = [name for name, _ in named]
-        tables = [t for _, t in named]
-        scales = {tuple(t.in_scale) for t in tables}
-        # one shared cell needs the same breakpoints in the same units
-        parts = [tables] if len(scales) == 1 else [[t] for t in tables]
-        self.parts = [Group([t.table._grid for t in part], part[0].in_scale,
-                            [t.out_scale for t in part]) for part in parts]
-
-    def __call__(self, *x) -> dict:
-        values = []
-        for group in self.parts:
-            values += group(*x)
-        return dict(zip(self.names, values))
 
 
 def load_tables(folder: Path, filename: str) -> TableSet:

@@ -144,41 +144,6 @@ class _Grid:
         return vals[0] if out_scale == 1.0 else vals[0] * out_scale
 
 
-class Group:
-    """Tables on the same breakpoints looked up at the same point: the cell is found once
-    for all of them (the aero section looks 30 tables up at Mach and 11 at (flap, C_J,
-    alpha) each frame). Each value is the one its own table gives, bit for bit: the same
-    corners, collapsed in the same order. Each table still gathers its own corners: at ten
-    thousand aircraft one gather of every table's corners at once (a (tables, corners, N)
-    array) runs 4-7x slower, its temporaries out of the cache (docs/performance.md).
-    Tables whose breakpoints differ are looked up one by one."""
-
-    def __init__(self, grids, in_scale=None, out_scales=None):
-        self.grids = list(grids)
-        self.in_scale = in_scale
-        self.out_scales = list(out_scales or [1.0] * len(self.grids))
-        first = self.grids[0]
-        self.shared = all(len(g.axes) == len(first.axes) and all(
-            np.array_equal(a, b) for a, b in zip(g.axes, first.axes)) for g in self.grids)
-        self.grid = first
-
-    def __call__(self, *x) -> list:
-        if not self.shared:
-            return [g(x, self.in_scale, s) for g, s in zip(self.grids, self.out_scales)]
-        grid = self.grid
-        xs, shape = _point_args(x, self.in_scale)
-        if xs is None:
-            base, ts, shape = grid.cells(x, self.in_scale)
-            corners = grid.corners(base, shape)
-            return [grid.gather(g.flat, corners, ts, s)
-                    for g, s in zip(self.grids, self.out_scales)]
-        base, ts = grid.cell(xs)
-        collapse, offsets = grid.collapse, grid.offsets
-        values = [collapse(g.flat_list, offsets, base, ts) for g in self.grids]
-        return [_shaped(v * s if s != 1.0 else v, shape)
-                for v, s in zip(values, self.out_scales)]
-
-
 def _point_args(x, in_scale):
     """(the arguments as floats, divided by in_scale; the largest of their shapes), or
     (None, None) when one is an array of more than one element (a batch)."""

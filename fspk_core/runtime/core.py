@@ -72,9 +72,11 @@ def normalized_outputs(outputs: dict, n: int) -> dict:
 
     An array of the right shape and type is kept as it is when nothing but `outputs` holds
     it — a fresh result, or a row of a fresh block that only the outputs' fields view (a
-    kernel's output block, perhaps shared by several topics); anything the model may still
-    hold (its state, a view of it) is copied, since the model may change it later. At N = 1
-    copying every field cost ~0.2 ms a frame; at N = 10 000, 2.5 ms of an 80 ms frame."""
+    kernel's output block, perhaps shared by several topics); anything else the model may
+    still hold (its state, a block it keeps, another view of one) is copied, C-contiguous,
+    since the model may change it later. A model never writes into an output it returned
+    (it may keep and read the outputs' dictionary, as the airframe its last air data). At
+    N = 1 copying every field cost ~0.2 ms a frame; at N = 10 000, 2.5 ms of an 80 ms frame."""
     refs, ndarray = sys.getrefcount, np.ndarray
     result = {}
     views = {}               # id(base) -> [base, (topic, field) of each of its views]
@@ -86,16 +88,20 @@ def normalized_outputs(outputs: dict, n: int) -> dict:
         numbers, strings, sequences = _shapes(topic, n)
         for field, dtype, shape in numbers:
             v = values.get(field)
-            # held by `values`, `v` and getrefcount's argument only
+            # held by `values`, `v` and getrefcount's argument only; a view only of an
+            # ndarray's block, C-contiguous (a kernel takes its arguments so; a kernel's
+            # own result's base is numba's, which may be the model's state)
             if v.__class__ is ndarray and v.shape == shape and v.dtype is dtype \
-                    and refs(v) == 3:
+                    and refs(v) == 3 and v.flags.c_contiguous \
+                    and (v.base is None or v.base.__class__ is ndarray):
                 out[field] = v
                 if v.base is not None:
                     views.setdefault(id(v.base), [v.base]).append((topic, field))
             elif v is None:
                 out[field] = np.zeros(shape, dtype=dtype)
             else:
-                out[field] = np.broadcast_to(np.asarray(v).astype(dtype), shape).copy()
+                out[field] = np.array(np.broadcast_to(np.asarray(v).astype(dtype), shape),
+                                      order="C")
         for field in strings:
             v = values.get(field)
             out[field] = "" if v is None else v
