@@ -90,15 +90,16 @@ numba.config.CACHE_DIR = str(cache_dir())
 _OPTIONS = dict(cache=True, error_model="numpy", nogil=True, fastmath=False)
 
 
-def _njit(fn, signatures=None):
+def _njit(fn, signatures=None, **options):
     """numba's njit of fn with the kernels' options, its cache in _cache_of(fn's file)
     (numba's locator reads numba.config.CACHE_DIR when the function is decorated)."""
     source = Path(inspect.getfile(fn)).resolve()
     where = _cache_of(source)
     numba.config.CACHE_DIR = str(where)
+    options = {**_OPTIONS, **options}
     try:
-        dispatcher = (numba.njit(**_OPTIONS) if signatures is None
-                      else numba.njit(signatures, **_OPTIONS))(fn)
+        dispatcher = (numba.njit(**options) if signatures is None
+                      else numba.njit(signatures, **options))(fn)
     finally:
         numba.config.CACHE_DIR = str(cache_dir())
     if where != cache_dir() and signatures is not None and dispatcher.stats.cache_misses:
@@ -128,6 +129,14 @@ def kernel(*argtypes):
 def compiled(fn):
     """A function kernels call, compiled into them for the types they call it with."""
     return _njit(fn)
+
+
+def inlined(fn):
+    """A function kernels call with arrays many times a member, inlined into its callers by
+    numba itself: a call LLVM leaves standing increments and decrements each array
+    argument's reference count (two atomic operations an array: a table lookup's four
+    arrays cost it ~40 ns of its ~50)."""
+    return _njit(fn, inline="always")
 
 
 def floats(values) -> np.ndarray:

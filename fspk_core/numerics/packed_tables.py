@@ -19,7 +19,7 @@ import numpy as np
 
 import numba
 
-from fspk_core.numerics.compiled import compiled
+from fspk_core.numerics.compiled import compiled, inlined
 
 MAX_AXES = 4
 # per table: axes, first value, then (first breakpoint, breakpoints, stride) per axis
@@ -111,7 +111,7 @@ def _pair(v, b, step, f):
     return v[b] * (1.0 - f) + v[b + step] * f
 
 
-@compiled
+@inlined
 def lookup1(index, bp, values, scales, t, x0):
     """A one-axis table t of a pack at x0 (SI)."""
     out_scale = scales[t, MAX_AXES]
@@ -119,7 +119,7 @@ def lookup1(index, bp, values, scales, t, x0):
     return _pair(values, index[t, VALUES] + o, s0, f0) * out_scale
 
 
-@compiled
+@inlined
 def lookup2(index, bp, values, scales, t, x0, x1):
     """A two-axis table t at (x0, x1): tables._collapse_2's order."""
     out_scale = scales[t, MAX_AXES]
@@ -130,7 +130,7 @@ def lookup2(index, bp, values, scales, t, x0, x1):
     return (a0 * (1.0 - f1) + a1 * f1) * out_scale
 
 
-@compiled
+@inlined
 def lookup3(index, bp, values, scales, t, x0, x1, x2):
     """A three-axis table t at (x0, x1, x2): tables._collapse_3's order."""
     out_scale = scales[t, MAX_AXES]
@@ -144,7 +144,7 @@ def lookup3(index, bp, values, scales, t, x0, x1, x2):
     return (c0 * (1.0 - f2) + c1 * f2) * out_scale
 
 
-@compiled
+@inlined
 def lookup4(index, bp, values, scales, t, x0, x1, x2, x3):
     """A four-axis table t at (x0, x1, x2, x3): tables._collapse_4's order."""
     out_scale = scales[t, MAX_AXES]
