@@ -187,17 +187,18 @@ def channels(k, i, scas_on, dcs_on, scas, dcs, ap, clamped):
         ap[c] = 0.0
         limit = k[CHANNEL_LIMIT + c]
         if scas_on:
-            v = scas[c][i]
-            out = clamp(v, -limit, limit)
-            if out != v:
-                clamped[SCAS_SOURCE, c] = True
-            ap[c] = ap[c] + out
+            ap[c] = ap[c] + _limited(scas[c][i], limit, clamped, SCAS_SOURCE, c)
         if dcs_on:
-            v = dcs[c][i]
-            out = clamp(v, -limit, limit)
-            if out != v:
-                clamped[DCS_SOURCE, c] = True
-            ap[c] = ap[c] + out
+            ap[c] = ap[c] + _limited(dcs[c][i], limit, clamped, DCS_SOURCE, c)
+
+
+@compiled
+def _limited(v, limit, clamped, source, c):
+    """A source's command on channel c within +-limit, noting in clamped when it was not."""
+    out = clamp(v, -limit, limit)
+    if out != v:
+        clamped[source, c] = True
+    return out
 
 
 # (over 60 lines: one task of the report, Tables 8.3 and 8.4 in their order)

@@ -16,7 +16,6 @@ from fspk_core.data.aircraft import Constants, load_tables
 from fspk_core.contract.model import (CommandError, FrameInfo, SectionModel, ServiceSpec, number,
                                       switch)
 from fspk_core.contract.protocol import InputSpec
-from fspk_core.numerics.compiled import floats
 from fspk_core.numerics.packed_tables import pack
 from fspk_core.numerics.units import DEG
 from fspk_core.numerics.lags import LagGains
@@ -40,17 +39,6 @@ PULSE_INDEX = {name: kernel.PULSES.index(name) for name in PULSE_KINDS.values()}
 PILOT_FIELDS = operator.itemgetter(*PILOT)
 TRIM_FIELDS = operator.itemgetter(*kernel.TRIM_FIELDS)
 CHANNEL_FIELDS = operator.itemgetter(*CHANNELS)
-
-
-def converted(fields: tuple) -> tuple:
-    """The inputs' fields (kernel.INPUTS) as the kernel takes them: float64 (the brakes
-    bool), C-contiguous. A message's fields are so already (fspk_core.runtime.cdr, the core
-    loop's normalize), so a frame hands them over as they come and converts only when the
-    kernel refuses one (each conversion costs about as much as the kernel's arithmetic)."""
-    pilot, brake_left, brake_right, trim, eas, scas, dcs = fields
-    return (tuple(floats(v) for v in pilot), np.ascontiguousarray(brake_left, dtype=bool),
-            np.ascontiguousarray(brake_right, dtype=bool), tuple(floats(v) for v in trim),
-            floats(eas), tuple(floats(v) for v in scas), tuple(floats(v) for v in dcs))
 
 
 class CockpitModel(SectionModel):
@@ -246,10 +234,9 @@ class CockpitModel(SectionModel):
                 float(fl["BEPDN"]) - float(fl["BEPUP"]), feel_drive, pulse)
         tail = (self.filtered, self.flap_cmd, self.stab, self.feel, self.positions, out,
                 engines, lamps, lamp_a, self._clamped_now)
-        try:
-            count = kernel.step(*head, *fields, *tail)
-        except TypeError:        # a field not as a message's (float64 or bool, C-contiguous)
-            count = kernel.step(*head, *converted(fields), *tail)
+        # the fields as their messages carry them (float64 or bool, C-contiguous: the CDR
+        # decoder's and the core loop's normalized_outputs), as every section's kernel
+        count = kernel.step(*head, *fields, *tail)
         if count:
             self._clamped(scas, dcs)
         controls = dict(zip(kernel.OUTPUTS, out), throttle_engine_pct=engines,
