@@ -17,12 +17,12 @@ pytestmark = pytest.mark.graph
 SCENARIO = "config/scenarios/checkout_pulses.yaml"
 
 
-def start(out, *extra, domain=None):
+def start(out, *extra, domain=None, seconds=3):
     env = dict(os.environ)
     if domain is not None:
         env["ROS_DOMAIN_ID"] = str(domain)
     return subprocess.Popen([sys.executable, "-m", "fspk_core.commands.cli", "run", SCENARIO,
-                             "--duration", "3", "--composed", "--no-plots", "--quiet",
+                             "--duration", str(seconds), "--composed", "--no-plots", "--quiet",
                              "--out", str(out), *extra], stdout=subprocess.PIPE,
                             stderr=subprocess.PIPE, text=True, env=env)
 
@@ -37,8 +37,10 @@ def flying(p) -> str:
 
 
 def test_a_second_run_on_the_namespace_is_refused_and_the_first_flies_as_alone(tmp_path):
-    first = start(tmp_path / "first")
-    alone = start(tmp_path / "alone", domain=private_domain())      # the same, on its own
+    # the first flies long enough to be flying still when the second starts (with the
+    # compiled models 3 s of flight took 1.3 s, less than a run's start on a loaded machine)
+    first = start(tmp_path / "first", seconds=20)
+    alone = start(tmp_path / "alone", domain=private_domain(), seconds=20)  # the same, alone
     run_id = flying(first)
     second = start(tmp_path / "second")
     beside = start(tmp_path / "beside", "--namespace", "/ac2")     # same domain, own namespace
